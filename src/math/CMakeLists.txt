@@ -1,0 +1,1 @@
+add_library(swgl_math STATIC mat4.cpp)

@@ -1,0 +1,33 @@
+#pragma once
+// 4x4 matrices stored column-major, exactly as glLoadMatrixf takes them: m[col * 4 + row].
+
+#include "math/vec.h"
+
+namespace swgl {
+
+struct Mat4 {
+    float m[16];
+
+    static Mat4 identity();
+    static Mat4 fromColumnMajor(const float* values);
+    static Mat4 fromColumnMajor(const double* values);
+
+    // The matrices glRotate/glTranslate/glScale/glFrustum/glOrtho multiply onto the current matrix
+    // (GL 1.5 section 2.11.2). Angles in degrees; the rotation axis need not be unit length.
+    static Mat4 rotation(float angleDegrees, float x, float y, float z);
+    static Mat4 translation(float x, float y, float z);
+    static Mat4 scaling(float x, float y, float z);
+    static Mat4 frustum(double left, double right, double bottom, double top, double zNear, double zFar);
+    static Mat4 ortho(double left, double right, double bottom, double top, double zNear, double zFar);
+
+    float at(int row, int col) const { return m[col * 4 + row]; }
+    Vec4 transform(const Vec4& v) const;
+    Mat4 transposed() const;
+    // General inverse; returns false (and leaves *out unchanged) when the matrix is singular.
+    bool inverse(Mat4* out) const;
+    bool isIdentity() const;
+};
+
+Mat4 operator*(const Mat4& a, const Mat4& b);
+
+} // namespace swgl

@@ -1,0 +1,2 @@
+add_library(swgl_raster STATIC triangle.cpp)
+target_link_libraries(swgl_raster PUBLIC swgl_math)

@@ -1,0 +1,1 @@
+# tests that go through the exported C API of the built libraries
