@@ -5,6 +5,7 @@ Reads the Khronos registry (gl.xml, glx.xml) and writes, relative to an output r
     include/GL/gl.h, glext.h, glx.h, osmesa.h
     src/api/generated/gl_stubs.cpp, gl_proc_table.cpp
     cmake/exports.map
+    tests/api/generated/entry_point_lists.h
 Output depends only on the registry files, so it is committed and checked by the CTest test
 generated_files_up_to_date (`--check`). See tools/README.md.
 """
@@ -401,6 +402,21 @@ def gl_proc_table_cpp(reg):
     return "\n".join(lines)
 
 
+def entry_point_lists_h(reg):
+    core = [c for c in reg.exported_commands() if proc_version(c)]
+    lines = ["// " + GENERATED_NOTICE,
+             "// The entry points tests/api checks: GL 1.0-1.5 core commands and the OSMesa API.",
+             "#pragma once", "", "namespace swgl::test {", "",
+             "struct CoreEntryPoint {", "    const char* name;",
+             "    int version; // 10..15: the GL 1.x version that introduced it", "};", "",
+             "inline constexpr CoreEntryPoint coreEntryPoints[] = {"]
+    lines += ['    {"%s", %d},' % (c.name, proc_version(c)) for c in core]
+    lines += ["};", "", "inline constexpr const char* osmesaEntryPoints[] = {"]
+    lines += ['    "%s",' % name for _, name, _ in sorted(OSMESA_FUNCTIONS, key=lambda f: f[1])]
+    lines += ["};", "", "} // namespace swgl::test", ""]
+    return "\n".join(lines)
+
+
 def exports_map():
     return "\n".join([
         "/* " + GENERATED_NOTICE + " */",
@@ -430,6 +446,7 @@ def render(registry_dir):
         "src/api/generated/gl_stubs.cpp": gl_stubs_cpp(gl),
         "src/api/generated/gl_proc_table.cpp": gl_proc_table_cpp(gl),
         "cmake/exports.map": exports_map(),
+        "tests/api/generated/entry_point_lists.h": entry_point_lists_h(gl),
     }
 
 

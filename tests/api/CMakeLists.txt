@@ -1,1 +1,24 @@
 # tests that go through the exported C API of the built libraries
+
+# Export coverage: dlopen()s the built sonames, so it must run after they are linked.
+add_executable(api_exports_test api_exports_test.cpp)
+target_include_directories(api_exports_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(api_exports_test PRIVATE SWGL_LIB_DIR="${SWGL_LIB_DIR}")
+target_link_libraries(api_exports_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
+add_dependencies(api_exports_test swgl swgl_libGL swgl_libOpenGL swgl_libOSMesa)
+gtest_discover_tests(api_exports_test)
+
+# The generated proc table and stubs on their own, from source (see the test's comment for why).
+add_executable(proc_table_test proc_table_test.cpp
+  ${CMAKE_SOURCE_DIR}/src/api/proc_table.cpp
+  ${CMAKE_SOURCE_DIR}/src/api/unimplemented.cpp
+  ${CMAKE_SOURCE_DIR}/src/api/generated/gl_proc_table.cpp
+  ${CMAKE_SOURCE_DIR}/src/api/generated/gl_stubs.cpp)
+target_include_directories(proc_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(proc_table_test PRIVATE GTest::gtest_main)
+gtest_discover_tests(proc_table_test)
+
+# The committed generated files must match what tools/gen_gl.py makes from the registry today.
+add_test(NAME generated_files_up_to_date
+  COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tools/gen_gl.py
+          --registry ${SWGL_REGISTRY_DIR} --out ${CMAKE_SOURCE_DIR} --check)
