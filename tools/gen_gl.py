@@ -55,6 +55,18 @@ SWGL_EXTENSIONS = {
     ],
 }
 
+# --- Names Mesa's gl.h defines that gl.xml lacks, so programs written against it still compile ----
+MESA_GL_H_EXTRAS = [
+    ("GL_ALL_CLIENT_ATTRIB_BITS", "0xFFFFFFFF"),  # old spelling of GL_CLIENT_ALL_ATTRIB_BITS
+]
+MESA_GL_H_EXTENSIONS = {
+    "GL_MESA_packed_depth_stencil": [
+        ("GL_DEPTH_STENCIL_MESA", "0x8750"), ("GL_UNSIGNED_INT_24_8_MESA", "0x8751"),
+        ("GL_UNSIGNED_INT_8_24_REV_MESA", "0x8752"), ("GL_UNSIGNED_SHORT_15_1_MESA", "0x8753"),
+        ("GL_UNSIGNED_SHORT_1_15_REV_MESA", "0x8754"),
+    ],
+}
+
 # --- OSMesa (facts of Mesa 22's OSMesa API: names, values, signatures) -------------------------
 OSMESA_VERSION = (11, 2, 0)
 OSMESA_ENUMS = [
@@ -285,6 +297,9 @@ def gl_h(reg):
     emitted = set()
     for block in gl_h_blocks(reg):
         body += block_lines(reg, block, None, emitted)
+    body += ["/* Names of Mesa's gl.h that are not in the registry (table in tools/gen_gl.py). */"]
+    body += ["#define %s %s" % pair for pair in MESA_GL_H_EXTRAS] + [""]
+    body += own_extension_lines(MESA_GL_H_EXTENSIONS)
     trailer = ["/* Like the classic header: pull in the extensions unless asked not to. */",
                "#ifndef GL_GLEXT_LEGACY", "#include <GL/glext.h>", "#endif", ""]
     return header("__gl_h_", body, ["#include <stddef.h>", "#include <stdint.h>"], trailer)
@@ -306,11 +321,18 @@ def glext_h(reg):
     for block in reg.extensions:
         body += block_lines(reg, block, "GL_GLEXT_PROTOTYPES", emitted)
     body.append("/* swgl's own extensions (table in tools/gen_gl.py). */")
-    for name, enums in sorted(SWGL_EXTENSIONS.items()):
-        body += ["#ifndef %s" % name, "#define %s 1" % name]
-        body += ["#define %s %s" % pair for pair in enums]
-        body += ["#endif /* %s */" % name, ""]
+    body += own_extension_lines(SWGL_EXTENSIONS)
     return header("__glext_h_", body, ["#include <GL/gl.h>"])
+
+
+def own_extension_lines(extensions):
+    """Enum-only extension blocks from one of the hand-maintained tables above."""
+    lines = []
+    for name, enums in sorted(extensions.items()):
+        lines += ["#ifndef %s" % name, "#define %s 1" % name]
+        lines += ["#define %s %s" % pair for pair in enums]
+        lines += ["#endif /* %s */" % name, ""]
+    return lines
 
 
 def glx_foreign_guard(reg, block):

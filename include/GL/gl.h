@@ -1499,6 +1499,18 @@ GLAPI void APIENTRY glMultTransposeMatrixf (const GLfloat *m);
 GLAPI void APIENTRY glMultTransposeMatrixd (const GLdouble *m);
 #endif /* GL_VERSION_1_3 */
 
+/* Names of Mesa's gl.h that are not in the registry (table in tools/gen_gl.py). */
+#define GL_ALL_CLIENT_ATTRIB_BITS 0xFFFFFFFF
+
+#ifndef GL_MESA_packed_depth_stencil
+#define GL_MESA_packed_depth_stencil 1
+#define GL_DEPTH_STENCIL_MESA 0x8750
+#define GL_UNSIGNED_INT_24_8_MESA 0x8751
+#define GL_UNSIGNED_INT_8_24_REV_MESA 0x8752
+#define GL_UNSIGNED_SHORT_15_1_MESA 0x8753
+#define GL_UNSIGNED_SHORT_1_15_REV_MESA 0x8754
+#endif /* GL_MESA_packed_depth_stencil */
+
 #ifdef __cplusplus
 }
 #endif
