@@ -21,7 +21,12 @@ struct Mat4 {
     static Mat4 ortho(double left, double right, double bottom, double top, double zNear, double zFar);
 
     float at(int row, int col) const { return m[col * 4 + row]; }
+    // M * v, each row summed left to right (column 0 first).
     Vec4 transform(const Vec4& v) const;
+    // v^T * M: transforms a plane (or a normal, with w = 0) given the inverse of the point transform, as
+    // glClipPlane (GL 1.5 section 2.12) and the normal transform (section 2.11.3) do. Each component
+    // sums v.x*M(0,c) + v.y*M(1,c) + v.z*M(2,c) + v.w*M(3,c), Mesa's _mesa_transform_vector order.
+    Vec4 transformRow(const Vec4& v) const;
     Mat4 transposed() const;
     // General inverse; returns false (and leaves *out unchanged) when the matrix is singular.
     bool inverse(Mat4* out) const;
