@@ -1,2 +1,2 @@
-add_library(swgl_geometry STATIC clip.cpp)
+add_library(swgl_geometry STATIC clip.cpp viewport.cpp)
 target_link_libraries(swgl_geometry PUBLIC swgl_raster swgl_math)
