@@ -1,2 +1,7 @@
-add_library(swgl_raster STATIC triangle.cpp)
+add_library(swgl_raster STATIC
+  clear.cpp
+  fragment_ops.cpp
+  line.cpp
+  point.cpp
+  triangle.cpp)
 target_link_libraries(swgl_raster PUBLIC swgl_math)

@@ -13,9 +13,9 @@ constexpr int kMaxVaryings = 32;
 
 // A vertex after clipping, perspective division and the viewport transform.
 struct RasterVertex {
-    float x, y;  // window coordinates, GL convention: y up, pixel centres at integer + 0.5
-    float z;     // window depth in [0, 1]
-    float invW;  // 1 / clip w, for perspective-correct interpolation
+    float x, y; // window coordinates, GL convention: y up, pixel centres at integer + 0.5
+    float z;    // window depth in [0, 1]
+    float invW; // 1 / clip w, for perspective-correct interpolation
     float varyings[kMaxVaryings];
 };
 
@@ -36,16 +36,16 @@ struct RasterState {
     bool flatShading = false;
     // Interpolate varyings with 1/w (GL's perspective-correct rule) or linearly in screen space.
     bool perspectiveCorrect = true;
-    int numVaryings = 4;      // varyings actually used, starting at index 0
-    int colorVarying = 0;     // index of the RGBA colour (4 consecutive floats, each in [0, 1])
+    int numVaryings = 4;  // varyings actually used, starting at index 0
+    int colorVarying = 0; // index of the RGBA colour (4 consecutive floats, each in [0, 1])
 };
 
 // The drawing surface. Rows are stored bottom-up (row 0 is window y = 0), as GL addresses them.
 struct FramebufferView {
     int width = 0, height = 0;
-    uint8_t* color = nullptr;    // RGBA8, 4 bytes per pixel, width*height pixels; may be null
-    uint32_t* depth = nullptr;   // depth in the low 24 bits (0xFFFFFF = far), one per pixel; may be null
-    uint8_t* stencil = nullptr;  // one per pixel; may be null
+    uint8_t* color = nullptr;   // RGBA8, 4 bytes per pixel, width*height pixels; may be null
+    uint32_t* depth = nullptr;  // depth in the low 24 bits (0xFFFFFF = far), one per pixel; may be null
+    uint8_t* stencil = nullptr; // one per pixel; may be null
 };
 
 // Signed area, in fixed-point window units, of the triangle as the rasterizer will see it after

@@ -1,1 +1,6 @@
-# unit tests for src/raster
+add_executable(raster_unit_test
+  coverage_test.cpp
+  fragment_ops_test.cpp
+  line_point_test.cpp)
+target_link_libraries(raster_unit_test PRIVATE swgl_raster GTest::gtest_main)
+gtest_discover_tests(raster_unit_test)

@@ -1,0 +1,47 @@
+// glClear (GL 1.5 section 4.2.3): the pixel ownership and scissor tests apply, and so do the write
+// masks (colour per channel, depth write mask decided by the caller, stencil bit mask).
+
+#include "raster/fixed_point.h"
+#include "raster/fragment_ops.h"
+#include "raster/raster.h"
+
+#include <algorithm>
+
+namespace swgl::raster {
+
+void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4]) {
+    const PixelBounds bounds = scissorBounds(state, fb);
+    if (fb.color == nullptr || bounds.empty()) return;
+    for (int y = bounds.y0; y < bounds.y1; ++y) {
+        uint8_t* pixel = fb.color + (size_t(y) * size_t(fb.width) + size_t(bounds.x0)) * 4;
+        for (int x = bounds.x0; x < bounds.x1; ++x, pixel += 4) {
+            for (int channel = 0; channel < 4; ++channel) {
+                if (state.colorWrite[channel]) pixel[channel] = rgba[channel];
+            }
+        }
+    }
+}
+
+void clearDepth(const RasterState& state, const FramebufferView& fb, uint32_t depth24) {
+    const PixelBounds bounds = scissorBounds(state, fb);
+    if (fb.depth == nullptr || bounds.empty()) return;
+    depth24 &= kDepthMax;
+    for (int y = bounds.y0; y < bounds.y1; ++y) {
+        uint32_t* row = fb.depth + size_t(y) * size_t(fb.width);
+        for (int x = bounds.x0; x < bounds.x1; ++x)
+            row[x] = (row[x] & ~kDepthMax) | depth24;
+    }
+}
+
+void clearStencil(const RasterState& state, const FramebufferView& fb, uint8_t value, uint8_t writeMask) {
+    const PixelBounds bounds = scissorBounds(state, fb);
+    if (fb.stencil == nullptr || bounds.empty()) return;
+    for (int y = bounds.y0; y < bounds.y1; ++y) {
+        uint8_t* row = fb.stencil + size_t(y) * size_t(fb.width);
+        for (int x = bounds.x0; x < bounds.x1; ++x) {
+            row[x] = uint8_t((row[x] & ~writeMask) | (value & writeMask));
+        }
+    }
+}
+
+} // namespace swgl::raster

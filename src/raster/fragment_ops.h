@@ -1,0 +1,37 @@
+#pragma once
+// Per-fragment operations in GL 1.5 chapter 4 order, for fragments the rasterizers produce.
+// Pixel ownership and the scissor test (4.1.1, 4.1.2) are applied by the rasterizers by clipping
+// their pixel bounds to scissorBounds(); everything after coverage happens in writeFragment().
+
+#include "raster/raster.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace swgl::raster {
+
+// Half-open pixel rectangle [x0, x1) x [y0, y1), window coordinates, y up.
+struct PixelBounds {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// The framebuffer rectangle intersected with the scissor box when the test is on.
+PixelBounds scissorBounds(const RasterState& state, const FramebufferView& fb);
+
+// What the rasterizer hands on for one covered pixel. The colour sits in varyings[colorVarying..+3];
+// later stages (texturing, fog, per-pixel lighting) will read the other varyings from here.
+struct Fragment {
+    int x = 0, y = 0;
+    uint32_t depth24 = 0;
+    const float* varyings = nullptr;
+};
+
+bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth);
+
+// Depth test and write (4.1.6), then the colour write with per-channel mask (4.2.2). Stencil
+// (4.1.5) belongs just before the depth test, alpha test (4.1.4) before that, and blending (4.1.7)
+// between the depth test and the colour write. The fragment must lie inside scissorBounds().
+void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment);
+
+} // namespace swgl::raster

@@ -1,0 +1,133 @@
+// Triangle setup and traversal. Coverage: exact edge functions on the snapped grid (edge.h).
+// Attributes: float plane equations from the unsnapped positions, as llvmpipe's setup computes them
+// (plane.h), evaluated at pixel centres; depth linear in window space, varyings perspective-correct
+// through 1/w when asked.
+
+#include "raster/edge.h"
+#include "raster/fixed_point.h"
+#include "raster/fragment_ops.h"
+#include "raster/plane.h"
+#include "raster/raster.h"
+
+#include <algorithm>
+
+namespace swgl::raster {
+
+namespace {
+
+int64_t areaOf(SnappedPoint p0, SnappedPoint p1, SnappedPoint p2) {
+    return (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
+}
+
+// Varyings the fragment stage reads: those in use plus the colour; 0 when the colour index is bad.
+int activeVaryingCount(const RasterState& state) {
+    if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return 0;
+    return std::clamp(std::max(state.numVaryings, state.colorVarying + 4), 0, kMaxVaryings);
+}
+
+// Everything interpolated over one triangle.
+struct TriangleSetup {
+    Plane depth;
+    Plane invW;
+    Plane varyings[kMaxVaryings];
+    int varyingCount = 0;
+    bool perspective = false;
+    bool flat = false;
+    const float* flatVaryings = nullptr;
+};
+
+void setupAttributes(const RasterState& state, const RasterVertex& v0, const RasterVertex& v1,
+                     const RasterVertex& v2, const RasterVertex& provoking, TriangleSetup* setup) {
+    const TriangleGradients g = makeTriangleGradients(v0, v1, v2);
+    setup->depth = makePlane(g, v0.z, v1.z, v2.z);
+    setup->varyingCount = activeVaryingCount(state);
+    setup->flat = state.flatShading;
+    setup->flatVaryings = provoking.varyings;
+    setup->perspective = state.perspectiveCorrect && !state.flatShading;
+    if (setup->flat) return;
+    if (setup->perspective) setup->invW = makePlane(g, v0.invW, v1.invW, v2.invW);
+    for (int i = 0; i < setup->varyingCount; ++i) {
+        if (setup->perspective) {
+            setup->varyings[i] =
+                makePlane(g, v0.varyings[i] * v0.invW, v1.varyings[i] * v1.invW, v2.varyings[i] * v2.invW);
+        } else {
+            setup->varyings[i] = makePlane(g, v0.varyings[i], v1.varyings[i], v2.varyings[i]);
+        }
+    }
+}
+
+// The per-fragment inputs of pixel (px, py). This is where a fragment-colouring hook will plug in.
+void shadeSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
+               int x0, int x1) {
+    float interpolated[kMaxVaryings];
+    Fragment fragment;
+    fragment.y = py;
+    fragment.varyings = setup.flat ? setup.flatVaryings : interpolated;
+    for (int px = x0; px < x1; ++px) {
+        fragment.x = px;
+        fragment.depth24 = depthToUnorm24(setup.depth.at(px, py));
+        if (!setup.flat) {
+            const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
+            for (int i = 0; i < setup.varyingCount; ++i) {
+                interpolated[i] =
+                    setup.perspective ? setup.varyings[i].at(px, py) * w : setup.varyings[i].at(px, py);
+            }
+        }
+        writeFragment(state, fb, fragment);
+    }
+}
+
+// Pixels whose centres lie inside the snapped bounding box, clipped to the scissor bounds.
+PixelBounds coverageBounds(const SnappedPoint p[3], const PixelBounds& clip) {
+    const int64_t minX = std::min({p[0].x, p[1].x, p[2].x}), maxX = std::max({p[0].x, p[1].x, p[2].x});
+    const int64_t minY = std::min({p[0].y, p[1].y, p[2].y}), maxY = std::max({p[0].y, p[1].y, p[2].y});
+    PixelBounds b;
+    b.x0 = int(std::max<int64_t>(clip.x0, -floorDiv(-minX, kSubpixelOne)));
+    b.y0 = int(std::max<int64_t>(clip.y0, -floorDiv(-minY, kSubpixelOne)));
+    b.x1 = int(std::min<int64_t>(clip.x1, floorDiv(maxX, kSubpixelOne) + 1));
+    b.y1 = int(std::min<int64_t>(clip.y1, floorDiv(maxY, kSubpixelOne) + 1));
+    return b;
+}
+
+} // namespace
+
+int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+    SnappedPoint p0, p1, p2;
+    if (!snapPoint(v0.x, v0.y, &p0) || !snapPoint(v1.x, v1.y, &p1) || !snapPoint(v2.x, v2.y, &p2)) return 0;
+    return areaOf(p0, p1, p2);
+}
+
+void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+                  const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
+    SnappedPoint p[3];
+    if (!snapPoint(v0.x, v0.y, &p[0]) || !snapPoint(v1.x, v1.y, &p[1]) || !snapPoint(v2.x, v2.y, &p[2])) {
+        return;
+    }
+    const int64_t area = areaOf(p[0], p[1], p[2]);
+    if (area == 0 || activeVaryingCount(state) == 0) return;
+    const PixelBounds bounds = coverageBounds(p, scissorBounds(state, fb));
+    if (bounds.empty()) return;
+
+    // Edges need counter-clockwise order. llvmpipe sees GL's counter-clockwise triangles clockwise
+    // (its y points down) and then sets up attributes from (v1, v0, v2); do the same so the float
+    // plane equations round alike.
+    const bool counterClockwise = area > 0;
+    if (!counterClockwise) std::swap(p[1], p[2]);
+    const EdgeFunction edges[3] = {makeEdge(p[0], p[1]), makeEdge(p[1], p[2]), makeEdge(p[2], p[0])};
+
+    TriangleSetup setup;
+    if (counterClockwise) {
+        setupAttributes(state, v1, v0, v2, provoking, &setup);
+    } else {
+        setupAttributes(state, v0, v1, v2, provoking, &setup);
+    }
+
+    for (int py = bounds.y0; py < bounds.y1; ++py) {
+        int64_t x0 = bounds.x0, x1 = bounds.x1;
+        for (const EdgeFunction& edge : edges)
+            clipSpanToEdge(edge.atRow(py), edge.stepX, &x0, &x1);
+        if (x0 < x1) shadeSpan(state, fb, setup, py, int(x0), int(x1));
+    }
+}
+
+} // namespace swgl::raster
