@@ -15,6 +15,12 @@ set(SWGL_API_SUPPORT_SOURCES
 
 # Hand-written entry points, one file per GL area.
 set(SWGL_API_ENTRY_POINT_SOURCES
+  enable_api.cpp
+  list_api.cpp
+  matrix_api.cpp
+  query_api.cpp
+  raster_state_api.cpp
+  vertex_api.cpp
 )
 
 add_library(swgl_api STATIC

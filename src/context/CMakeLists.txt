@@ -1,2 +1,9 @@
-add_library(swgl_context STATIC context.cpp)
+add_library(swgl_context STATIC
+  capabilities.cpp
+  context.cpp
+  current.cpp
+  display_list.cpp
+  framebuffer.cpp
+  validate.cpp
+)
 target_link_libraries(swgl_context PUBLIC swgl_geometry swgl_raster swgl_math)

@@ -1,0 +1,68 @@
+// glGetError, glGetString, glFlush, glFinish (GL 1.5 sections 2.5, 5.5, 6.1.11).
+
+#include "context/submit.h"
+
+#include <GL/gl.h>
+
+using namespace swgl::context;
+
+namespace {
+
+// The version says what the library is built to be; the text after it says honestly what works now.
+constexpr const char* kVendor = "swgl";
+constexpr const char* kRenderer = "swgl software rasterizer";
+constexpr const char* kVersion = "1.5 swgl 0.1 (geometry pipeline; lighting, texturing and pixel transfer in progress)";
+constexpr const char* kExtensions = "";
+
+void flushToPlatform(Context& ctx) {
+    if (ctx.platform) ctx.platform->flush(ctx);
+}
+
+} // namespace
+
+extern "C" {
+
+GLenum glGetError() {
+    return runNow(
+        [](Context& ctx) -> GLenum {
+            // Inside glBegin/glEnd the query itself is the error; it returns 0 (GL 1.5 section 2.6.3).
+            if (rejectInsideBeginEnd(ctx)) return GL_NO_ERROR;
+            GLenum error = ctx.pendingError;
+            ctx.pendingError = GL_NO_ERROR;
+            return error;
+        },
+        GLenum(GL_NO_ERROR));
+}
+
+const GLubyte* glGetString(GLenum name) {
+    return runNow(
+        [=](Context& ctx) -> const GLubyte* {
+            if (rejectInsideBeginEnd(ctx)) return nullptr;
+            const char* text = nullptr;
+            switch (name) {
+            case GL_VENDOR: text = kVendor; break;
+            case GL_RENDERER: text = kRenderer; break;
+            case GL_VERSION: text = kVersion; break;
+            case GL_EXTENSIONS: text = kExtensions; break;
+            default: setError(ctx, GL_INVALID_ENUM); return nullptr;
+            }
+            return reinterpret_cast<const GLubyte*>(text);
+        },
+        static_cast<const GLubyte*>(nullptr));
+}
+
+void glFlush() {
+    runNowVoid([](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        flushToPlatform(ctx);
+    });
+}
+
+void glFinish() {
+    runNowVoid([](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        flushToPlatform(ctx);
+    });
+}
+
+} // extern "C"

@@ -1,0 +1,26 @@
+#pragma once
+// Client-side vertex array state (GL 1.5 section 2.8, table 6.7). Client state: never compiled into
+// display lists and not part of the server's attribute groups.
+
+#include <GL/gl.h>
+
+namespace swgl::context {
+
+struct ArrayBinding {
+    bool enabled = false;
+    GLint size = 4;
+    GLenum type = GL_FLOAT;
+    GLsizei stride = 0; // as given; 0 means tightly packed
+    const void* pointer = nullptr;
+};
+
+struct ClientArrayState {
+    ArrayBinding vertex{false, 4, GL_FLOAT, 0, nullptr};
+    ArrayBinding color{false, 4, GL_FLOAT, 0, nullptr};
+    ArrayBinding normal{false, 3, GL_FLOAT, 0, nullptr};
+    ArrayBinding texCoord{false, 4, GL_FLOAT, 0, nullptr};
+    ArrayBinding edgeFlag{false, 1, GL_BOOL, 0, nullptr};
+    ArrayBinding index{false, 1, GL_FLOAT, 0, nullptr};
+};
+
+} // namespace swgl::context

@@ -1,0 +1,95 @@
+#pragma once
+// One GL context: all of its state, its display lists, the vertices of the glBegin/glEnd in progress,
+// and the state derived for drawing. Entry points reach it through currentContext() (current.h).
+
+#include "context/client_arrays.h"
+#include "context/display_list.h"
+#include "context/framebuffer.h"
+#include "context/matrix_stack.h"
+#include "context/state.h"
+#include "geometry/pipeline.h"
+#include "geometry/vertex_batch.h"
+
+#include <GL/gl.h>
+
+#include <cstdint>
+
+namespace swgl::context {
+
+// What validate() must recompute; setters set these bits, validate() clears them.
+enum DirtyBit : uint32_t {
+    kDirtyTransform = 1u << 0,   // a matrix changed
+    kDirtyViewport = 1u << 1,    // viewport or depth range
+    kDirtyClipPlanes = 1u << 2,  // user clip planes or their enables
+    kDirtyRaster = 1u << 3,      // depth, masks, scissor, shade model: the RasterState
+    kDirtyPolygon = 1u << 4,     // culling, front face, polygon mode
+    kDirtyFramebuffer = 1u << 5, // the drawing surface changed
+    kDirtyAll = ~0u,
+};
+
+struct Context;
+
+// Implemented by the platform layer (OSMesa, later GLX): told when GL requires finished rendering to be
+// visible (glFlush, glFinish), e.g. to copy the framebuffer to the user's buffer.
+class PlatformHooks {
+  public:
+    virtual ~PlatformHooks() = default;
+    virtual void flush(Context& ctx) = 0;
+};
+
+struct Context {
+    Context();
+
+    // --- state groups (glPushAttrib order) ---
+    CurrentState current;
+    ViewportState viewport;
+    TransformState transform;
+    DepthState depth;
+    ColorBufferState colorBuffer;
+    StencilState stencil;
+    ScissorState scissor;
+    PolygonState polygon;
+    LightingState lighting;
+    FogState fog;
+    TextureState texture;
+    PointLineState pointLine;
+    HintState hints;
+    PixelStoreState pixelStore;
+    ClientArrayState arrays;
+
+    MatrixStack modelview{kMaxModelviewStackDepth};
+    MatrixStack projection{kMaxProjectionStackDepth};
+    MatrixStack textureMatrix{kMaxTextureStackDepth};
+    MatrixStack& currentMatrixStack();
+
+    DisplayListStore lists;
+
+    // --- glBegin/glEnd in progress ---
+    bool insideBeginEnd = false;
+    GLenum beginMode = GL_POINTS;
+    geometry::VertexBatch batch;
+
+    // --- errors: the first one sticks until glGetError (GL 1.5 section 2.5) ---
+    GLenum pendingError = GL_NO_ERROR;
+
+    // --- the surface; owned by the platform layer ---
+    Framebuffer* drawSurface = nullptr;
+    PlatformHooks* platform = nullptr;
+    bool viewportInitialized = false; // the first MakeCurrent sets the viewport to the surface
+
+    // --- derived state, written only by validate() ---
+    uint32_t dirty = kDirtyAll;
+    geometry::PipelineState pipeline;
+    geometry::TransformedBatch scratch;
+};
+
+// Records `error` unless an earlier one is still pending.
+void setError(Context& ctx, GLenum error);
+
+// Brings ctx.pipeline up to date with the state (validate.cpp).
+void validate(Context& ctx);
+
+// Draws ctx.batch as `mode` and empties it.
+void flushBatch(Context& ctx, GLenum mode);
+
+} // namespace swgl::context

@@ -1,0 +1,34 @@
+#pragma once
+// The drawing surface a context renders into: colour (RGBA8), 24-bit depth and 8-bit stencil, rows
+// bottom-up. The platform layer (OSMesa, later GLX) owns one per drawable and copies it out.
+
+#include "raster/raster.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace swgl::context {
+
+class Framebuffer {
+  public:
+    Framebuffer(int width, int height, int depthBits, int stencilBits);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int depthBits() const { return depthBits_; }
+    int stencilBits() const { return stencilBits_; }
+    raster::FramebufferView view();
+
+    const uint8_t* colorRow(int y) const { return color_.data() + static_cast<size_t>(y) * width_ * 4; }
+    const uint32_t* depthRow(int y) const { return depth_.data() + static_cast<size_t>(y) * width_; }
+    const uint8_t* stencilRow(int y) const { return stencil_.data() + static_cast<size_t>(y) * width_; }
+
+  private:
+    int width_, height_, depthBits_, stencilBits_;
+    std::vector<uint8_t> color_;
+    std::vector<uint32_t> depth_;
+    std::vector<uint8_t> stencil_;
+};
+
+} // namespace swgl::context

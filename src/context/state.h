@@ -1,0 +1,124 @@
+#pragma once
+// GL state, grouped the way glPushAttrib groups it (GL 1.5 section 6.1.14, table 6.6 onward).
+// Plain data: setters in src/api write it and mark dirty bits; validate() derives from it.
+
+#include "math/mat4.h"
+#include "math/vec.h"
+#include "raster/raster.h"
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+
+namespace swgl::context {
+
+constexpr int kMaxClipPlanes = 6;
+constexpr int kMaxModelviewStackDepth = 32;  // Mesa's MAX_MODELVIEW_STACK_DEPTH
+constexpr int kMaxProjectionStackDepth = 32; // Mesa's MAX_PROJECTION_STACK_DEPTH
+constexpr int kMaxTextureStackDepth = 10;    // Mesa's MAX_TEXTURE_STACK_DEPTH
+constexpr int kMaxListNesting = 64;          // GL_MAX_LIST_NESTING, as Mesa
+constexpr int kMaxViewportSize = 16384;      // GL_MAX_VIEWPORT_DIMS, as Mesa's llvmpipe
+
+// The "current" values glColor, glNormal, glTexCoord and glEdgeFlag set (table 6.5).
+struct CurrentState {
+    Vec4 color{1, 1, 1, 1};
+    Vec3 normal{0, 0, 1};
+    Vec4 texCoord{0, 0, 0, 1};
+    bool edgeFlag = true;
+};
+
+struct ViewportState {
+    int x = 0, y = 0, width = 0, height = 0;
+    double zNear = 0.0, zFar = 1.0;
+};
+
+struct TransformState {
+    GLenum matrixMode = GL_MODELVIEW;
+    bool normalize = false;
+    bool rescaleNormal = false;
+    bool clipPlaneEnabled[kMaxClipPlanes] = {};
+    std::array<Vec4, kMaxClipPlanes> eyeClipPlanes{}; // transformed by the inverse modelview at glClipPlane
+};
+
+struct DepthState {
+    bool test = false;
+    GLenum func = GL_LESS;
+    bool writeMask = true;
+    double clearValue = 1.0;
+};
+
+struct ColorBufferState {
+    Vec4 clearColor{0, 0, 0, 0};
+    bool writeMask[4] = {true, true, true, true};
+    bool dither = true; // accepted and reported; a true-colour 8-bit target has nothing to dither
+    bool blend = false, alphaTest = false, colorLogicOp = false;
+};
+
+struct StencilState {
+    bool test = false;
+    int clearValue = 0;
+    uint32_t writeMask = 0xFFFFFFFFu;
+};
+
+struct ScissorState {
+    bool test = false;
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct PolygonState {
+    bool cullFace = false;
+    GLenum cullFaceMode = GL_BACK;
+    GLenum frontFace = GL_CCW;
+    GLenum frontMode = GL_FILL;
+    GLenum backMode = GL_FILL;
+    bool smooth = false;  // GL_POLYGON_SMOOTH, accepted and reported only
+    bool offsetFill = false, offsetLine = false, offsetPoint = false;
+    float offsetFactor = 0, offsetUnits = 0;
+};
+
+constexpr int kMaxLights = 8;
+
+struct LightingState {
+    GLenum shadeModel = GL_SMOOTH;
+    bool lighting = false;
+    bool lightEnabled[kMaxLights] = {};
+    bool colorMaterial = false;
+};
+
+struct FogState {
+    bool enabled = false;
+};
+
+struct TextureState {
+    bool texture1D = false, texture2D = false;
+};
+
+struct PointLineState {
+    float pointSize = 1.0f;
+    float lineWidth = 1.0f;
+    bool pointSmooth = false, lineSmooth = false, lineStipple = false;
+    int lineStippleFactor = 1;
+    uint16_t lineStipplePattern = 0xFFFF;
+};
+
+struct HintState {
+    GLenum perspectiveCorrection = GL_DONT_CARE;
+    GLenum pointSmooth = GL_DONT_CARE;
+    GLenum lineSmooth = GL_DONT_CARE;
+    GLenum polygonSmooth = GL_DONT_CARE;
+    GLenum fog = GL_DONT_CARE;
+};
+
+// glPixelStore's pack and unpack parameters (table 6.17).
+struct PixelStoreModes {
+    bool swapBytes = false, lsbFirst = false;
+    int rowLength = 0, skipRows = 0, skipPixels = 0, alignment = 4;
+    int imageHeight = 0, skipImages = 0;
+};
+
+struct PixelStoreState {
+    PixelStoreModes pack, unpack;
+};
+
+} // namespace swgl::context

@@ -1,0 +1,38 @@
+#pragma once
+// The vertices of one glBegin/glEnd (or one glDrawArrays/glDrawElements), in object space, with the
+// attributes current when each vertex was specified. Structure of arrays, so later stages can run over
+// one attribute at a time.
+
+#include "math/vec.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace swgl::geometry {
+
+struct VertexBatch {
+    std::vector<Vec4> objectPos;
+    std::vector<Vec4> color;
+    std::vector<Vec3> normal;
+    std::vector<Vec4> texCoord;
+    std::vector<uint8_t> edgeFlag;
+
+    int size() const { return static_cast<int>(objectPos.size()); }
+    void clear() {
+        objectPos.clear();
+        color.clear();
+        normal.clear();
+        texCoord.clear();
+        edgeFlag.clear();
+    }
+    void append(const Vec4& position, const Vec4& vertexColor, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
+                bool vertexEdgeFlag) {
+        objectPos.push_back(position);
+        color.push_back(vertexColor);
+        normal.push_back(vertexNormal);
+        texCoord.push_back(vertexTexCoord);
+        edgeFlag.push_back(vertexEdgeFlag ? 1 : 0);
+    }
+};
+
+} // namespace swgl::geometry

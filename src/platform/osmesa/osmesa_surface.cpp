@@ -1,0 +1,112 @@
+#include "platform/osmesa/osmesa_context.h"
+
+#include <GL/osmesa.h>
+
+#include <cstring>
+
+namespace swgl::platform {
+
+namespace {
+
+constexpr int kMaxSurfaceSize = 16384; // OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT, as Mesa 22
+
+// Mesa 22 picks its depth/stencil format like this (measured with OSMesaCreateContextExt):
+// depth and stencil together give Z24S8; depth alone gives Z16 up to 16 bits, else Z24; fewer than
+// 16 depth bits give no depth buffer.
+int effectiveDepthBits(int depthBits, int stencilBits) {
+    if (depthBits <= 0) return 0;
+    if (stencilBits > 0) return 24;
+    if (depthBits > 16) return 24;
+    return depthBits >= 16 ? 16 : 0;
+}
+
+} // namespace
+
+bool isSupportedFormat(GLenum format, GLenum type) {
+    switch (format) {
+    case OSMESA_RGBA:
+    case OSMESA_BGRA:
+    case OSMESA_ARGB:
+    case OSMESA_RGB: return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
+    case OSMESA_BGR: return type == GL_UNSIGNED_BYTE; // Mesa 22 refuses BGR; we accept it
+    case OSMESA_RGB_565: return type == GL_UNSIGNED_SHORT_5_6_5;
+    default: return false;
+    }
+}
+
+int bytesPerPixel(GLenum format, GLenum type) {
+    if (format == OSMESA_RGB_565) return 2;
+    const int channels = (format == OSMESA_RGB || format == OSMESA_BGR) ? 3 : 4;
+    const int channelBytes = type == GL_FLOAT ? 4 : type == GL_UNSIGNED_SHORT ? 2 : 1;
+    return channels * channelBytes;
+}
+
+OSMesaSurface::OSMesaSurface(GLenum format, int depthBits, int stencilBits, int accumBits)
+    : format(format), depthBits(effectiveDepthBits(depthBits, stencilBits)),
+      stencilBits(stencilBits > 0 ? 8 : 0), accumBits(accumBits) {
+    gl.platform = this;
+}
+
+bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight) {
+    if (!buffer || newWidth < 1 || newHeight < 1 || newWidth > kMaxSurfaceSize || newHeight > kMaxSurfaceSize)
+        return false;
+    if (!isSupportedFormat(format, type)) return false;
+    // A buffer of another size gets a fresh (cleared) framebuffer; the same size keeps its contents.
+    if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight)
+        framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
+    userBuffer = buffer;
+    userType = type;
+    width = newWidth;
+    height = newHeight;
+    gl.drawSurface = framebuffer.get();
+    gl.dirty |= context::kDirtyFramebuffer | context::kDirtyRaster;
+    // Only the first binding sets the viewport and scissor box to the surface (Mesa keeps them after).
+    if (!gl.viewportInitialized) {
+        gl.viewport.width = newWidth;
+        gl.viewport.height = newHeight;
+        gl.scissor.width = newWidth;
+        gl.scissor.height = newHeight;
+        gl.viewportInitialized = true;
+        gl.dirty |= context::kDirtyViewport;
+    }
+    return true;
+}
+
+void OSMesaSurface::flush(context::Context&) {
+    if (!userBuffer || !framebuffer) return;
+    for (int y = 0; y < height; ++y) copyRowToUser(y);
+}
+
+void OSMesaSurface::copyRowToUser(int y) {
+    const int pixelBytes = bytesPerPixel(format, userType);
+    const int stridePixels = rowLength > 0 ? rowLength : width;
+    const int userRow = yUp ? y : height - 1 - y;
+    auto* row = static_cast<uint8_t*>(userBuffer) + static_cast<size_t>(userRow) * stridePixels * pixelBytes;
+    const uint8_t* source = framebuffer->colorRow(y);
+    // Channel order in the user's buffer, as indices into our RGBA.
+    static constexpr int kRgba[4] = {0, 1, 2, 3}, kBgra[4] = {2, 1, 0, 3}, kArgb[4] = {3, 0, 1, 2};
+    const int* order = format == OSMESA_BGRA || format == OSMESA_BGR ? kBgra : format == OSMESA_ARGB ? kArgb : kRgba;
+    const int channels = (format == OSMESA_RGB || format == OSMESA_BGR) ? 3 : 4;
+    for (int x = 0; x < width; ++x) {
+        const uint8_t* rgba = source + 4 * x;
+        if (format == OSMESA_RGB_565) {
+            uint16_t packed = static_cast<uint16_t>(((rgba[0] >> 3) << 11) | ((rgba[1] >> 2) << 5) | (rgba[2] >> 3));
+            std::memcpy(row + 2 * x, &packed, 2);
+            continue;
+        }
+        for (int c = 0; c < channels; ++c) {
+            const uint8_t value = rgba[order[c]];
+            if (userType == GL_UNSIGNED_BYTE) {
+                row[x * channels + c] = value;
+            } else if (userType == GL_UNSIGNED_SHORT) {
+                const uint16_t wide = static_cast<uint16_t>(value * 257);
+                std::memcpy(row + 2 * (x * channels + c), &wide, 2);
+            } else {
+                const float real = value / 255.0f;
+                std::memcpy(row + 4 * (x * channels + c), &real, 4);
+            }
+        }
+    }
+}
+
+} // namespace swgl::platform
