@@ -49,6 +49,19 @@ void drawPixelBlock(int left, int bottom, int width, int height, const std::uint
     glEnd();
 }
 
+void drawGradientRect(float left, float bottom, float right, float top) {
+    glBegin(GL_QUADS);
+    glColor3f(1, 0, 0);
+    glVertex2f(left, bottom);
+    glColor3f(0, 1, 0);
+    glVertex2f(right, bottom);
+    glColor3f(0, 1, 1);
+    glVertex2f(right, top);
+    glColor3f(1, 0, 1);
+    glVertex2f(left, top);
+    glEnd();
+}
+
 void drawRect(float left, float bottom, float right, float top, float z) {
     glBegin(GL_QUADS);
     glVertex3f(left, bottom, z);

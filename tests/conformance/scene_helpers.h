@@ -23,6 +23,10 @@ const float* paletteColour(int index); // RGB, three floats
 // `rgba` holds width * height pixels, bottom row first, as glReadPixels returns them.
 void drawPixelBlock(int left, int bottom, int width, int height, const std::uint8_t* rgba);
 
+// A rectangle whose corner colours are an affine function of position (red, green, magenta, cyan), so
+// the colour inside does not depend on which diagonal splits the quad (GL leaves that open).
+void drawGradientRect(float left, float bottom, float right, float top);
+
 // An axis-aligned rectangle as a GL_QUADS quad at depth z, in the current colour.
 void drawRect(float left, float bottom, float right, float top, float z = 0.0f);
 

@@ -128,16 +128,7 @@ void clipAllPlanes(const Canvas& canvas) {
 }
 
 void drawGradientSheet() {
-    glBegin(GL_QUADS);
-    glColor3f(1, 0, 0);
-    glVertex2f(-1, -1);
-    glColor3f(0, 1, 0);
-    glVertex2f(1, -1);
-    glColor3f(0, 0, 1);
-    glVertex2f(1, 1);
-    glColor3f(1, 1, 0);
-    glVertex2f(-1, 1);
-    glEnd();
+    drawGradientRect(-1, -1, 1, 1);
 }
 
 void userClipPlaneSingle(const Canvas& canvas) {
@@ -155,26 +146,40 @@ void userClipPlaneSingle(const Canvas& canvas) {
     glEnd();
 }
 
-// Six planes cut a hexagon; lines and points are clipped by them as well.
-void userClipPlanesSix(const Canvas& canvas) {
-    clearAll(0, 0, 0);
-    glViewport(0, 0, canvas.width, canvas.height);
+void enableHexagonClipPlanes() {
     for (int i = 0; i < 6; ++i) {
         const double angle = 6.283185307 * i / 6 + 0.2;
         const GLdouble plane[4] = {-std::cos(angle), -std::sin(angle), 0.0, 0.7};
         glClipPlane(GL_CLIP_PLANE0 + i, plane);
         glEnable(GL_CLIP_PLANE0 + i);
     }
+}
+
+// Six planes cut a hexagon out of a sheet.
+void userClipPlanesSix(const Canvas& canvas) {
+    clearAll(0, 0, 0);
+    glViewport(0, 0, canvas.width, canvas.height);
+    enableHexagonClipPlanes();
     drawGradientSheet();
+}
+
+// Lines and points are clipped by user planes as well: lines cut at the plane, points kept or dropped.
+// Kept apart from the filled scenes because line rasterization differs more between implementations.
+void userClipPlanesLinesPoints(const Canvas& canvas) {
+    clearAll(0, 0, 0);
+    glViewport(0, 0, canvas.width, canvas.height);
+    enableHexagonClipPlanes();
     glBegin(GL_LINES);
-    glColor3f(1, 1, 1);
     for (int i = 0; i < 8; ++i) {
+        setPaletteColour(i);
         glVertex2f(-1, -0.95f + i * 0.27f);
+        setPaletteColour(i + 3);
         glVertex2f(1, -0.8f + i * 0.2f);
     }
     glEnd();
     glPointSize(3);
     glBegin(GL_POINTS);
+    glColor3f(1, 1, 1);
     for (int i = 0; i < 20; ++i)
         glVertex2f(-0.95f + i * 0.1f, 0.05f * (i % 5));
     glEnd();
@@ -210,6 +215,7 @@ constexpr Scene kScenes[] = {
     {"clip_all_planes", clipAllPlanes},
     {"user_clip_plane_single", userClipPlaneSingle},
     {"user_clip_planes_six", userClipPlanesSix},
+    {"user_clip_planes_lines_points", userClipPlanesLinesPoints},
     {"user_clip_plane_eye_space", userClipPlaneEyeSpace},
 };
 

@@ -6,8 +6,8 @@ namespace conformance {
 
 namespace {
 
-// A grid of triangles that alternate between counter-clockwise and clockwise winding, plus lines and
-// points, which culling never removes.
+// A grid of triangles that alternate between counter-clockwise and clockwise winding, plus a point,
+// which culling never removes.
 void drawMixedWindings() {
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 12; ++i) {
@@ -22,10 +22,6 @@ void drawMixedWindings() {
     }
     glEnd();
     glColor3f(1, 1, 1);
-    glBegin(GL_LINES);
-    glVertex2f(2, 117);
-    glVertex2f(158, 115);
-    glEnd();
     glPointSize(2);
     glBegin(GL_POINTS);
     glVertex2f(150.5f, 20.5f);
