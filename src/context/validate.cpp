@@ -45,6 +45,21 @@ void deriveRasterState(const Context& ctx, raster::RasterState& raster) {
     raster.colorVarying = geometry::kColorVarying;
 }
 
+// Mesa hands llvmpipe the user planes in clip space (eye plane times the inverse projection) and tests
+// clip-space positions against them; doing the same gives the same rounding, and no eye position is
+// needed per vertex.
+void deriveUserClipPlanes(const Context& ctx, geometry::ClipPlanes& planes) {
+    planes.enabledUserPlanes = 0;
+    planes.userPlaneSpace = geometry::UserPlaneSpace::Clip;
+    Mat4 inverseProjection = Mat4::identity();
+    const bool invertible = ctx.projection.top().inverse(&inverseProjection);
+    for (int i = 0; i < kMaxClipPlanes; ++i) {
+        if (ctx.transform.clipPlaneEnabled[i]) planes.enabledUserPlanes |= 1u << i;
+        planes.userPlanes[i] = invertible ? inverseProjection.transformRow(ctx.transform.eyeClipPlanes[i])
+                                          : ctx.transform.eyeClipPlanes[i];
+    }
+}
+
 } // namespace
 
 void validate(Context& ctx) {
@@ -65,13 +80,7 @@ void validate(Context& ctx) {
         viewport.surfaceHeight = ctx.drawSurface ? ctx.drawSurface->height() : 0;
         viewport.fusedMultiplyAdd = geometry::cpuHasFma();
     }
-    if (ctx.dirty & kDirtyClipPlanes) {
-        pipeline.clipPlanes.enabledUserPlanes = 0;
-        for (int i = 0; i < kMaxClipPlanes; ++i) {
-            if (ctx.transform.clipPlaneEnabled[i]) pipeline.clipPlanes.enabledUserPlanes |= 1u << i;
-            pipeline.clipPlanes.userPlanes[i] = ctx.transform.eyeClipPlanes[i];
-        }
-    }
+    if (ctx.dirty & (kDirtyClipPlanes | kDirtyTransform)) deriveUserClipPlanes(ctx, pipeline.clipPlanes);
     if (ctx.dirty & (kDirtyRaster | kDirtyFramebuffer)) deriveRasterState(ctx, pipeline.raster);
     if (ctx.dirty & kDirtyPolygon) {
         pipeline.cullMode = toCullMode(ctx.polygon);

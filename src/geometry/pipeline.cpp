@@ -9,8 +9,8 @@ namespace swgl::geometry {
 
 namespace {
 
-// A clipped polygon has at most 3 + one vertex per enabled plane (6 view-volume + 6 user planes).
-constexpr int kMaxClippedVertices = 3 + 6 + kMaxUserClipPlanes;
+// A clipped triangle has at most 3 + one vertex per clip plane.
+constexpr int kMaxClippedVertices = kMaxClippedTriangleVertices;
 
 float clamp01(float value) { return std::clamp(value, 0.0f, 1.0f); }
 
@@ -19,7 +19,8 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, Transf
     const int count = batch.size();
     out.vertices.resize(count);
     out.clipCodes.resize(count);
-    const bool needEyePos = state.clipPlanes.enabledUserPlanes != 0;
+    const bool needEyePos =
+        state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye;
     for (int i = 0; i < count; ++i) {
         ClipVertex& vertex = out.vertices[i];
         vertex.clipPos = state.modelviewProjection.transform(batch.objectPos[i]);
@@ -80,7 +81,7 @@ class PrimitiveSink {
             polygon = clipped;
         }
         if (count < 3) return;
-        drawClippedPolygon(polygon, count, provokingVertex(triangle.provoking));
+        drawClippedPolygon(polygon, count, codeOr != 0, provokingVertex(triangle.provoking));
     }
 
   private:
@@ -108,7 +109,7 @@ class PrimitiveSink {
 
     bool isFrontFacing(int64_t snappedArea) const { return (snappedArea > 0) == state_.frontFaceCCW; }
 
-    void drawClippedPolygon(const ClipVertex* polygon, int count, const raster::RasterVertex& provoking) {
+    void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped, const raster::RasterVertex& provoking) {
         raster::RasterVertex window[kMaxClippedVertices];
         for (int i = 0; i < count; ++i) window[i] = toWindow(polygon[i], state_.viewport, kVaryingCount);
 
@@ -131,14 +132,21 @@ class PrimitiveSink {
                 if (polygon[i].edgeFlag) drawWindowLine(window[i], window[(i + 1) % count], provoking);
             return;
         }
-        // Fill: a fan, each triangle with its own facing test, as llvmpipe's setup culls each triangle.
-        for (int i = 1; i + 1 < count; ++i) {
-            const raster::RasterVertex& b = window[i];
-            const raster::RasterVertex& c = window[i + 1];
-            int64_t area = raster::snappedTriangleArea(window[0], b, c);
-            if (area == 0 || isCulled(isFrontFacing(area))) continue;
-            raster::drawTriangle(state_.raster, state_.framebuffer, window[0], b, c, provoking);
+        // Fill: each triangle with its own facing test, as llvmpipe's setup culls each triangle. An
+        // unclipped triangle keeps its vertex order; a clipped polygon becomes gallium's fan
+        // (v[i-1], v[i], v[0]).
+        if (!clipped) {
+            drawFilledTriangle(window[0], window[1], window[2], provoking);
+            return;
         }
+        for (int i = 2; i < count; ++i) drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
+    }
+
+    void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
+                            const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
+        int64_t area = raster::snappedTriangleArea(a, b, c);
+        if (area == 0 || isCulled(isFrontFacing(area))) return;
+        raster::drawTriangle(state_.raster, state_.framebuffer, a, b, c, provoking);
     }
 
     const TransformedBatch& batch_;
