@@ -15,6 +15,7 @@ set(SWGL_API_SUPPORT_SOURCES
 
 # Hand-written entry points, one file per GL area.
 set(SWGL_API_ENTRY_POINT_SOURCES
+  array_api.cpp
   enable_api.cpp
   list_api.cpp
   matrix_api.cpp

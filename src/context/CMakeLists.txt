@@ -1,4 +1,5 @@
 add_library(swgl_context STATIC
+  array_fetch.cpp
   capabilities.cpp
   context.cpp
   current.cpp

@@ -6,6 +6,8 @@
 
 namespace swgl::context {
 
+constexpr int kMaxTextureUnits = 1; // GL_MAX_TEXTURE_UNITS: one unit so far
+
 struct ArrayBinding {
     bool enabled = false;
     GLint size = 4;
@@ -21,6 +23,8 @@ struct ClientArrayState {
     ArrayBinding texCoord{false, 4, GL_FLOAT, 0, nullptr};
     ArrayBinding edgeFlag{false, 1, GL_BOOL, 0, nullptr};
     ArrayBinding index{false, 1, GL_FLOAT, 0, nullptr};
+    // glClientActiveTexture: the unit whose texture coordinate array the array commands address.
+    GLenum clientActiveTexture = GL_TEXTURE0;
 };
 
 } // namespace swgl::context

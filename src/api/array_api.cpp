@@ -1,0 +1,364 @@
+// Vertex arrays (GL 1.5 section 2.8): the gl*Pointer commands, glInterleavedArrays,
+// glClientActiveTexture, glGetPointerv, glArrayElement and the array draws.
+//
+// Array state is client state: the pointer commands run at once even while a list is compiled
+// (section 5.4). glArrayElement and the draws are compiled with the array data read when they are
+// issued, so a list replays the vertices even after the arrays change. Not compiling, a draw fills
+// ctx.batch straight from the arrays and flushes it as one primitive batch.
+//
+// As in Mesa, a draw leaves the current colour, normal, ... untouched (GL 1.5 leaves them undefined for
+// the enabled arrays); glArrayElement sets them, being defined as glColor, glNormal, ... then glVertex.
+
+#include "context/array_fetch.h"
+#include "context/interleaved_formats.h"
+#include "context/submit.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <memory>
+#include <new>
+#include <span>
+
+using namespace swgl;
+using namespace swgl::context;
+
+namespace {
+
+// ---------------------------------------------------------------- pointer state (table 2.4)
+
+using ArraySelector = ArrayBinding& (*)(Context&);
+
+struct PointerRule {
+    std::span<const GLenum> types;
+    GLint minSize, maxSize;
+};
+
+constexpr GLenum kVertexTypes[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kNormalTypes[] = {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kColorTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
+                                  GL_INT,  GL_UNSIGNED_INT,  GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kIndexTypes[] = {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kTexCoordTypes[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+
+constexpr PointerRule kVertexRule{kVertexTypes, 2, 4};
+constexpr PointerRule kNormalRule{kNormalTypes, 3, 3};
+constexpr PointerRule kColorRule{kColorTypes, 3, 4};
+constexpr PointerRule kIndexRule{kIndexTypes, 1, 1};
+constexpr PointerRule kTexCoordRule{kTexCoordTypes, 1, 4};
+
+ArrayBinding& vertexArray(Context& ctx) {
+    return ctx.arrays.vertex;
+}
+ArrayBinding& normalArray(Context& ctx) {
+    return ctx.arrays.normal;
+}
+ArrayBinding& colorArray(Context& ctx) {
+    return ctx.arrays.color;
+}
+ArrayBinding& indexArray(Context& ctx) {
+    return ctx.arrays.index;
+}
+// With one texture unit the client-active unit always names this array.
+ArrayBinding& texCoordArray(Context& ctx) {
+    return ctx.arrays.texCoord;
+}
+ArrayBinding& edgeFlagArray(Context& ctx) {
+    return ctx.arrays.edgeFlag;
+}
+
+void storePointer(ArrayBinding& binding, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    binding.size = size;
+    binding.type = type;
+    binding.stride = stride;
+    binding.pointer = pointer;
+}
+
+// Checked in Mesa's order (stride, type, size); on an error nothing changes.
+void setPointer(ArraySelector select, const PointerRule& rule, GLint size, GLenum type, GLsizei stride,
+                const void* pointer) {
+    runNowVoid([&](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (stride < 0) return setError(ctx, GL_INVALID_VALUE);
+        if (std::find(rule.types.begin(), rule.types.end(), type) == rule.types.end())
+            return setError(ctx, GL_INVALID_ENUM);
+        if (size < rule.minSize || size > rule.maxSize) return setError(ctx, GL_INVALID_VALUE);
+        storePointer(select(ctx), size, type, stride, pointer);
+    });
+}
+
+// glInterleavedArrays' effect, step by step as section 2.8 lists it.
+void setInterleaved(Context& ctx, const InterleavedLayout& layout, GLsizei stride, const void* pointer) {
+    const auto* base = static_cast<const unsigned char*>(pointer);
+    const GLsizei effectiveStride = stride != 0 ? stride : layout.stride;
+    ClientArrayState& arrays = ctx.arrays;
+    arrays.edgeFlag.enabled = false;
+    arrays.index.enabled = false;
+    arrays.texCoord.enabled = layout.texCoordSize != 0;
+    if (arrays.texCoord.enabled)
+        storePointer(arrays.texCoord, layout.texCoordSize, GL_FLOAT, effectiveStride, base);
+    arrays.color.enabled = layout.colorSize != 0;
+    if (arrays.color.enabled)
+        storePointer(arrays.color, layout.colorSize, layout.colorType, effectiveStride,
+                     base + layout.colorOffset);
+    arrays.normal.enabled = layout.normal;
+    if (arrays.normal.enabled)
+        storePointer(arrays.normal, 3, GL_FLOAT, effectiveStride, base + layout.normalOffset);
+    arrays.vertex.enabled = true;
+    storePointer(arrays.vertex, layout.vertexSize, GL_FLOAT, effectiveStride, base + layout.vertexOffset);
+}
+
+struct PointerQuery {
+    GLenum pname;
+    ArraySelector select;
+};
+
+const PointerQuery kPointerQueries[] = {
+    {GL_VERTEX_ARRAY_POINTER, vertexArray},
+    {GL_NORMAL_ARRAY_POINTER, normalArray},
+    {GL_COLOR_ARRAY_POINTER, colorArray},
+    {GL_INDEX_ARRAY_POINTER, indexArray},
+    {GL_TEXTURE_COORD_ARRAY_POINTER, texCoordArray},
+    {GL_EDGE_FLAG_ARRAY_POINTER, edgeFlagArray},
+};
+
+void getPointer(Context& ctx, GLenum pname, void** params) {
+    if (rejectInsideBeginEnd(ctx)) return;
+    for (const PointerQuery& query : kPointerQueries) {
+        if (query.pname != pname) continue;
+        *params = const_cast<void*>(query.select(ctx).pointer);
+        return;
+    }
+    // Feedback and selection are not built yet; their buffers read as null until they are.
+    if (pname == GL_FEEDBACK_BUFFER_POINTER || pname == GL_SELECTION_BUFFER_POINTER) {
+        *params = nullptr;
+        return;
+    }
+    setError(ctx, GL_INVALID_ENUM);
+}
+
+// ---------------------------------------------------------------- glArrayElement
+
+void applyArrayElement(Context& ctx, const ArrayElementValues& values) {
+    CurrentState& current = ctx.current;
+    if (values.edgeFlag) current.edgeFlag = *values.edgeFlag;
+    if (values.texCoord) current.texCoord = *values.texCoord;
+    if (values.color) current.color = *values.color;
+    if (values.normal) current.normal = *values.normal;
+    // As glVertex: outside glBegin/glEnd a vertex has no effect and raises no error.
+    if (values.position && ctx.insideBeginEnd)
+        ctx.batch.append(*values.position, current.color, current.normal, current.texCoord, current.edgeFlag);
+}
+
+void arrayElement(GLint index) {
+    Context* ctx = currentContext();
+    if (!ctx || index < 0) return;
+    const ArrayElementValues values = ArrayFetcher(ctx->arrays).element(static_cast<size_t>(index));
+    submit([values](Context& c) { applyArrayElement(c, values); });
+}
+
+// ---------------------------------------------------------------- draws
+
+bool isPrimitiveMode(GLenum mode) {
+    return mode <= GL_POLYGON;
+}
+bool isIndexType(GLenum type) {
+    return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+}
+
+// A draw compiled into a list: its vertices as read at compile time.
+struct RecordedDraw {
+    GLenum mode;
+    ArraySourcedAttributes sourced;
+    geometry::VertexBatch batch;
+};
+
+template <class T> void fillWith(std::vector<T>& values, const T& value) {
+    std::fill(values.begin(), values.end(), value);
+}
+
+void playRecordedDraw(Context& ctx, const RecordedDraw& draw) {
+    if (rejectInsideBeginEnd(ctx)) return;
+    ctx.batch = draw.batch;
+    // Attributes whose array was disabled at compile time take the values current when the list runs.
+    if (!draw.sourced.color) fillWith(ctx.batch.color, ctx.current.color);
+    if (!draw.sourced.normal) fillWith(ctx.batch.normal, ctx.current.normal);
+    if (!draw.sourced.texCoord) fillWith(ctx.batch.texCoord, ctx.current.texCoord);
+    if (!draw.sourced.edgeFlag) fillWith(ctx.batch.edgeFlag, uint8_t(ctx.current.edgeFlag ? 1 : 0));
+    flushBatch(ctx, draw.mode);
+}
+
+// `fill(fetcher, current, batch)` appends the draw's vertices; it runs only with the vertex array on.
+template <class Fill> void recordDraw(Context& ctx, GLenum mode, const Fill& fill) {
+    const ArrayFetcher fetcher(ctx.arrays);
+    auto draw = std::make_shared<RecordedDraw>(RecordedDraw{mode, fetcher.sourced(), {}});
+    if (fetcher.hasVertices()) fill(fetcher, ctx.current, draw->batch);
+    submit([draw = std::shared_ptr<const RecordedDraw>(std::move(draw))](Context& c) {
+        playRecordedDraw(c, *draw);
+    });
+}
+
+template <class Fill> void drawNow(Context& ctx, GLenum mode, const Fill& fill) {
+    const ArrayFetcher fetcher(ctx.arrays);
+    if (!fetcher.hasVertices()) return;
+    ctx.batch.clear();
+    fill(fetcher, ctx.current, ctx.batch);
+    flushBatch(ctx, mode);
+}
+
+// The shared frame of every draw. `error` is the result of the command's parameter checks: while
+// compiling it is recorded and raised when the list runs, as Mesa does.
+template <class Fill> void draw(GLenum mode, GLenum error, const Fill& fill) {
+    Context* ctx = currentContext();
+    if (!ctx) return;
+    try {
+        if (ctx->lists.compiling()) {
+            if (error != GL_NO_ERROR) return submit([error](Context& c) { setError(c, error); });
+            return recordDraw(*ctx, mode, fill);
+        }
+        if (rejectInsideBeginEnd(*ctx)) return;
+        if (error != GL_NO_ERROR) return setError(*ctx, error);
+        drawNow(*ctx, mode, fill);
+    } catch (const std::bad_alloc&) {
+        // A count too large to hold: GL's answer is GL_OUT_OF_MEMORY, not an exception through C.
+        ctx->batch.clear();
+        setError(*ctx, GL_OUT_OF_MEMORY);
+    }
+}
+
+GLenum drawArraysError(GLenum mode, GLsizei count) {
+    if (count < 0) return GL_INVALID_VALUE;
+    if (!isPrimitiveMode(mode)) return GL_INVALID_ENUM;
+    return GL_NO_ERROR;
+}
+
+GLenum drawElementsError(GLenum mode, GLsizei count, GLenum type) {
+    if (GLenum error = drawArraysError(mode, count)) return error;
+    if (!isIndexType(type)) return GL_INVALID_ENUM;
+    return GL_NO_ERROR;
+}
+
+void drawArrays(GLenum mode, GLint first, GLsizei count) {
+    draw(mode, drawArraysError(mode, count),
+         [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+             // A negative first names no elements; Mesa raises no error for it either.
+             if (first >= 0)
+                 fetchRange(fetcher, current, static_cast<size_t>(first), static_cast<size_t>(count), batch);
+         });
+}
+
+void drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices, GLenum error) {
+    draw(mode, error, [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+        if (indices) fetchIndexed(fetcher, current, type, indices, static_cast<size_t>(count), batch);
+    });
+}
+
+// Section 2.8: the multi-draws are their single draws in order, each its own set of primitives.
+// All counts are checked before anything is drawn.
+GLenum multiDrawError(GLenum mode, const GLsizei* counts, GLsizei drawCount) {
+    if (drawCount < 0) return GL_INVALID_VALUE;
+    for (GLsizei i = 0; counts && i < drawCount; ++i)
+        if (counts[i] < 0) return GL_INVALID_VALUE;
+    return isPrimitiveMode(mode) ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+void multiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawCount) {
+    if (GLenum error = multiDrawError(mode, count, drawCount)) return draw(mode, error, [](auto&...) {});
+    if (!first || !count) return;
+    for (GLsizei i = 0; i < drawCount; ++i)
+        drawArrays(mode, first[i], count[i]);
+}
+
+void multiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                       GLsizei drawCount) {
+    GLenum error = multiDrawError(mode, count, drawCount);
+    if (error == GL_NO_ERROR && !isIndexType(type)) error = GL_INVALID_ENUM;
+    if (error != GL_NO_ERROR) return draw(mode, error, [](auto&...) {});
+    if (!count || !indices) return;
+    for (GLsizei i = 0; i < drawCount; ++i)
+        drawElements(mode, count[i], type, indices[i], GL_NO_ERROR);
+}
+
+} // namespace
+
+extern "C" {
+
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(vertexArray, kVertexRule, size, type, stride, pointer);
+}
+void glNormalPointer(GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(normalArray, kNormalRule, 3, type, stride, pointer);
+}
+void glColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(colorArray, kColorRule, size, type, stride, pointer);
+}
+void glIndexPointer(GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(indexArray, kIndexRule, 1, type, stride, pointer);
+}
+void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(texCoordArray, kTexCoordRule, size, type, stride, pointer);
+}
+void glEdgeFlagPointer(GLsizei stride, const void* pointer) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (stride < 0) return setError(ctx, GL_INVALID_VALUE);
+        ctx.arrays.edgeFlag.stride = stride;
+        ctx.arrays.edgeFlag.pointer = pointer;
+    });
+}
+
+void glInterleavedArrays(GLenum format, GLsizei stride, const void* pointer) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (stride < 0) return setError(ctx, GL_INVALID_VALUE);
+        const InterleavedLayout* layout = findInterleavedLayout(format);
+        if (!layout) return setError(ctx, GL_INVALID_ENUM);
+        setInterleaved(ctx, *layout, stride, pointer);
+    });
+}
+
+void glClientActiveTexture(GLenum texture) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        // Units past GL_MAX_TEXTURE_UNITS are GL_INVALID_ENUM (GL 1.5 section 2.7).
+        if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + kMaxTextureUnits)
+            return setError(ctx, GL_INVALID_ENUM);
+        ctx.arrays.clientActiveTexture = texture;
+    });
+}
+
+void glGetPointerv(GLenum pname, void** params) {
+    if (!params) return;
+    runNowVoid([=](Context& ctx) { getPointer(ctx, pname, params); });
+}
+
+void glArrayElement(GLint i) {
+    arrayElement(i);
+}
+
+void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+    drawArrays(mode, first, count);
+}
+
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+    drawElements(mode, count, type, indices, drawElementsError(mode, count, type));
+}
+
+// The index range is a promise the caller makes; the indices are read as given.
+void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                         const void* indices) {
+    GLenum error = count < 0 || end < start ? GL_INVALID_VALUE : drawElementsError(mode, count, type);
+    drawElements(mode, count, type, indices, error);
+}
+
+void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    multiDrawArrays(mode, first, count, drawcount);
+}
+
+void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                         GLsizei drawcount) {
+    multiDrawElements(mode, count, type, indices, drawcount);
+}
+
+} // extern "C"

@@ -1,0 +1,149 @@
+#include "context/array_fetch.h"
+
+#include "context/attribute_conversion.h"
+
+#include <cstring>
+
+namespace swgl::context {
+
+namespace {
+
+// memcpy, not a cast: a user stride need not keep the components aligned.
+template <class T, bool Normalize> Vec4 readComponents(const unsigned char* element, int size, Vec4 fill) {
+    float values[4] = {fill.x, fill.y, fill.z, fill.w};
+    for (int i = 0; i < size; ++i) {
+        T component;
+        std::memcpy(&component, element + i * sizeof(T), sizeof(T));
+        values[i] = Normalize ? normalized(component) : asFloat(component);
+    }
+    return {values[0], values[1], values[2], values[3]};
+}
+
+// Edge flags are GLbooleans: any non-zero byte is true (GL 1.5 section 2.6.2).
+Vec4 readEdgeFlag(const unsigned char* element, int, Vec4) {
+    return {*element != 0 ? 1.0f : 0.0f, 0, 0, 1};
+}
+
+struct ComponentType {
+    GLenum type;
+    size_t bytes;
+    ComponentReader asIs;
+    ComponentReader normalizing; // table 2.9 conversion, for colours and normals
+};
+
+const ComponentType kComponentTypes[] = {
+    {GL_BYTE, 1, readComponents<GLbyte, false>, readComponents<GLbyte, true>},
+    {GL_UNSIGNED_BYTE, 1, readComponents<GLubyte, false>, readComponents<GLubyte, true>},
+    {GL_SHORT, 2, readComponents<GLshort, false>, readComponents<GLshort, true>},
+    {GL_UNSIGNED_SHORT, 2, readComponents<GLushort, false>, readComponents<GLushort, true>},
+    {GL_INT, 4, readComponents<GLint, false>, readComponents<GLint, true>},
+    {GL_UNSIGNED_INT, 4, readComponents<GLuint, false>, readComponents<GLuint, true>},
+    {GL_FLOAT, 4, readComponents<GLfloat, false>, readComponents<GLfloat, true>},
+    {GL_DOUBLE, 8, readComponents<GLdouble, false>, readComponents<GLdouble, true>},
+};
+
+const ComponentType* findComponentType(GLenum type) {
+    for (const ComponentType& entry : kComponentTypes)
+        if (entry.type == type) return &entry;
+    return nullptr;
+}
+
+// A disabled array, or an enabled one without a pointer, reads nothing: the attribute keeps its current
+// value. Reading through a null pointer would crash, and GL 1.5 has no buffer object offsets here.
+AttributeSource makeSource(const ArrayBinding& binding, bool normalize, Vec4 fill) {
+    AttributeSource source;
+    const ComponentType* type = findComponentType(binding.type);
+    if (!binding.enabled || !binding.pointer || !type) return source;
+    source.base = static_cast<const unsigned char*>(binding.pointer);
+    source.size = binding.size;
+    source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : type->bytes * binding.size;
+    source.fill = fill;
+    source.read = normalize ? type->normalizing : type->asIs;
+    return source;
+}
+
+AttributeSource makeEdgeFlagSource(const ArrayBinding& binding) {
+    AttributeSource source;
+    if (!binding.enabled || !binding.pointer) return source;
+    source.base = static_cast<const unsigned char*>(binding.pointer);
+    source.size = 1;
+    source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : sizeof(GLboolean);
+    source.read = readEdgeFlag;
+    return source;
+}
+
+Vec3 xyz(Vec4 v) {
+    return {v.x, v.y, v.z};
+}
+
+template <class Index>
+void fetchIndices(const ArrayFetcher& fetcher, const CurrentState& current, const void* indices, size_t count,
+                  geometry::VertexBatch& batch) {
+    const auto* bytes = static_cast<const unsigned char*>(indices);
+    for (size_t i = 0; i < count; ++i) {
+        Index index;
+        std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
+        fetcher.appendVertex(index, current, batch);
+    }
+}
+
+} // namespace
+
+size_t componentBytes(GLenum type) {
+    const ComponentType* entry = findComponentType(type);
+    return entry ? entry->bytes : 0;
+}
+
+// Unspecified components default to 0, 0, 0, 1 for positions, colours and texture coordinates
+// (GL 1.5 section 2.7).
+ArrayFetcher::ArrayFetcher(const ClientArrayState& arrays)
+    : position_(makeSource(arrays.vertex, false, {0, 0, 0, 1})),
+      color_(makeSource(arrays.color, true, {0, 0, 0, 1})),
+      normal_(makeSource(arrays.normal, true, {0, 0, 0, 0})),
+      texCoord_(makeSource(arrays.texCoord, false, {0, 0, 0, 1})),
+      edgeFlag_(makeEdgeFlagSource(arrays.edgeFlag)) {}
+
+ArraySourcedAttributes ArrayFetcher::sourced() const {
+    return {static_cast<bool>(color_), static_cast<bool>(normal_), static_cast<bool>(texCoord_),
+            static_cast<bool>(edgeFlag_)};
+}
+
+ArrayElementValues ArrayFetcher::element(size_t index) const {
+    ArrayElementValues values;
+    if (color_) values.color = color_.at(index);
+    if (normal_) values.normal = xyz(normal_.at(index));
+    if (texCoord_) values.texCoord = texCoord_.at(index);
+    if (edgeFlag_) values.edgeFlag = edgeFlag_.at(index).x != 0.0f;
+    if (position_) values.position = position_.at(index);
+    return values;
+}
+
+void ArrayFetcher::appendVertex(size_t index, const CurrentState& current,
+                                geometry::VertexBatch& batch) const {
+    batch.append(position_.at(index), color_ ? color_.at(index) : current.color,
+                 normal_ ? xyz(normal_.at(index)) : current.normal,
+                 texCoord_ ? texCoord_.at(index) : current.texCoord,
+                 edgeFlag_ ? edgeFlag_.at(index).x != 0.0f : current.edgeFlag);
+}
+
+void fetchRange(const ArrayFetcher& fetcher, const CurrentState& current, size_t first, size_t count,
+                geometry::VertexBatch& batch) {
+    for (size_t i = 0; i < count; ++i)
+        fetcher.appendVertex(first + i, current, batch);
+}
+
+void fetchIndexed(const ArrayFetcher& fetcher, const CurrentState& current, GLenum indexType,
+                  const void* indices, size_t count, geometry::VertexBatch& batch) {
+    switch (indexType) {
+    case GL_UNSIGNED_BYTE:
+        return fetchIndices<GLubyte>(fetcher, current, indices, count, batch);
+    case GL_UNSIGNED_SHORT:
+        return fetchIndices<GLushort>(fetcher, current, indices, count, batch);
+    case GL_UNSIGNED_INT:
+        return fetchIndices<GLuint>(fetcher, current, indices, count, batch);
+    default:
+        return;
+    }
+}
+
+} // namespace swgl::context
