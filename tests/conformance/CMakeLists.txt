@@ -14,6 +14,7 @@ target_link_libraries(conformance_images PUBLIC PkgConfig::SWGL_CONF_OIIO)
 
 add_executable(conformance_compare compare_main.cpp)
 target_link_libraries(conformance_compare PRIVATE conformance_images)
+add_executable(conformance_verdict verdict_main.cpp)
 
 # One file per feature group; a new group is one file here plus one line in catalogue.cpp.
 set(CONFORMANCE_SCENE_SOURCES
@@ -34,13 +35,14 @@ target_link_libraries(conformance_runner PRIVATE conformance_images ${SWGL_MESA_
 # The scene names live only in the catalogue: after each link the runner lists them, and the list
 # becomes one CTest test per scene (read by ctest through TEST_INCLUDE_FILES below).
 set(CONFORMANCE_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/images)
+set(CONFORMANCE_REPORT ${CMAKE_BINARY_DIR}/conformance_report)
 set(CONFORMANCE_SCENE_LIST ${CMAKE_CURRENT_BINARY_DIR}/scenes.txt)
 set(CONFORMANCE_SCENE_TESTS ${CMAKE_CURRENT_BINARY_DIR}/scene_tests.cmake)
 add_custom_command(TARGET conformance_runner POST_BUILD
   COMMAND ${CMAKE_COMMAND}
     -DRUNNER=$<TARGET_FILE:conformance_runner>
-    -DCOMPARE=$<TARGET_FILE:conformance_compare>
-    -DIMAGES=${CONFORMANCE_IMAGES}
+    -DVERDICT=$<TARGET_FILE:conformance_verdict>
+    -DVERDICTS=${CONFORMANCE_REPORT}/verdicts.txt
     -DSCENE_LIST=${CONFORMANCE_SCENE_LIST}
     -DOUTPUT=${CONFORMANCE_SCENE_TESTS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_scene_tests.cmake
@@ -48,7 +50,7 @@ add_custom_command(TARGET conformance_runner POST_BUILD
   VERBATIM)
 
 # Building the runner builds everything its tests need: the comparer and our libraries.
-add_dependencies(conformance_runner conformance_compare)
+add_dependencies(conformance_runner conformance_compare conformance_verdict)
 if(TARGET swgl_libOSMesa)
   add_dependencies(conformance_runner swgl_libOSMesa)
 endif()
@@ -68,12 +70,15 @@ add_test(NAME conformance.render.swgl
 set_tests_properties(conformance.render.swgl PROPERTIES
   FIXTURES_SETUP conformance_swgl ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
 
+# One comparison of every scene writes the report and the verdicts; the per-scene tests
+# (conformance.<scene>, generated from the catalogue) each read their own verdict.
 set(CONFORMANCE_ALL_FIXTURES "conformance_llvmpipe;conformance_softpipe;conformance_swgl")
-add_test(NAME conformance.report
+add_test(NAME conformance.compare
   COMMAND conformance_compare report --scene-list ${CONFORMANCE_SCENE_LIST}
     --llvmpipe ${CONFORMANCE_IMAGES}/llvmpipe --softpipe ${CONFORMANCE_IMAGES}/softpipe
-    --candidate ${CONFORMANCE_IMAGES}/swgl --out ${CMAKE_BINARY_DIR}/conformance_report)
-set_tests_properties(conformance.report PROPERTIES FIXTURES_REQUIRED "${CONFORMANCE_ALL_FIXTURES}")
+    --candidate ${CONFORMANCE_IMAGES}/swgl --out ${CONFORMANCE_REPORT})
+set_tests_properties(conformance.compare PROPERTIES
+  FIXTURES_REQUIRED "${CONFORMANCE_ALL_FIXTURES}" FIXTURES_SETUP conformance_verdicts)
 
 # The same mesh drawn through immediate mode, arrays, elements and a display list must give the same
 # bytes: these paths share everything after vertex fetch.
@@ -96,3 +101,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/include_scene_tests.cmake
   "  add_test(conformance.scenes_not_built \"${CMAKE_COMMAND}\" -E false)\n"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/include_scene_tests.cmake)
+
+# The comparer's own figures and rule, on synthetic images.
+if(TARGET GTest::gtest_main)
+  add_executable(conformance_image_diff_test image_diff_test.cpp)
+  target_link_libraries(conformance_image_diff_test PRIVATE conformance_images GTest::gtest_main)
+  gtest_discover_tests(conformance_image_diff_test TEST_PREFIX conformance.unit.)
+endif()

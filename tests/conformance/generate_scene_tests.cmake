@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # Run after each link of conformance_runner (cmake -P): turns `conformance_runner --list` into
 # SCENE_LIST (one name a line, for the report) and OUTPUT (one CTest test per scene, for ctest).
-# Inputs: RUNNER, COMPARE, IMAGES, SCENE_LIST, OUTPUT.
+# Inputs: RUNNER, VERDICT, VERDICTS, SCENE_LIST, OUTPUT.
 execute_process(COMMAND ${RUNNER} --list OUTPUT_VARIABLE listing RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${RUNNER} --list failed: ${status}")
@@ -12,10 +12,9 @@ list(FILTER scenes EXCLUDE REGEX "^$")
 set(tests "")
 foreach(scene IN LISTS scenes)
   string(APPEND tests
-    "add_test(conformance.${scene} \"${COMPARE}\" check --scene ${scene} --llvmpipe \"${IMAGES}/llvmpipe\""
-    " --softpipe \"${IMAGES}/softpipe\" --candidate \"${IMAGES}/swgl\")\n"
-    "set_tests_properties(conformance.${scene} PROPERTIES FIXTURES_REQUIRED"
-    " \"conformance_llvmpipe;conformance_softpipe;conformance_swgl\" LABELS conformance)\n")
+    "add_test(conformance.${scene} \"${VERDICT}\" --verdicts \"${VERDICTS}\" --scene ${scene})\n"
+    "set_tests_properties(conformance.${scene} PROPERTIES FIXTURES_REQUIRED conformance_verdicts"
+    " LABELS conformance)\n")
 endforeach()
 file(WRITE ${SCENE_LIST} "${listing}")
 file(WRITE ${OUTPUT} "${tests}")

@@ -33,8 +33,7 @@ std::vector<std::string> figures(const DiffStats& stats, bool present) {
 
 std::string summary(const DiffStats& stats, bool present) {
     const auto cells = figures(stats, present);
-    return "max " + cells[0] + ", &gt;1: " + cells[2] + " %, &gt;8: " + cells[3] + " %, PSNR " + cells[4] +
-           " dB";
+    return "max " + cells[0] + ", >1: " + cells[2] + " %, >8: " + cells[3] + " %, PSNR " + cells[4] + " dB";
 }
 
 std::vector<std::string> row(const SceneComparison& c) {
@@ -75,6 +74,21 @@ void writeTables(const std::string& outDir, const std::vector<SceneComparison>& 
     markdown << "\n" << passed << " of " << comparisons.size() << " scenes pass.\n";
 }
 
+// One line per scene, read back by conformance_verdict (the per-scene CTest tests):
+// "<scene>\t<pass|FAIL>\t<explanation>". Tabs and newlines never occur inside the fields.
+void writeVerdicts(const std::string& outDir, const std::vector<SceneComparison>& comparisons) {
+    std::ofstream verdicts(outDir + "/verdicts.txt");
+    for (const auto& c : comparisons) {
+        std::string explanation =
+            "softpipe vs llvmpipe: " + summary(c.softpipeStats, c.llvmpipe && c.softpipe) +
+            "; ours vs llvmpipe: " + summary(c.candidateStats, c.llvmpipe && c.candidate) + "; " +
+            c.verdict.reason + "; " + c.loadErrors;
+        for (char& ch : explanation)
+            if (ch == '\n' || ch == '\t') ch = ' ';
+        verdicts << c.scene << '\t' << (c.verdict.pass ? "pass" : "FAIL") << '\t' << explanation << '\n';
+    }
+}
+
 std::string relativeTo(const std::string& outDir, const std::string& path) {
     return std::filesystem::relative(std::filesystem::absolute(path), std::filesystem::absolute(outDir))
         .string();
@@ -87,6 +101,13 @@ std::string writeDiffImage(const std::string& outDir, const std::string& name, c
     const std::string relative = "diff/" + name + ".png";
     writePng(outDir + "/" + relative, amplifiedDifference(llvmpipe, *candidate));
     return relative;
+}
+
+std::string escaped(const std::string& text) {
+    std::string html;
+    for (char ch : text)
+        html += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
+    return html;
 }
 
 std::string imageCell(const std::string& source) {
@@ -108,9 +129,9 @@ std::string htmlRow(const std::string& outDir, const ImageFolders& folders, cons
          << (c.verdict.pass ? "pass" : "FAIL") << "</th>" << imageCell(source(folders.llvmpipe, c.llvmpipe))
          << imageCell(source(folders.softpipe, c.softpipe)) << imageCell(softDiff)
          << imageCell(source(folders.candidate, c.candidate)) << imageCell(oursDiff)
-         << "<td>softpipe: " << summary(c.softpipeStats, c.llvmpipe && c.softpipe)
-         << "<br>ours: " << summary(c.candidateStats, c.llvmpipe && c.candidate) << "<br>" << c.verdict.reason
-         << "</td></tr>\n";
+         << "<td>softpipe: " << escaped(summary(c.softpipeStats, c.llvmpipe && c.softpipe))
+         << "<br>ours: " << escaped(summary(c.candidateStats, c.llvmpipe && c.candidate)) << "<br>"
+         << escaped(c.verdict.reason) << "</td></tr>\n";
     return html.str();
 }
 
@@ -138,6 +159,7 @@ std::string writeReport(const std::string& outDir, const ImageFolders& folders,
     std::filesystem::create_directories(outDir + "/diff", error);
     if (error) return "cannot create " + outDir + ": " + error.message();
     writeTables(outDir, comparisons);
+    writeVerdicts(outDir, comparisons);
     writeHtml(outDir, folders, comparisons);
     return {};
 }

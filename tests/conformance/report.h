@@ -8,8 +8,8 @@
 
 namespace conformance {
 
-// Returns an error message, empty on success. Writes conformance.csv, conformance.md, index.html and
-// diff/<scene>_{softpipe,candidate}.png into outDir.
+// Returns an error message, empty on success. Writes conformance.csv, conformance.md, index.html,
+// verdicts.txt (read by conformance_verdict) and diff/<scene>_{softpipe,candidate}.png into outDir.
 std::string writeReport(const std::string& outDir, const ImageFolders& folders,
                         const std::vector<SceneComparison>& comparisons);
 
