@@ -169,6 +169,7 @@ void glPointSize(GLfloat size) {
         if (rejectInsideBeginEnd(ctx)) return;
         if (!(size > 0.0f)) return setError(ctx, GL_INVALID_VALUE);
         ctx.pointLine.pointSize = size;
+        ctx.dirty |= kDirtyRaster;
     });
 }
 
@@ -177,6 +178,7 @@ void glLineWidth(GLfloat width) {
         if (rejectInsideBeginEnd(ctx)) return;
         if (!(width > 0.0f)) return setError(ctx, GL_INVALID_VALUE);
         ctx.pointLine.lineWidth = width;
+        ctx.dirty |= kDirtyRaster;
     });
 }
 
@@ -185,6 +187,7 @@ void glLineStipple(GLint factor, GLushort pattern) {
         if (rejectInsideBeginEnd(ctx)) return;
         ctx.pointLine.lineStippleFactor = std::clamp(factor, 1, 256);
         ctx.pointLine.lineStipplePattern = pattern;
+        ctx.dirty |= kDirtyRaster;
     });
 }
 

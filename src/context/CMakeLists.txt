@@ -3,6 +3,7 @@ add_library(swgl_context STATIC
   capabilities.cpp
   context.cpp
   current.cpp
+  derive_fragment.cpp
   display_list.cpp
   framebuffer.cpp
   validate.cpp

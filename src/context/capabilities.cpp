@@ -32,7 +32,7 @@ const Capability kCapabilities[] = {
     {GL_POLYGON_OFFSET_POINT, [](Context& c) -> bool& { return c.polygon.offsetPoint; }, kDirtyRaster},
     {GL_POINT_SMOOTH, [](Context& c) -> bool& { return c.pointLine.pointSmooth; }, 0},
     {GL_LINE_SMOOTH, [](Context& c) -> bool& { return c.pointLine.lineSmooth; }, 0},
-    {GL_LINE_STIPPLE, [](Context& c) -> bool& { return c.pointLine.lineStipple; }, 0},
+    {GL_LINE_STIPPLE, [](Context& c) -> bool& { return c.pointLine.lineStipple; }, kDirtyRaster},
     {GL_LIGHTING, [](Context& c) -> bool& { return c.lighting.lighting; }, kDirtyRaster},
     {GL_COLOR_MATERIAL, [](Context& c) -> bool& { return c.lighting.colorMaterial; }, kDirtyRaster},
     {GL_FOG, [](Context& c) -> bool& { return c.fog.enabled; }, kDirtyRaster},

@@ -7,6 +7,7 @@
 #include "raster/raster.h"
 
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <array>
 #include <cstdint>
@@ -53,12 +54,23 @@ struct ColorBufferState {
     bool writeMask[4] = {true, true, true, true};
     bool dither = true; // accepted and reported; a true-colour 8-bit target has nothing to dither
     bool blend = false, alphaTest = false, colorLogicOp = false;
+    GLenum alphaFunc = GL_ALWAYS;
+    float alphaRef = 0.0f; // clamped to [0, 1] by glAlphaFunc
+    GLenum blendSrcRGB = GL_ONE, blendDstRGB = GL_ZERO;
+    GLenum blendSrcAlpha = GL_ONE, blendDstAlpha = GL_ZERO;
+    GLenum blendEquationRGB = GL_FUNC_ADD, blendEquationAlpha = GL_FUNC_ADD;
+    Vec4 blendColor{0, 0, 0, 0}; // stored unclamped, as GL 1.4 glGet reports it; clamped when used
+    GLenum logicOp = GL_COPY;
 };
 
 struct StencilState {
     bool test = false;
     int clearValue = 0;
     uint32_t writeMask = 0xFFFFFFFFu;
+    GLenum func = GL_ALWAYS;
+    int ref = 0;                      // stored as given; clamped to [0, 2^bits - 1] when used
+    uint32_t valueMask = 0xFFFFFFFFu;
+    GLenum fail = GL_KEEP, depthFail = GL_KEEP, depthPass = GL_KEEP;
 };
 
 struct ScissorState {

@@ -1,4 +1,5 @@
 #include "context/context.h"
+#include "context/derive_fragment.h"
 
 #include <algorithm>
 
@@ -43,6 +44,7 @@ void deriveRasterState(const Context& ctx, raster::RasterState& raster) {
     raster.perspectiveCorrect = true; // llvmpipe interpolates perspective-correctly whatever the hint
     raster.numVaryings = geometry::kVaryingCount;
     raster.colorVarying = geometry::kColorVarying;
+    deriveFragmentState(ctx, raster);
 }
 
 // Mesa hands llvmpipe the user planes in clip space (eye plane times the inverse projection) and tests

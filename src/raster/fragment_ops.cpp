@@ -1,6 +1,8 @@
 #include "raster/fragment_ops.h"
 
+#include "raster/blend.h"
 #include "raster/fixed_point.h"
+#include "raster/stencil.h"
 
 #include <algorithm>
 
@@ -20,55 +22,93 @@ PixelBounds scissorBounds(const RasterState& state, const FramebufferView& fb) {
     return bounds;
 }
 
-bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth) {
+namespace {
+
+// One comparison for the depth, stencil and alpha tests: "fragment value FUNC stored value".
+template <class T> bool compareValues(CompareFunc func, T fragmentValue, T storedValue) {
     switch (func) {
     case CompareFunc::Never:
         return false;
     case CompareFunc::Less:
-        return fragmentDepth < storedDepth;
+        return fragmentValue < storedValue;
     case CompareFunc::Equal:
-        return fragmentDepth == storedDepth;
+        return fragmentValue == storedValue;
     case CompareFunc::LessEqual:
-        return fragmentDepth <= storedDepth;
+        return fragmentValue <= storedValue;
     case CompareFunc::Greater:
-        return fragmentDepth > storedDepth;
+        return fragmentValue > storedValue;
     case CompareFunc::NotEqual:
-        return fragmentDepth != storedDepth;
+        return fragmentValue != storedValue;
     case CompareFunc::GreaterEqual:
-        return fragmentDepth >= storedDepth;
+        return fragmentValue >= storedValue;
     case CompareFunc::Always:
         return true;
     }
     return false;
 }
 
-namespace {
+size_t pixelIndex(const FramebufferView& fb, const Fragment& fragment) {
+    return size_t(fragment.y) * size_t(fb.width) + size_t(fragment.x);
+}
+
+// GL 1.5 4.1.4: llvmpipe compares the fragment's float alpha with the float reference (clamped to
+// [0, 1] by glAlphaFunc) before any conversion to the 8-bit target.
+bool alphaTestPasses(const RasterState& state, const Fragment& fragment) {
+    if (!state.alphaTest) return true;
+    return compareValues(state.alphaFunc, fragment.varyings[state.colorVarying + 3], state.alphaRef);
+}
 
 // GL 1.5 4.1.6: with the test disabled (or no depth buffer) the fragment passes and the buffer is
 // left alone. The stored word keeps its upper 8 bits (FramebufferView uses only the low 24).
 bool depthTestAndWrite(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
     if (!state.depthTest || fb.depth == nullptr) return true;
-    uint32_t& stored = fb.depth[size_t(fragment.y) * size_t(fb.width) + size_t(fragment.x)];
+    uint32_t& stored = fb.depth[pixelIndex(fb, fragment)];
     if (!compareDepth(state.depthFunc, fragment.depth24, stored & kDepthMax)) return false;
     if (state.depthWrite) stored = (stored & ~kDepthMax) | fragment.depth24;
     return true;
 }
 
+// Stencil (4.1.5) and depth (4.1.6) together: the depth result chooses the stencil operation.
+bool stencilAndDepthPass(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
+    const StencilState& stencil = state.stencil;
+    if (!stencil.enabled || fb.stencil == nullptr) return depthTestAndWrite(state, fb, fragment);
+    uint8_t& stored = fb.stencil[pixelIndex(fb, fragment)];
+    if (!stencilTestPasses(stencil, stored)) {
+        stored = applyStencilOp(stencil, stencil.fail, stored);
+        return false;
+    }
+    const bool depthPasses = depthTestAndWrite(state, fb, fragment);
+    stored = applyStencilOp(stencil, depthPasses ? stencil.depthPass : stencil.depthFail, stored);
+    return depthPasses;
+}
+
 void writeColor(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
     if (fb.color == nullptr) return;
-    uint8_t* pixel = fb.color + (size_t(fragment.y) * size_t(fb.width) + size_t(fragment.x)) * 4;
+    uint8_t* pixel = fb.color + pixelIndex(fb, fragment) * 4;
     const float* rgba = fragment.varyings + state.colorVarying;
+    uint8_t color[4];
+    for (int channel = 0; channel < 4; ++channel)
+        color[channel] = floatToUnorm8(rgba[channel]);
+    // 4.1.8 / 4.1.10: with a logic op enabled, blending is skipped for RGBA targets.
+    if (state.logicOpEnabled) {
+        applyLogicOp(state.logicOp, pixel, color);
+    } else if (state.blend.enabled) {
+        blendPixel(state.blend, pixel, color);
+    }
     for (int channel = 0; channel < 4; ++channel) {
-        if (state.colorWrite[channel]) pixel[channel] = floatToUnorm8(rgba[channel]);
+        if (state.colorWrite[channel]) pixel[channel] = color[channel];
     }
 }
 
 } // namespace
 
+bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth) {
+    return compareValues(func, fragmentDepth, storedDepth);
+}
+
 void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
-    // Alpha test and stencil test go here, in that order.
-    if (!depthTestAndWrite(state, fb, fragment)) return;
-    // Blending goes here.
+    if (!alphaTestPasses(state, fragment)) return;
+    if (!stencilAndDepthPass(state, fb, fragment)) return;
     writeColor(state, fb, fragment);
 }
 

@@ -25,6 +25,65 @@ struct ScissorRect {
     int x = 0, y = 0, width = 0, height = 0; // window coordinates, y up
 };
 
+// Blend factors of GL 1.4 (table 4.1), each evaluated on unorm8 values as llvmpipe does.
+enum class BlendFactor : uint8_t {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha,
+    SrcAlphaSaturate
+};
+enum class BlendEquation : uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+
+struct BlendState {
+    bool enabled = false;
+    BlendFactor srcRGB = BlendFactor::One, dstRGB = BlendFactor::Zero;
+    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+    BlendEquation equationRGB = BlendEquation::Add, equationAlpha = BlendEquation::Add;
+    uint8_t constantColor[4] = {0, 0, 0, 0}; // glBlendColor, clamped and converted to unorm8
+};
+
+// GL_CLEAR .. GL_SET (0x1500 .. 0x150F) in enum order.
+enum class LogicOp : uint8_t {
+    Clear,
+    And,
+    AndReverse,
+    Copy,
+    AndInverted,
+    Noop,
+    Xor,
+    Or,
+    Nor,
+    Equiv,
+    Invert,
+    OrReverse,
+    CopyInverted,
+    OrInverted,
+    Nand,
+    Set
+};
+
+enum class StencilOp : uint8_t { Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap };
+
+struct StencilState {
+    bool enabled = false;
+    CompareFunc func = CompareFunc::Always;
+    uint8_t ref = 0; // clamped to [0, 255]
+    uint8_t valueMask = 0xFF;
+    uint8_t writeMask = 0xFF;
+    StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
+};
+
 struct RasterState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
@@ -38,6 +97,24 @@ struct RasterState {
     bool perspectiveCorrect = true;
     int numVaryings = 4;  // varyings actually used, starting at index 0
     int colorVarying = 0; // index of the RGBA colour (4 consecutive floats, each in [0, 1])
+    // Rasterization of points and lines (GL 1.5 sections 3.3, 3.4), already clamped to the
+    // implementation's ranges.
+    float pointSize = 1.0f;
+    float lineWidth = 1.0f;
+    bool lineStipple = false;
+    int lineStippleFactor = 1;
+    uint16_t lineStipplePattern = 0xFFFF;
+    // Polygon offset (3.5.5): added to the depth of filled triangles when offsetFill is set.
+    bool offsetFill = false;
+    float offsetFactor = 0.0f, offsetUnits = 0.0f;
+    // Per-fragment operations (chapter 4) after scissor.
+    bool alphaTest = false;
+    CompareFunc alphaFunc = CompareFunc::Always;
+    float alphaRef = 0.0f; // clamped to [0, 1]
+    StencilState stencil;
+    BlendState blend;
+    bool logicOpEnabled = false;
+    LogicOp logicOp = LogicOp::Copy;
 };
 
 // The drawing surface. Rows are stored bottom-up (row 0 is window y = 0), as GL addresses them.
