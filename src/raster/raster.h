@@ -2,6 +2,8 @@
 // The rasterizer's whole interface. It knows nothing of GL contexts: it takes window-space vertices,
 // a RasterState and a FramebufferView, and writes pixels. See src/raster/README.md.
 
+#include "raster/fragment_shading.h"
+
 #include <cstdint>
 
 namespace swgl::raster {
@@ -97,6 +99,8 @@ struct RasterState {
     bool perspectiveCorrect = true;
     int numVaryings = 4;  // varyings actually used, starting at index 0
     int colorVarying = 0; // index of the RGBA colour (4 consecutive floats, each in [0, 1])
+    // Texturing, colour sum, fog and per-pixel lighting (fragment_shading.h).
+    FragmentShading shading;
     // Rasterization of points and lines (GL 1.5 sections 3.3, 3.4), already clamped to the
     // implementation's ranges.
     float pointSize = 1.0f;

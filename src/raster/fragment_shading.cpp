@@ -1,0 +1,51 @@
+#include "raster/fragment_shading.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swgl::raster {
+
+namespace {
+
+// GL 1.5 section 3.10, equations 3.24-3.26, clamped to [0, 1]. z is the eye distance.
+float fogFactor(const FogParams& fog, float z) {
+    float factor = 1.0f;
+    switch (fog.mode) {
+    case FogMode::Linear:
+        factor = fog.end == fog.start ? 1.0f : (fog.end - z) / (fog.end - fog.start);
+        break;
+    case FogMode::Exp: factor = std::exp(-fog.density * z); break;
+    case FogMode::Exp2: {
+        const float densityTimesZ = fog.density * z;
+        factor = std::exp(-densityTimesZ * densityTimesZ);
+        break;
+    }
+    }
+    return std::isnan(factor) ? 1.0f : std::clamp(factor, 0.0f, 1.0f);
+}
+
+} // namespace
+
+void shadeFragment(const FragmentShading& shading, const FragmentInput& input, float rgbaOut[4]) {
+    const float* varyings = input.varyings;
+    float secondary[4] = {0, 0, 0, 0};
+    if (shading.lightFragment) {
+        shading.lightFragment(shading.lighting, input, rgbaOut, secondary);
+    } else {
+        std::copy_n(varyings + shading.primaryVarying, 4, rgbaOut);
+        if (shading.secondaryVarying >= 0) std::copy_n(varyings + shading.secondaryVarying, 3, secondary);
+    }
+    if (shading.texture.enabled && shading.texCoordVarying >= 0) {
+        const float* stpq = varyings + shading.texCoordVarying;
+        const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;
+        applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, rgbaOut);
+    }
+    // Colour sum (3.9): the secondary colour is added to RGB, then clamped.
+    for (int c = 0; c < 3; ++c) rgbaOut[c] = std::min(rgbaOut[c] + secondary[c], 1.0f);
+    if (shading.fog.enabled && shading.fogDistanceVarying >= 0) {
+        const float factor = fogFactor(shading.fog, varyings[shading.fogDistanceVarying]);
+        for (int c = 0; c < 3; ++c) rgbaOut[c] = factor * rgbaOut[c] + (1.0f - factor) * shading.fog.color[c];
+    }
+}
+
+} // namespace swgl::raster

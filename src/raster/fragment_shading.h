@@ -1,0 +1,51 @@
+#pragma once
+// Per-fragment colour computation between rasterization and the fragment operations: per-pixel
+// lighting (GL_WIN_phong_shading), texturing (GL 1.5 section 3.8), colour sum (3.9) and fog (3.10),
+// in that order. The rasterizers call shadeFragment() for every covered pixel when
+// RasterState::shading.enabled is set; it overwrites the colour varying with the shaded colour.
+// Knows no Context: everything it needs is in FragmentShading, prepared by validate().
+
+#include "raster/texture.h"
+
+#include <cstdint>
+
+namespace swgl::raster {
+
+// What a per-pixel lighting function reads: the pixel and its interpolated varyings.
+struct FragmentInput {
+    int x = 0, y = 0;
+    const float* varyings = nullptr;
+};
+
+// Computes the lit primary and secondary colours of one fragment (src/lighting provides it).
+using PerPixelLightingFn = void (*)(const void* lighting, const FragmentInput& input, float primary[4],
+                                    float secondary[4]);
+
+enum class FogMode : uint8_t { Linear, Exp, Exp2 };
+
+struct FogParams {
+    bool enabled = false;
+    FogMode mode = FogMode::Exp;
+    float density = 1, start = 0, end = 1;
+    float color[4] = {0, 0, 0, 0};
+};
+
+struct FragmentShading {
+    bool enabled = false; // false: the interpolated colour goes to the fragment operations unchanged
+    int primaryVarying = 0;     // RGBA
+    int secondaryVarying = -1;  // RGB specular colour added after texturing; -1: none (single colour)
+    int fogDistanceVarying = -1; // eye-space distance the fog factor is computed from
+    int texCoordVarying = -1;    // STRQ of texture unit 0
+
+    // Per-pixel lighting replaces the interpolated primary/secondary colours when set.
+    PerPixelLightingFn lightFragment = nullptr;
+    const void* lighting = nullptr;
+
+    TextureStage texture; // texture unit 0 (texture.h)
+    FogParams fog;
+};
+
+// Shades one fragment: writes the final RGBA (before the fragment operations) to rgbaOut.
+void shadeFragment(const FragmentShading& shading, const FragmentInput& input, float rgbaOut[4]);
+
+} // namespace swgl::raster
