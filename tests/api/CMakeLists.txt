@@ -22,3 +22,8 @@ gtest_discover_tests(proc_table_test)
 add_test(NAME generated_files_up_to_date
   COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/tools/gen_gl.py
           --registry ${SWGL_REGISTRY_DIR} --out ${CMAKE_SOURCE_DIR} --check)
+
+# Vertex arrays (GL 1.5 section 2.8) through the exported API, each test on its own OSMesa context.
+add_executable(arrays_api_test arrays_test.cpp)
+target_link_libraries(arrays_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(arrays_api_test)
