@@ -28,7 +28,12 @@ set(CONFORMANCE_SCENE_SOURCES
   scenes_transform.cpp
   scenes_arrays.cpp
   scenes_readback.cpp
-  scenes_robustness.cpp)
+  scenes_robustness.cpp
+  lit_geometry.cpp
+  scenes_lighting.cpp
+  scenes_lighting_spot.cpp
+  scenes_material.cpp
+  scenes_fog.cpp)
 add_executable(conformance_runner runner_main.cpp catalogue.cpp ${CONFORMANCE_SCENE_SOURCES})
 target_link_libraries(conformance_runner PRIVATE conformance_images ${SWGL_MESA_OSMESA})
 

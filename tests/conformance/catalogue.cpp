@@ -9,8 +9,9 @@ namespace {
 std::vector<Scene> gatherScenes() {
     // A new feature group is registered by adding its list here (and its file to CMakeLists.txt).
     const std::span<const Scene> groups[] = {
-        primitiveScenes(),   clippingScenes(),  depthScenes(), polygonScenes(),  coverageScenes(),
-        framebufferScenes(), transformScenes(), arrayScenes(), readbackScenes(), robustnessScenes(),
+        primitiveScenes(),   clippingScenes(),     depthScenes(),    polygonScenes(),  coverageScenes(),
+        framebufferScenes(), transformScenes(),    arrayScenes(),    readbackScenes(), robustnessScenes(),
+        lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)
