@@ -20,6 +20,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   fragment_api.cpp
   list_api.cpp
   matrix_api.cpp
+  pixel_api.cpp
   query_api.cpp
   raster_state_api.cpp
   vertex_api.cpp

@@ -6,6 +6,7 @@ add_library(swgl_context STATIC
   derive_fragment.cpp
   display_list.cpp
   framebuffer.cpp
+  get_table.cpp
   validate.cpp
 )
 target_link_libraries(swgl_context PUBLIC swgl_geometry swgl_raster swgl_math)

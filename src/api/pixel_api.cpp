@@ -1,0 +1,348 @@
+// glPixelStorei, glPixelStoref and glReadPixels (GL 1.5 sections 3.6.1, 4.3.2). Both are client-side
+// or return data, so neither is compiled into display lists (GL 1.5 section 5.4).
+//
+// glReadPixels converts as Mesa 22's llvmpipe does (measured on libOSMesa.so.8 over every colour byte
+// and 4001 depth values): a colour byte c is c * (1.0f / 255) as GL_FLOAT and c / 255 scaled and
+// rounded for the integer types; 24-bit depth d is float(d / 0xFFFFFF) as GL_FLOAT and converts from
+// that float per type (see kTypes); stencil values are copied, masked to 7 bits for GL_BYTE.
+
+#include "context/submit.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+using namespace swgl::context;
+
+namespace {
+
+// ---------------------------------------------------------------- glPixelStore (table 3.1)
+
+enum class StoreKind { Boolean, Count, Alignment };
+
+struct StoreParam {
+    GLenum pname;
+    bool pack;
+    StoreKind kind;
+    void (*store)(PixelStoreModes&, GLint);
+};
+
+constexpr StoreKind kBool = StoreKind::Boolean, kCount = StoreKind::Count, kAlign = StoreKind::Alignment;
+
+const StoreParam kStoreParams[] = {
+    {GL_PACK_SWAP_BYTES, true, kBool, [](PixelStoreModes& m, GLint v) { m.swapBytes = v != 0; }},
+    {GL_PACK_LSB_FIRST, true, kBool, [](PixelStoreModes& m, GLint v) { m.lsbFirst = v != 0; }},
+    {GL_PACK_ROW_LENGTH, true, kCount, [](PixelStoreModes& m, GLint v) { m.rowLength = v; }},
+    {GL_PACK_SKIP_ROWS, true, kCount, [](PixelStoreModes& m, GLint v) { m.skipRows = v; }},
+    {GL_PACK_SKIP_PIXELS, true, kCount, [](PixelStoreModes& m, GLint v) { m.skipPixels = v; }},
+    {GL_PACK_ALIGNMENT, true, kAlign, [](PixelStoreModes& m, GLint v) { m.alignment = v; }},
+    {GL_PACK_IMAGE_HEIGHT, true, kCount, [](PixelStoreModes& m, GLint v) { m.imageHeight = v; }},
+    {GL_PACK_SKIP_IMAGES, true, kCount, [](PixelStoreModes& m, GLint v) { m.skipImages = v; }},
+    {GL_UNPACK_SWAP_BYTES, false, kBool, [](PixelStoreModes& m, GLint v) { m.swapBytes = v != 0; }},
+    {GL_UNPACK_LSB_FIRST, false, kBool, [](PixelStoreModes& m, GLint v) { m.lsbFirst = v != 0; }},
+    {GL_UNPACK_ROW_LENGTH, false, kCount, [](PixelStoreModes& m, GLint v) { m.rowLength = v; }},
+    {GL_UNPACK_SKIP_ROWS, false, kCount, [](PixelStoreModes& m, GLint v) { m.skipRows = v; }},
+    {GL_UNPACK_SKIP_PIXELS, false, kCount, [](PixelStoreModes& m, GLint v) { m.skipPixels = v; }},
+    {GL_UNPACK_ALIGNMENT, false, kAlign, [](PixelStoreModes& m, GLint v) { m.alignment = v; }},
+    {GL_UNPACK_IMAGE_HEIGHT, false, kCount, [](PixelStoreModes& m, GLint v) { m.imageHeight = v; }},
+    {GL_UNPACK_SKIP_IMAGES, false, kCount, [](PixelStoreModes& m, GLint v) { m.skipImages = v; }},
+};
+
+bool isLegalStoreValue(StoreKind kind, GLint value) {
+    switch (kind) {
+    case StoreKind::Alignment:
+        return value == 1 || value == 2 || value == 4 || value == 8;
+    case StoreKind::Count:
+        return value >= 0;
+    default:
+        return true;
+    }
+}
+
+void setPixelStore(GLenum pname, GLint value) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        const StoreParam* param = nullptr;
+        for (const StoreParam& candidate : kStoreParams)
+            if (candidate.pname == pname) param = &candidate;
+        if (!param) return setError(ctx, GL_INVALID_ENUM);
+        if (!isLegalStoreValue(param->kind, value)) return setError(ctx, GL_INVALID_VALUE);
+        param->store(param->pack ? ctx.pixelStore.pack : ctx.pixelStore.unpack, value);
+    });
+}
+
+// ---------------------------------------------------------------- glReadPixels formats and types
+
+enum class Source { Red, Green, Blue, Alpha, Luminance, Depth, Stencil };
+
+struct PixelFormat {
+    GLenum format;
+    int count;
+    Source sources[4];
+};
+
+const PixelFormat kFormats[] = {
+    {GL_RGBA, 4, {Source::Red, Source::Green, Source::Blue, Source::Alpha}},
+    {GL_RGB, 3, {Source::Red, Source::Green, Source::Blue}},
+    {GL_BGRA, 4, {Source::Blue, Source::Green, Source::Red, Source::Alpha}},
+    {GL_BGR, 3, {Source::Blue, Source::Green, Source::Red}},
+    {GL_RED, 1, {Source::Red}},
+    {GL_GREEN, 1, {Source::Green}},
+    {GL_BLUE, 1, {Source::Blue}},
+    {GL_ALPHA, 1, {Source::Alpha}},
+    {GL_LUMINANCE, 1, {Source::Luminance}},
+    {GL_LUMINANCE_ALPHA, 2, {Source::Luminance, Source::Alpha}},
+    {GL_DEPTH_COMPONENT, 1, {Source::Depth}},
+    {GL_STENCIL_INDEX, 1, {Source::Stencil}},
+};
+
+// A colour component on its way out: `asFloat` is what GL_FLOAT returns, `exact` feeds the integer types.
+struct Component {
+    float asFloat;
+    double exact;
+};
+
+float depthAsFloat(uint32_t depth24) {
+    return static_cast<float>(depth24 / double(0xFFFFFF));
+}
+
+// Mesa's signed depth conversions go through the unsigned value: (unsigned - 1) / 2, C division.
+int32_t halfBelow(int64_t unsignedValue) {
+    return static_cast<int32_t>((unsignedValue - 1) / 2);
+}
+
+template <class T> void put(uint8_t* destination, T value) {
+    std::memcpy(destination, &value, sizeof value);
+}
+
+struct PixelType {
+    GLenum type;
+    int bytes;
+    void (*color)(uint8_t*, Component);
+    void (*depth)(uint8_t*, uint32_t depth24);
+    void (*stencil)(uint8_t*, uint8_t);
+};
+
+const PixelType kTypes[] = {
+    {GL_UNSIGNED_BYTE, 1,
+     [](uint8_t* d, Component c) { put<uint8_t>(d, uint8_t(std::lround(c.exact * 255))); },
+     [](uint8_t* d, uint32_t z) { put<uint8_t>(d, uint8_t(depthAsFloat(z) * 255.0f)); },
+     [](uint8_t* d, uint8_t s) { put<uint8_t>(d, s); }},
+    {GL_BYTE, 1, [](uint8_t* d, Component c) { put<int8_t>(d, int8_t(std::lround(c.exact * 127))); },
+     [](uint8_t* d, uint32_t z) { put<int8_t>(d, int8_t(halfBelow(int64_t(depthAsFloat(z) * 255.0f)))); },
+     [](uint8_t* d, uint8_t s) { put<int8_t>(d, int8_t(s & 0x7F)); }},
+    {GL_UNSIGNED_SHORT, 2,
+     [](uint8_t* d, Component c) { put<uint16_t>(d, uint16_t(std::lround(c.exact * 65535))); },
+     [](uint8_t* d, uint32_t z) { put<uint16_t>(d, uint16_t(std::nearbyint(depthAsFloat(z) * 65535.0f))); },
+     [](uint8_t* d, uint8_t s) { put<uint16_t>(d, s); }},
+    {GL_SHORT, 2, [](uint8_t* d, Component c) { put<int16_t>(d, int16_t(std::lround(c.exact * 32767))); },
+     [](uint8_t* d, uint32_t z) { put<int16_t>(d, int16_t(halfBelow(int64_t(depthAsFloat(z) * 65535.0f)))); },
+     [](uint8_t* d, uint8_t s) { put<int16_t>(d, s); }},
+    {GL_UNSIGNED_INT, 4,
+     [](uint8_t* d, Component c) { put<uint32_t>(d, uint32_t(std::llround(c.exact * 4294967295.0))); },
+     [](uint8_t* d, uint32_t z) { put<uint32_t>(d, (z << 8) | (z >> 16)); }, // 24 bits replicated to 32
+     [](uint8_t* d, uint8_t s) { put<uint32_t>(d, s); }},
+    {GL_INT, 4,
+     [](uint8_t* d, Component c) { put<int32_t>(d, int32_t(std::llround(c.exact * 2147483647.0))); },
+     [](uint8_t* d, uint32_t z) { put<int32_t>(d, int32_t(double(depthAsFloat(z)) * 2147483647.0)); },
+     [](uint8_t* d, uint8_t s) { put<int32_t>(d, s); }},
+    {GL_FLOAT, 4, [](uint8_t* d, Component c) { put<float>(d, c.asFloat); },
+     [](uint8_t* d, uint32_t z) { put<float>(d, depthAsFloat(z)); },
+     [](uint8_t* d, uint8_t s) { put<float>(d, float(s)); }},
+};
+
+// Packed types (GL 1.5 table 3.8): all components in one element; `shifts` in format order.
+struct PackedType {
+    GLenum type;
+    int bytes;
+    int count;
+    int bits[4];
+    int shifts[4];
+};
+
+const PackedType kPackedTypes[] = {
+    {GL_UNSIGNED_BYTE_3_3_2, 1, 3, {3, 3, 2}, {5, 2, 0}},
+    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, 3, {3, 3, 2}, {0, 3, 6}},
+    {GL_UNSIGNED_SHORT_5_6_5, 2, 3, {5, 6, 5}, {11, 5, 0}},
+    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, 3, {5, 6, 5}, {0, 5, 11}},
+    {GL_UNSIGNED_SHORT_4_4_4_4, 2, 4, {4, 4, 4, 4}, {12, 8, 4, 0}},
+    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, 4, {4, 4, 4, 4}, {0, 4, 8, 12}},
+    {GL_UNSIGNED_SHORT_5_5_5_1, 2, 4, {5, 5, 5, 1}, {11, 6, 1, 0}},
+    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, 4, {5, 5, 5, 1}, {0, 5, 10, 15}},
+    {GL_UNSIGNED_INT_8_8_8_8, 4, 4, {8, 8, 8, 8}, {24, 16, 8, 0}},
+    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, {8, 8, 8, 8}, {0, 8, 16, 24}},
+    {GL_UNSIGNED_INT_10_10_10_2, 4, 4, {10, 10, 10, 2}, {22, 12, 2, 0}},
+    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, 4, {10, 10, 10, 2}, {0, 10, 20, 30}},
+};
+
+template <class Row, size_t N> const Row* findByName(const Row (&rows)[N], GLenum name, GLenum Row::*field) {
+    for (const Row& row : rows)
+        if (row.*field == name) return &row;
+    return nullptr;
+}
+
+// ---------------------------------------------------------------- glReadPixels
+
+struct ReadRequest {
+    const PixelFormat* format;
+    const PixelType* type; // one of these two is set
+    const PackedType* packed;
+};
+
+Component colorComponent(const uint8_t* rgba, Source source) {
+    auto channel = [](uint8_t c) { return Component{c * (1.0f / 255.0f), c / 255.0}; };
+    switch (source) {
+    case Source::Red:
+        return channel(rgba[0]);
+    case Source::Green:
+        return channel(rgba[1]);
+    case Source::Blue:
+        return channel(rgba[2]);
+    case Source::Alpha:
+        return channel(rgba[3]);
+    default:
+        break;
+    }
+    // GL 1.5 section 4.3.2: luminance is R + G + B, clamped to [0, 1].
+    const float sum =
+        std::min(1.0f, channel(rgba[0]).asFloat + channel(rgba[1]).asFloat + channel(rgba[2]).asFloat);
+    return {sum, sum};
+}
+
+void swapElementBytes(uint8_t* element, int bytes) {
+    std::reverse(element, element + bytes);
+}
+
+void writePackedPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* destination) {
+    const PackedType& packed = *request.packed;
+    uint32_t value = 0;
+    for (int i = 0; i < packed.count; ++i) {
+        const double maximum = double((1u << packed.bits[i]) - 1);
+        const auto component =
+            uint32_t(std::lround(colorComponent(rgba, request.format->sources[i]).exact * maximum));
+        value |= component << packed.shifts[i];
+    }
+    if (packed.bytes == 1)
+        put<uint8_t>(destination, uint8_t(value));
+    else if (packed.bytes == 2)
+        put<uint16_t>(destination, uint16_t(value));
+    else
+        put<uint32_t>(destination, value);
+}
+
+void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y, uint8_t* destination,
+                bool swapBytes) {
+    uint8_t rgba[4];
+    std::memcpy(rgba, fb.colorRow(y) + 4 * x, 4);
+    if (fb.alphaBits() == 0) rgba[3] = 255; // an RGB surface stores no alpha: it reads as 1
+    if (request.packed) {
+        writePackedPixel(request, rgba, destination);
+        if (swapBytes) swapElementBytes(destination, request.packed->bytes);
+        return;
+    }
+    const PixelType& type = *request.type;
+    for (int i = 0; i < request.format->count; ++i) {
+        uint8_t* element = destination + i * type.bytes;
+        const Source source = request.format->sources[i];
+        if (source == Source::Depth)
+            type.depth(element, fb.depthRow(y)[x] & 0xFFFFFFu);
+        else if (source == Source::Stencil)
+            type.stencil(element, fb.stencilRow(y)[x]);
+        else
+            type.color(element, colorComponent(rgba, source));
+        if (swapBytes) swapElementBytes(element, type.bytes);
+    }
+}
+
+// Where pixel (i, j) of the rectangle goes in the user's memory (GL 1.5 section 4.3.2, which packs
+// with the layout of unpacking, section 3.6.4).
+struct PackLayout {
+    size_t pixelBytes, rowBytes, firstByte;
+};
+
+PackLayout packLayout(const PixelStoreModes& modes, const ReadRequest& request, int width) {
+    const size_t elementBytes = request.packed ? request.packed->bytes : request.type->bytes;
+    const size_t elementsPerGroup = request.packed ? 1 : request.format->count;
+    const size_t groupsPerRow = modes.rowLength > 0 ? modes.rowLength : width;
+    const size_t alignment = modes.alignment;
+    PackLayout layout;
+    layout.pixelBytes = elementBytes * elementsPerGroup;
+    const size_t packedRow = layout.pixelBytes * groupsPerRow;
+    layout.rowBytes =
+        elementBytes >= alignment ? packedRow : (packedRow + alignment - 1) / alignment * alignment;
+    layout.firstByte = modes.skipRows * layout.rowBytes + modes.skipPixels * layout.pixelBytes;
+    return layout;
+}
+
+// Pixels outside the framebuffer are not written: the user's memory there keeps what it held.
+void readRectangle(Context& ctx, const ReadRequest& request, int x, int y, int width, int height,
+                   uint8_t* pixels) {
+    const Framebuffer& fb = *ctx.drawSurface;
+    const PixelStoreModes& modes = ctx.pixelStore.pack;
+    const PackLayout layout = packLayout(modes, request, width);
+    for (int j = 0; j < height; ++j) {
+        const int fbY = y + j;
+        if (fbY < 0 || fbY >= fb.height()) continue;
+        uint8_t* row = pixels + layout.firstByte + j * layout.rowBytes;
+        for (int i = 0; i < width; ++i) {
+            const int fbX = x + i;
+            if (fbX < 0 || fbX >= fb.width()) continue;
+            writePixel(request, fb, fbX, fbY, row + i * layout.pixelBytes, modes.swapBytes);
+        }
+    }
+}
+
+// Checks in the order Mesa 22 reports them (measured): sizes, format, type, then combinations.
+GLenum validateRead(const Context& ctx, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                    ReadRequest& request) {
+    if (width < 0 || height < 0) return GL_INVALID_VALUE;
+    request.type = findByName(kTypes, type, &PixelType::type);
+    request.packed = findByName(kPackedTypes, type, &PackedType::type);
+    request.format = findByName(kFormats, format, &PixelFormat::format);
+    const bool knownType = request.type || request.packed || type == GL_BITMAP;
+    if (!request.format && format != GL_COLOR_INDEX) return GL_INVALID_ENUM;
+    if (!knownType) return GL_INVALID_ENUM;
+    if (type == GL_BITMAP)
+        return format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX ? GL_INVALID_OPERATION
+                                                                      : GL_INVALID_ENUM;
+    if (format == GL_COLOR_INDEX) return GL_INVALID_OPERATION; // an RGBA-mode framebuffer has no indices
+    if (request.packed && request.packed->count != request.format->count) return GL_INVALID_OPERATION;
+    const Framebuffer* fb = ctx.drawSurface;
+    const Source first = request.format->sources[0];
+    if (request.packed && (first == Source::Depth || first == Source::Stencil)) return GL_INVALID_OPERATION;
+    if (first == Source::Depth && (!fb || fb->depthBits() == 0)) return GL_INVALID_OPERATION;
+    if (first == Source::Stencil && (!fb || fb->stencilBits() == 0)) return GL_INVALID_OPERATION;
+    return GL_NO_ERROR;
+}
+
+} // namespace
+
+extern "C" {
+
+void glPixelStorei(GLenum pname, GLint param) {
+    setPixelStore(pname, param);
+}
+
+// Rounded to the nearest integer first, booleans included, as Mesa does (measured: 2.6 is alignment
+// 3, an error; 0.4 is false).
+void glPixelStoref(GLenum pname, GLfloat param) {
+    setPixelStore(pname, std::isnan(param) ? 0 : static_cast<GLint>(std::lround(param)));
+}
+
+void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  GLvoid* pixels) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        ReadRequest request{};
+        if (GLenum error = validateRead(ctx, width, height, format, type, request); error != GL_NO_ERROR)
+            return setError(ctx, error);
+        if (!pixels || !ctx.drawSurface) return;
+        readRectangle(ctx, request, x, y, width, height, static_cast<uint8_t*>(pixels));
+    });
+}
+
+} // extern "C"
