@@ -17,6 +17,7 @@ set(SWGL_API_SUPPORT_SOURCES
 set(SWGL_API_ENTRY_POINT_SOURCES
   array_api.cpp
   enable_api.cpp
+  get_api.cpp
   fragment_api.cpp
   list_api.cpp
   matrix_api.cpp
