@@ -61,7 +61,8 @@ void glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
 void glClearDepth(GLdouble depth) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        ctx.depth.clearValue = clamp01(depth);
+        // Kept as a double: Mesa clears with the double (0.9 clears to 15099494, float 0.9 to 15099493).
+        ctx.depth.clearValue = std::isnan(depth) ? 0.0 : std::clamp(depth, 0.0, 1.0);
     });
 }
 

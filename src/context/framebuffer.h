@@ -18,6 +18,10 @@ class Framebuffer {
     int height() const { return height_; }
     int depthBits() const { return depthBits_; }
     int stencilBits() const { return stencilBits_; }
+    // Alpha bits the surface keeps: 0 for RGB formats, whose alpha reads back as 1.0 (Mesa 22 reports
+    // GL_ALPHA_BITS 0 for OSMESA_RGB and glReadPixels gives alpha 255 there, measured).
+    int alphaBits() const { return alphaBits_; }
+    void setAlphaBits(int bits) { alphaBits_ = bits; }
     raster::FramebufferView view();
 
     const uint8_t* colorRow(int y) const { return color_.data() + static_cast<size_t>(y) * width_ * 4; }
@@ -26,6 +30,7 @@ class Framebuffer {
 
   private:
     int width_, height_, depthBits_, stencilBits_;
+    int alphaBits_ = 8;
     std::vector<uint8_t> color_;
     std::vector<uint32_t> depth_;
     std::vector<uint8_t> stencil_;

@@ -54,6 +54,8 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
     // A buffer of another size gets a fresh (cleared) framebuffer; the same size keeps its contents.
     if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight)
         framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
+    const bool hasAlpha = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
+    framebuffer->setAlphaBits(hasAlpha ? 8 : 0);
     userBuffer = buffer;
     userType = type;
     width = newWidth;
