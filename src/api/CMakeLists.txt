@@ -24,6 +24,8 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   pixel_api.cpp
   query_api.cpp
   raster_state_api.cpp
+  texture_api.cpp
+  texture_parameter_api.cpp
   vertex_api.cpp
 )
 

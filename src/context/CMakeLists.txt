@@ -4,8 +4,11 @@ add_library(swgl_context STATIC
   context.cpp
   current.cpp
   derive_fragment.cpp
+  derive_texture.cpp
   display_list.cpp
   framebuffer.cpp
+  texture_objects.cpp
+  texture_unpack.cpp
   get_table.cpp
   validate.cpp
 )

@@ -7,6 +7,7 @@
 #include "context/framebuffer.h"
 #include "context/matrix_stack.h"
 #include "context/state.h"
+#include "context/texture_objects.h"
 #include "geometry/pipeline.h"
 #include "geometry/vertex_batch.h"
 
@@ -24,6 +25,7 @@ enum DirtyBit : uint32_t {
     kDirtyRaster = 1u << 3,      // depth, masks, scissor, shade model: the RasterState
     kDirtyPolygon = 1u << 4,     // culling, front face, polygon mode
     kDirtyFramebuffer = 1u << 5, // the drawing surface changed
+    kDirtyTexture = 1u << 12,    // texture objects, binding, environment, texture matrix (bit kept apart)
     kDirtyAll = ~0u,
 };
 
@@ -63,6 +65,7 @@ struct Context {
     MatrixStack& currentMatrixStack();
 
     DisplayListStore lists;
+    TextureObjects textures;
 
     // --- glBegin/glEnd in progress ---
     bool insideBeginEnd = false;

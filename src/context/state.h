@@ -104,6 +104,9 @@ struct FogState {
 
 struct TextureState {
     bool texture1D = false, texture2D = false;
+    GLuint binding2D = 0; // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
+    GLenum envMode = GL_MODULATE;
+    Vec4 envColor{0, 0, 0, 0}; // clamped to [0, 1] by glTexEnv
 };
 
 struct PointLineState {

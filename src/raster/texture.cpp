@@ -1,9 +1,228 @@
 #include "raster/texture.h"
 
+#include <algorithm>
+#include <cmath>
+
+// Sampling of texture unit 0 the way llvmpipe (Mesa 22) does it, measured with throwaway OSMesa probes
+// on random 4x4 RGBA8 textures over stretched quads (every pixel, every channel exact):
+// - NEAREST: texel floor(s * width) in float, then the wrap mode on the integer index.
+// - LINEAR with REPEAT or CLAMP_TO_EDGE on both axes (llvmpipe's 8-bit "AoS" path): the coordinate goes
+//   to 8 fractional bits, u = round(s * width * 256) - 128; texel floor(u / 256) and the next one, each
+//   wrapped; weight u & 255; each 1D lerp is (a * 256 + (b - a) * w + 128) >> 8, first along s on both
+//   rows, then along t.
+// - LINEAR with CLAMP, CLAMP_TO_BORDER or MIRRORED_REPEAT on either axis is filtered in float, as GL
+//   1.5 section 3.8.8 writes it (llvmpipe's SoA path; weights are float there too).
+
 namespace swgl::raster {
 
-// Placeholder until the texturing stage lands: leaves the colour unchanged. RasterState never enables
-// a TextureStage before then (validate() has no texture objects to bind).
-void applyTexture(const TextureStage&, float, float, float*) {}
+namespace {
+
+struct Texel {
+    float rgba[4];
+};
+
+// Integer coordinate i in [0, size) after the wrap, or -1 for "use the border colour".
+int wrapIndex(int i, int size, TextureWrap wrap) {
+    switch (wrap) {
+    case TextureWrap::Repeat:
+        return ((i % size) + size) % size;
+    case TextureWrap::ClampToBorder:
+        return i < 0 || i >= size ? -1 : i;
+    case TextureWrap::Clamp: // CLAMP's texels outside the image are border texels (section 3.8.8)
+        return i < 0 || i >= size ? -1 : i;
+    default:
+        return std::clamp(i, 0, size - 1);
+    }
+}
+
+// GL 1.5 section 3.8.7: MIRRORED_REPEAT reflects the coordinate: fract(s) on even, 1 - fract(s) on odd
+// integer parts.
+float mirror(float s) {
+    const float integer = std::floor(s);
+    const float fraction = s - integer;
+    return std::fmod(integer, 2.0f) == 0.0f ? fraction : 1.0f - fraction;
+}
+
+// The coordinate before it is scaled by the size: CLAMP clamps it to [0, 1] (section 3.8.7).
+float wrapCoordinate(float s, TextureWrap wrap) {
+    if (wrap == TextureWrap::Clamp) return std::clamp(s, 0.0f, 1.0f);
+    if (wrap == TextureWrap::MirroredRepeat) return mirror(s);
+    return s;
+}
+
+// After mirroring, indices clamp to the edge.
+TextureWrap indexWrap(TextureWrap wrap) {
+    return wrap == TextureWrap::MirroredRepeat ? TextureWrap::ClampToEdge : wrap;
+}
+
+const uint8_t* texelBytes(const TextureView& view, int i, int j) {
+    return view.texels + (static_cast<size_t>(j) * view.width + i) * 4;
+}
+
+Texel fetch(const TextureView& view, int i, int j) {
+    Texel texel;
+    if (i < 0 || j < 0) {
+        std::copy_n(view.borderColor, 4, texel.rgba);
+        return texel;
+    }
+    const uint8_t* bytes = texelBytes(view, i, j);
+    for (int c = 0; c < 4; ++c)
+        texel.rgba[c] = bytes[c] / 255.0f;
+    return texel;
+}
+
+// A float that is not finite would make the integer conversions undefined; it samples texel 0.
+float finiteOrZero(float value) {
+    return std::isfinite(value) ? value : 0.0f;
+}
+
+// Keeps s * size well inside int range: beyond 2^20 texels repetition has no fractional bits left.
+float limitScaled(float scaled) {
+    return std::clamp(scaled, -1048576.0f, 1048576.0f);
+}
+
+Texel sampleNearest(const TextureView& view, float s, float t) {
+    const float ws = wrapCoordinate(s, view.wrapS), wt = wrapCoordinate(t, view.wrapT);
+    int i = static_cast<int>(std::floor(limitScaled(ws * view.width)));
+    int j = static_cast<int>(std::floor(limitScaled(wt * view.height)));
+    // NEAREST never reads the border of a CLAMP texture: s = 1 picks the last texel (section 3.8.8).
+    const auto nearestWrap = [](TextureWrap wrap) {
+        return wrap == TextureWrap::Clamp ? TextureWrap::ClampToEdge : indexWrap(wrap);
+    };
+    i = wrapIndex(i, view.width, nearestWrap(view.wrapS));
+    j = wrapIndex(j, view.height, nearestWrap(view.wrapT));
+    return fetch(view, i, j);
+}
+
+bool usesEightBitPath(const TextureView& view) {
+    const auto simple = [](TextureWrap wrap) {
+        return wrap == TextureWrap::Repeat || wrap == TextureWrap::ClampToEdge;
+    };
+    return simple(view.wrapS) && simple(view.wrapT);
+}
+
+int lerp8(int a, int b, int weight) {
+    return (a * 256 + (b - a) * weight + 128) >> 8;
+}
+
+Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
+    const int u = static_cast<int>(std::nearbyint(limitScaled(s * view.width) * 256.0f)) - 128;
+    const int v = static_cast<int>(std::nearbyint(limitScaled(t * view.height) * 256.0f)) - 128;
+    const int weightS = u & 255, weightT = v & 255;
+    const int i0 = wrapIndex(u >> 8, view.width, view.wrapS),
+              i1 = wrapIndex((u >> 8) + 1, view.width, view.wrapS);
+    const int j0 = wrapIndex(v >> 8, view.height, view.wrapT),
+              j1 = wrapIndex((v >> 8) + 1, view.height, view.wrapT);
+    const uint8_t *a = texelBytes(view, i0, j0), *b = texelBytes(view, i1, j0);
+    const uint8_t *c = texelBytes(view, i0, j1), *d = texelBytes(view, i1, j1);
+    Texel texel;
+    for (int k = 0; k < 4; ++k) {
+        const int bottom = lerp8(a[k], b[k], weightS), top = lerp8(c[k], d[k], weightS);
+        texel.rgba[k] = lerp8(bottom, top, weightT) / 255.0f;
+    }
+    return texel;
+}
+
+Texel sampleLinearFloat(const TextureView& view, float s, float t) {
+    const float u = limitScaled(wrapCoordinate(s, view.wrapS) * view.width) - 0.5f;
+    const float v = limitScaled(wrapCoordinate(t, view.wrapT) * view.height) - 0.5f;
+    const float floorU = std::floor(u), floorV = std::floor(v);
+    const float alpha = u - floorU, beta = v - floorV;
+    const int i = static_cast<int>(floorU), j = static_cast<int>(floorV);
+    const TextureWrap wrapS = indexWrap(view.wrapS), wrapT = indexWrap(view.wrapT);
+    const int i0 = wrapIndex(i, view.width, wrapS), i1 = wrapIndex(i + 1, view.width, wrapS);
+    const int j0 = wrapIndex(j, view.height, wrapT), j1 = wrapIndex(j + 1, view.height, wrapT);
+    const Texel a = fetch(view, i0, j0), b = fetch(view, i1, j0), c = fetch(view, i0, j1),
+                d = fetch(view, i1, j1);
+    Texel texel;
+    for (int k = 0; k < 4; ++k) {
+        const float bottom = a.rgba[k] + alpha * (b.rgba[k] - a.rgba[k]);
+        const float top = c.rgba[k] + alpha * (d.rgba[k] - c.rgba[k]);
+        texel.rgba[k] = bottom + beta * (top - bottom);
+    }
+    return texel;
+}
+
+// applyTexture gets no derivatives, so the scale factor lambda of section 3.8.8 is unknown: when the
+// min and mag filters differ the mag filter is used (the fragment is taken to be magnified), and only
+// the base level is read. Exact whenever min == mag or the texture is magnified.
+Texel sample(const TextureView& view, float s, float t) {
+    s = finiteOrZero(s);
+    t = finiteOrZero(t);
+    if (view.magFilter == TextureFilter::Nearest) return sampleNearest(view, s, t);
+    return usesEightBitPath(view) ? sampleLinearEightBit(view, s, t) : sampleLinearFloat(view, s, t);
+}
+
+float clamp01(float value) {
+    return std::clamp(value, 0.0f, 1.0f);
+}
+
+// The texture functions of GL 1.5 tables 3.22 and 3.23. Texels are expanded so that L and I are in
+// red, and an absent alpha is 1: the per-format rows then differ only in which parts they apply to.
+struct FormatChannels {
+    bool color; // the texture has colour (L, I, RGB): RGB rows use Ct (or Lt, It)
+    bool alpha; // the texture has alpha (A, LA, I, RGBA)
+};
+
+FormatChannels channelsOf(TextureBaseFormat format) {
+    switch (format) {
+    case TextureBaseFormat::Alpha:
+        return {false, true};
+    case TextureBaseFormat::Luminance:
+        return {true, false};
+    case TextureBaseFormat::Rgb:
+        return {true, false};
+    default:
+        return {true, true}; // LuminanceAlpha, Intensity, Rgba
+    }
+}
+
+void applyEnvironment(const TextureStage& stage, const Texel& texel, float color[4]) {
+    const TextureBaseFormat format = stage.view.baseFormat;
+    const FormatChannels has = channelsOf(format);
+    const float* ct = texel.rgba;
+    const float at = ct[3];
+    const bool intensity = format == TextureBaseFormat::Intensity;
+    switch (stage.envMode) {
+    case TexEnvMode::Replace:
+        if (has.color) std::copy_n(ct, 3, color);
+        if (has.alpha) color[3] = at;
+        break;
+    case TexEnvMode::Modulate:
+        for (int c = 0; c < 3 && has.color; ++c)
+            color[c] *= ct[c];
+        if (has.alpha) color[3] *= at;
+        break;
+    case TexEnvMode::Decal: // defined for RGB and RGBA only; other formats leave the fragment as it is
+        if (format == TextureBaseFormat::Rgb) std::copy_n(ct, 3, color);
+        if (format == TextureBaseFormat::Rgba)
+            for (int c = 0; c < 3; ++c)
+                color[c] = color[c] * (1.0f - at) + ct[c] * at;
+        break;
+    case TexEnvMode::Blend:
+        for (int c = 0; c < 3 && has.color; ++c)
+            color[c] = color[c] * (1.0f - ct[c]) + stage.envColor[c] * ct[c];
+        if (intensity)
+            color[3] = color[3] * (1.0f - at) + stage.envColor[3] * at;
+        else if (has.alpha)
+            color[3] *= at;
+        break;
+    case TexEnvMode::Add:
+        for (int c = 0; c < 3 && has.color; ++c)
+            color[c] = clamp01(color[c] + ct[c]);
+        if (intensity)
+            color[3] = clamp01(color[3] + at);
+        else if (has.alpha)
+            color[3] *= at;
+        break;
+    }
+}
+
+} // namespace
+
+void applyTexture(const TextureStage& stage, float s, float t, float color[4]) {
+    if (!stage.enabled || !stage.view.texels || stage.view.width <= 0 || stage.view.height <= 0) return;
+    applyEnvironment(stage, sample(stage.view, s, t), color);
+}
 
 } // namespace swgl::raster

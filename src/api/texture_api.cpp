@@ -1,0 +1,154 @@
+// Texture objects, images, parameters and the texture environment of unit 0 (GL 1.5 sections
+// 3.8.1-3.8.13, 6.1.4). Only GL_TEXTURE_2D: 1D, 3D and cube map targets are GL_INVALID_ENUM here.
+// Deviations, kept simple on purpose: a border of 1 and non-power-of-two sizes are GL_INVALID_VALUE
+// (GL 1.5 without ARB_texture_non_power_of_two; Mesa accepts both), source type GL_UNSIGNED_BYTE only
+// (other types GL_INVALID_ENUM), every internal format stored at 8 bits per channel.
+
+#include "context/submit.h"
+#include "context/texture_unpack.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+using namespace swgl;
+using namespace swgl::context;
+
+namespace {
+
+using Texels = std::shared_ptr<const std::vector<uint8_t>>;
+
+bool isPowerOfTwo(int value) {
+    return value == 0 || (value & (value - 1)) == 0;
+}
+
+// The image at `level` of the bound 2D texture, after the checks every level-taking command makes.
+bool checkTargetAndLevel(Context& ctx, GLenum target, GLint level) {
+    if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM), false;
+    if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE), false;
+    return true;
+}
+
+TextureObject& boundTexture(Context& ctx) {
+    return ctx.textures.bind(ctx.texture.binding2D);
+}
+
+bool checkImageSize(Context& ctx, GLint level, GLsizei width, GLsizei height, GLint border) {
+    const int maxSize = kMaxTextureSize2D >> level;
+    const bool sizeOk = width >= 0 && height >= 0 && width <= maxSize && height <= maxSize &&
+                        isPowerOfTwo(width) && isPowerOfTwo(height);
+    if (!sizeOk || border != 0) return setError(ctx, GL_INVALID_VALUE), false;
+    return true;
+}
+
+// Unpacks the application's pixels at call time (GL 1.5 section 5.4: a display list keeps the image
+// as it was when compiled). nullptr when the format or type is not one we read, or no pixels given.
+Texels unpackAtCallTime(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
+    Context* ctx = currentContext();
+    if (!ctx || !pixels || width <= 0 || height <= 0 || !findSourceFormat(format) || type != GL_UNSIGNED_BYTE)
+        return nullptr;
+    return std::make_shared<const std::vector<uint8_t>>(unpackToRgba(static_cast<const uint8_t*>(pixels),
+                                                                     width, height, *findSourceFormat(format),
+                                                                     ctx->pixelStore.unpack));
+}
+
+bool checkSourceFormat(Context& ctx, GLenum format, GLenum type) {
+    if (!findSourceFormat(format) || type != GL_UNSIGNED_BYTE) return setError(ctx, GL_INVALID_ENUM), false;
+    return true;
+}
+
+void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                GLint border, GLenum format, GLenum type, const Texels& rgba) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+    const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
+    if (!base) return setError(ctx, GL_INVALID_VALUE);
+    if (!checkImageSize(ctx, level, width, height, border) || !checkSourceFormat(ctx, format, type)) return;
+    TextureImage& image = boundTexture(ctx).levels[level];
+    image.width = width;
+    image.height = height;
+    image.internalFormat = static_cast<GLenum>(internalFormat);
+    image.baseFormat = *base;
+    image.texels.assign(static_cast<size_t>(width) * height * 4, 0);
+    if (rgba) storeTexels(image, 0, 0, width, height, rgba->data());
+    ctx.dirty |= kDirtyTexture;
+}
+
+void texSubImage2D(Context& ctx, GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                   GLenum format, GLenum type, const Texels& rgba) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+    TextureImage& image = boundTexture(ctx).levels[level];
+    if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
+    const bool inside = x >= 0 && y >= 0 && width >= 0 && height >= 0 && width <= image.width - x &&
+                        height <= image.height - y;
+    if (!inside) return setError(ctx, GL_INVALID_VALUE);
+    if (!checkSourceFormat(ctx, format, type)) return;
+    if (rgba) storeTexels(image, x, y, width, height, rgba->data());
+    ctx.dirty |= kDirtyTexture;
+}
+
+} // namespace
+
+extern "C" {
+
+void glGenTextures(GLsizei n, GLuint* textures) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (n < 0) return setError(ctx, GL_INVALID_VALUE);
+        if (textures) ctx.textures.generate(n, textures);
+    });
+}
+
+void glDeleteTextures(GLsizei n, const GLuint* textures) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (n < 0) return setError(ctx, GL_INVALID_VALUE);
+        for (GLsizei i = 0; textures && i < n; ++i) {
+            // Deleting the bound texture binds 0 in its place (GL 1.5 section 3.8.12).
+            if (textures[i] == ctx.texture.binding2D) ctx.texture.binding2D = 0;
+            ctx.textures.erase(textures[i]);
+        }
+        ctx.dirty |= kDirtyTexture;
+    });
+}
+
+GLboolean glIsTexture(GLuint texture) {
+    return runNow(
+        [=](Context& ctx) -> GLboolean {
+            if (rejectInsideBeginEnd(ctx)) return GL_FALSE;
+            return ctx.textures.isTexture(texture) ? GL_TRUE : GL_FALSE;
+        },
+        GLboolean(GL_FALSE));
+}
+
+void glBindTexture(GLenum target, GLuint texture) {
+    submit([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        ctx.textures.bind(texture);
+        ctx.texture.binding2D = texture;
+        ctx.dirty |= kDirtyTexture;
+    });
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const void* pixels) {
+    const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
+    submit([=](Context& ctx) {
+        texImage2D(ctx, target, level, internalFormat, width, height, border, format, type, rgba);
+    });
+}
+
+void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height,
+                     GLenum format, GLenum type, const void* pixels) {
+    const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
+    submit([=](Context& ctx) {
+        texSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, rgba);
+    });
+}
+
+} // extern "C"

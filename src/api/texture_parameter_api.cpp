@@ -1,0 +1,302 @@
+// glTexParameter, glTexEnv and their queries, and glGetTexLevelParameter (GL 1.5 sections 3.8.4,
+// 3.8.13, 6.1.4) for GL_TEXTURE_2D and the environment of unit 0. Scalar and vector forms share one
+// path over float values; integer colours are normalized as section 2.14 says (i / (2^31 - 1)).
+
+#include "context/submit.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+
+using namespace swgl;
+using namespace swgl::context;
+
+namespace {
+
+using Values = std::array<float, 4>;
+
+float clamp01(float value) {
+    return std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
+}
+float normalizedInt(GLint value) {
+    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
+}
+GLint toNormalizedInt(float value) {
+    return static_cast<GLint>(std::lround(static_cast<double>(clamp01(value)) * INT_MAX));
+}
+
+bool isMinFilter(GLenum filter) {
+    constexpr GLenum kFilters[] = {GL_NEAREST,
+                                   GL_LINEAR,
+                                   GL_NEAREST_MIPMAP_NEAREST,
+                                   GL_LINEAR_MIPMAP_NEAREST,
+                                   GL_NEAREST_MIPMAP_LINEAR,
+                                   GL_LINEAR_MIPMAP_LINEAR};
+    return std::find(std::begin(kFilters), std::end(kFilters), filter) != std::end(kFilters);
+}
+
+bool isWrapMode(GLenum wrap) {
+    constexpr GLenum kModes[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
+                                 GL_MIRRORED_REPEAT};
+    return std::find(std::begin(kModes), std::end(kModes), wrap) != std::end(kModes);
+}
+
+bool isEnvMode(GLenum mode) {
+    return mode == GL_MODULATE || mode == GL_REPLACE || mode == GL_DECAL || mode == GL_BLEND ||
+           mode == GL_ADD;
+}
+
+// Stores an enum-valued parameter if `accept` takes it.
+bool setEnum(Context& ctx, GLenum& field, float value, bool (*accept)(GLenum)) {
+    const bool integral = value >= 0.0f && value < 65536.0f; // enums are small; also rejects NaN
+    const GLenum name = integral ? static_cast<GLenum>(value) : GL_NONE;
+    if (!accept(name)) return setError(ctx, GL_INVALID_ENUM), false;
+    field = name;
+    return true;
+}
+
+void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& values, bool isVector) {
+    if (rejectInsideBeginEnd(ctx)) return;
+    if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+    TextureObject& texture = ctx.textures.bind(ctx.texture.binding2D);
+    bool stored = true;
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+        stored = setEnum(ctx, texture.minFilter, values[0], isMinFilter);
+        break;
+    case GL_TEXTURE_MAG_FILTER:
+        stored = setEnum(ctx, texture.magFilter, values[0],
+                         [](GLenum f) { return f == GL_NEAREST || f == GL_LINEAR; });
+        break;
+    case GL_TEXTURE_WRAP_S:
+        stored = setEnum(ctx, texture.wrapS, values[0], isWrapMode);
+        break;
+    case GL_TEXTURE_WRAP_T:
+        stored = setEnum(ctx, texture.wrapT, values[0], isWrapMode);
+        break;
+    case GL_TEXTURE_PRIORITY:
+        texture.priority = clamp01(values[0]);
+        break;
+    case GL_TEXTURE_BORDER_COLOR:
+        if (!isVector) return setError(ctx, GL_INVALID_ENUM);
+        for (int c = 0; c < 4; ++c)
+            texture.borderColor[c] = clamp01(values[c]);
+        break;
+    default:
+        return setError(ctx, GL_INVALID_ENUM);
+    }
+    if (stored) ctx.dirty |= kDirtyTexture;
+}
+
+void texEnv(Context& ctx, GLenum target, GLenum pname, const Values& values, bool isVector) {
+    if (rejectInsideBeginEnd(ctx)) return;
+    if (target != GL_TEXTURE_ENV) return setError(ctx, GL_INVALID_ENUM);
+    if (pname == GL_TEXTURE_ENV_MODE) {
+        if (!setEnum(ctx, ctx.texture.envMode, values[0], isEnvMode)) return;
+    } else if (pname == GL_TEXTURE_ENV_COLOR && isVector) {
+        ctx.texture.envColor = {clamp01(values[0]), clamp01(values[1]), clamp01(values[2]),
+                                clamp01(values[3])};
+    } else {
+        return setError(ctx, GL_INVALID_ENUM);
+    }
+    ctx.dirty |= kDirtyTexture;
+}
+
+Values fromFloats(const GLfloat* params, int count) {
+    Values values{};
+    for (int i = 0; params && i < count; ++i)
+        values[i] = params[i];
+    return values;
+}
+
+// Integer parameters: colours normalized, everything else (enums, priority) taken as the number.
+Values fromInts(const GLint* params, bool isColor) {
+    Values values{};
+    for (int i = 0; params && i < (isColor ? 4 : 1); ++i)
+        values[i] = isColor ? normalizedInt(params[i]) : static_cast<float>(params[i]);
+    return values;
+}
+
+// What a query reads: how many values, whether they are a colour, and the values as floats.
+struct QueryResult {
+    int count = 0;
+    bool isColor = false;
+    Values values{};
+};
+
+QueryResult queryTexParameter(const TextureObject& texture, GLenum pname) {
+    const auto one = [](float value) { return QueryResult{1, false, {value, 0, 0, 0}}; };
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+        return one(static_cast<float>(texture.minFilter));
+    case GL_TEXTURE_MAG_FILTER:
+        return one(static_cast<float>(texture.magFilter));
+    case GL_TEXTURE_WRAP_S:
+        return one(static_cast<float>(texture.wrapS));
+    case GL_TEXTURE_WRAP_T:
+        return one(static_cast<float>(texture.wrapT));
+    case GL_TEXTURE_PRIORITY:
+        return one(texture.priority);
+    case GL_TEXTURE_RESIDENT:
+        return one(1.0f);
+    case GL_TEXTURE_BORDER_COLOR: {
+        const float* c = texture.borderColor;
+        return QueryResult{4, true, {c[0], c[1], c[2], c[3]}};
+    }
+    default:
+        return {};
+    }
+}
+
+QueryResult queryTexEnv(const Context& ctx, GLenum pname) {
+    if (pname == GL_TEXTURE_ENV_MODE) return {1, false, {static_cast<float>(ctx.texture.envMode), 0, 0, 0}};
+    if (pname == GL_TEXTURE_ENV_COLOR) {
+        const Vec4& c = ctx.texture.envColor;
+        return {4, true, {c.x, c.y, c.z, c.w}};
+    }
+    return {};
+}
+
+// Table 6.17: sizes are the 8 bits every channel is stored with, 0 for channels the format lacks.
+float channelSize(const TextureImage& image, GLenum pname) {
+    using raster::TextureBaseFormat;
+    const TextureBaseFormat base = image.baseFormat;
+    const bool rgb = base == TextureBaseFormat::Rgb || base == TextureBaseFormat::Rgba;
+    const bool alpha = base == TextureBaseFormat::Alpha || base == TextureBaseFormat::LuminanceAlpha ||
+                       base == TextureBaseFormat::Rgba;
+    const bool luminance = base == TextureBaseFormat::Luminance || base == TextureBaseFormat::LuminanceAlpha;
+    switch (pname) {
+    case GL_TEXTURE_RED_SIZE:
+    case GL_TEXTURE_GREEN_SIZE:
+    case GL_TEXTURE_BLUE_SIZE:
+        return rgb ? 8.0f : 0.0f;
+    case GL_TEXTURE_ALPHA_SIZE:
+        return alpha ? 8.0f : 0.0f;
+    case GL_TEXTURE_LUMINANCE_SIZE:
+        return luminance ? 8.0f : 0.0f;
+    case GL_TEXTURE_INTENSITY_SIZE:
+        return base == TextureBaseFormat::Intensity ? 8.0f : 0.0f;
+    default:
+        return -1.0f;
+    }
+}
+
+QueryResult queryLevelParameter(const TextureImage& image, GLenum pname) {
+    const auto one = [](float value) { return QueryResult{1, false, {value, 0, 0, 0}}; };
+    switch (pname) {
+    case GL_TEXTURE_WIDTH:
+        return one(static_cast<float>(image.width));
+    case GL_TEXTURE_HEIGHT:
+        return one(static_cast<float>(image.height));
+    case GL_TEXTURE_BORDER:
+        return one(0.0f);
+    case GL_TEXTURE_INTERNAL_FORMAT:
+        return one(static_cast<float>(image.internalFormat));
+    default: {
+        const float size = channelSize(image, pname);
+        return size < 0.0f ? QueryResult{} : one(image.defined() ? size : 0.0f);
+    }
+    }
+}
+
+// Writes a query's values as floats or as integers (colours normalized to the integer range).
+void writeResult(const QueryResult& result, GLfloat* floats, GLint* ints) {
+    for (int i = 0; i < result.count; ++i) {
+        if (floats) floats[i] = result.values[i];
+        if (ints)
+            ints[i] =
+                result.isColor ? toNormalizedInt(result.values[i]) : static_cast<GLint>(result.values[i]);
+    }
+}
+
+void getTexParameter(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        const QueryResult result = queryTexParameter(ctx.textures.bind(ctx.texture.binding2D), pname);
+        if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
+        writeResult(result, floats, ints);
+    });
+}
+
+void getTexEnv(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        const QueryResult result = target == GL_TEXTURE_ENV ? queryTexEnv(ctx, pname) : QueryResult{};
+        if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
+        writeResult(result, floats, ints);
+    });
+}
+
+void getTexLevelParameter(GLenum target, GLint level, GLenum pname, GLfloat* floats, GLint* ints) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE);
+        const TextureImage& image = ctx.textures.bind(ctx.texture.binding2D).levels[level];
+        const QueryResult result = queryLevelParameter(image, pname);
+        if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
+        writeResult(result, floats, ints);
+    });
+}
+
+} // namespace
+
+extern "C" {
+
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
+    submit([=](Context& ctx) { texParameter(ctx, target, pname, {param, 0, 0, 0}, false); });
+}
+void glTexParameteri(GLenum target, GLenum pname, GLint param) {
+    submit([=](Context& ctx) {
+        texParameter(ctx, target, pname, {static_cast<float>(param), 0, 0, 0}, false);
+    });
+}
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+    const Values values = fromFloats(params, pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1);
+    submit([=](Context& ctx) { texParameter(ctx, target, pname, values, true); });
+}
+void glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
+    const Values values = fromInts(params, pname == GL_TEXTURE_BORDER_COLOR);
+    submit([=](Context& ctx) { texParameter(ctx, target, pname, values, true); });
+}
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
+    getTexParameter(target, pname, params, nullptr);
+}
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
+    getTexParameter(target, pname, nullptr, params);
+}
+
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+    submit([=](Context& ctx) { texEnv(ctx, target, pname, {param, 0, 0, 0}, false); });
+}
+void glTexEnvi(GLenum target, GLenum pname, GLint param) {
+    submit([=](Context& ctx) { texEnv(ctx, target, pname, {static_cast<float>(param), 0, 0, 0}, false); });
+}
+void glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+    const Values values = fromFloats(params, pname == GL_TEXTURE_ENV_COLOR ? 4 : 1);
+    submit([=](Context& ctx) { texEnv(ctx, target, pname, values, true); });
+}
+void glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
+    const Values values = fromInts(params, pname == GL_TEXTURE_ENV_COLOR);
+    submit([=](Context& ctx) { texEnv(ctx, target, pname, values, true); });
+}
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
+    getTexEnv(target, pname, params, nullptr);
+}
+void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
+    getTexEnv(target, pname, nullptr, params);
+}
+
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+    getTexLevelParameter(target, level, pname, params, nullptr);
+}
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+    getTexLevelParameter(target, level, pname, nullptr, params);
+}
+
+} // extern "C"
