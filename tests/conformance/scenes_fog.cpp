@@ -8,6 +8,10 @@ namespace conformance {
 
 namespace {
 
+// Odd sizes everywhere below keep edges off pixel centres, where the two Mesa drivers break ties
+// differently.
+constexpr float kFloorY = -1.41f;
+
 // A checkered floor from near the camera to far away (eye z from about -2.5 to -38), in vertex
 // colours: each cell is one flat colour, drawn as two triangles.
 void drawRecedingFloor() {
@@ -15,12 +19,12 @@ void drawRecedingFloor() {
     glBegin(GL_TRIANGLES);
     for (int row = 0; row < kRows; ++row) {
         for (int column = 0; column < kColumns; ++column) {
-            const float x0 = -6 + 1.5f * float(column), x1 = x0 + 1.5f;
-            const float z0 = -2.5f - 1.5f * float(row), z1 = z0 - 1.5f;
+            const float x0 = -6.1f + 1.53f * float(column), x1 = x0 + 1.53f;
+            const float z0 = -2.37f - 1.53f * float(row), z1 = z0 - 1.53f;
             setPaletteColour((row + column) % 2 == 0 ? 8 : 2 + column % 3);
             const float corners[6][2] = {{x0, z0}, {x1, z0}, {x1, z1}, {x0, z0}, {x1, z1}, {x0, z1}};
             for (const auto& corner : corners)
-                glVertex3f(corner[0], -1.4f, corner[1]);
+                glVertex3f(corner[0], kFloorY, corner[1]);
         }
     }
     glEnd();
@@ -29,13 +33,13 @@ void drawRecedingFloor() {
 // Three unlit towers at growing distance, so fog on vertical surfaces is seen too.
 void drawTowers() {
     for (int i = 0; i < 3; ++i) {
-        const float x = -2.5f + 2.5f * float(i), z = -5.0f - 8.0f * float(i);
+        const float x = -1.3f + 2.1f * float(i), z = -5.1f - 7.9f * float(i);
         setPaletteColour(4 + i);
         glBegin(GL_TRIANGLE_STRIP);
-        glVertex3f(x - 0.6f, -1.4f, z);
-        glVertex3f(x + 0.6f, -1.4f, z);
-        glVertex3f(x - 0.6f, 1.5f, z);
-        glVertex3f(x + 0.6f, 1.5f, z);
+        glVertex3f(x - 0.61f, kFloorY, z);
+        glVertex3f(x + 0.61f, kFloorY, z);
+        glVertex3f(x - 0.61f, 1.53f, z);
+        glVertex3f(x + 0.61f, 1.53f, z);
         glEnd();
     }
 }
@@ -154,10 +158,10 @@ void fogWithBlending(const Canvas& canvas) {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glColor4f(0.9f, 0.1f, 0.2f, 0.5f);
     glBegin(GL_TRIANGLE_STRIP);
-    glVertex3f(-3, -1, -4);
-    glVertex3f(3, -1, -16);
-    glVertex3f(-3, 2, -4);
-    glVertex3f(3, 2, -16);
+    glVertex3f(-3.07f, -1.03f, -4.1f);
+    glVertex3f(3.04f, -0.97f, -15.8f);
+    glVertex3f(-3.02f, 2.06f, -4.1f);
+    glVertex3f(3.09f, 2.01f, -15.8f);
     glEnd();
 }
 

@@ -91,7 +91,7 @@ void lightDirectional(const Canvas& canvas) {
 void lightPositional(const Canvas& canvas) {
     beginLit(canvas);
     shinyGreyMaterial();
-    setLight(GL_LIGHT0, GL_POSITION, -2.5f, 2.5f, -8.5f, 1);
+    setLight(GL_LIGHT0, GL_POSITION, -2.3f, 1.9f, -4.6f, 1);
     glEnable(GL_LIGHT0);
     sphereAndWall();
 }
@@ -171,13 +171,21 @@ void viewerLocal(const Canvas& canvas) {
     viewerRow(canvas, true);
 }
 
-// Only the global ambient term lights the scene (a coloured one); light 0 stays off.
+// Only the global ambient term lights the scene (a coloured one); light 0 stays off. The sphere and the
+// torus have ambient materials of their own, so each shows the product of the two.
 void globalAmbient(const Canvas& canvas) {
     beginLit(canvas);
     shinyGreyMaterial();
-    setMaterial(GL_FRONT, GL_AMBIENT, 0.9f, 0.7f, 0.5f, 1);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, std::array<GLfloat, 4>{0.6f, 0.3f, 0.8f, 1}.data());
-    sphereAndWall();
+    setMaterial(GL_FRONT, GL_AMBIENT, 0.9f, 0.7f, 0.5f, 1);
+    glPushMatrix();
+    glTranslatef(-1.2f, 0.2f, -7);
+    drawSphere(1.4f, 28, 20);
+    glPopMatrix();
+    setMaterial(GL_FRONT, GL_AMBIENT, 0.4f, 1, 0.6f, 1);
+    glTranslatef(1.4f, -0.3f, -6);
+    glRotatef(50, 1, 0, 0);
+    drawTorus(0.9f, 0.35f, 28, 14);
 }
 
 // Global ambient next to a dim light: the ambient term is added to the light's.
@@ -237,7 +245,10 @@ void oneSidedCylinder(const Canvas& canvas) {
     beginLit(canvas);
     frontBackMaterials();
     setLight(GL_LIGHT0, GL_POSITION, 0.2f, 0.9f, 1, 0);
+    setLight(GL_LIGHT1, GL_POSITION, -0.3f, -0.2f, 1, 0);
+    setLight(GL_LIGHT1, GL_DIFFUSE, 0.5f, 0.5f, 0.5f, 1);
     glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
     openCylinder(50);
 }
 
@@ -337,8 +348,12 @@ void twoSidedSeparateSpecular(const Canvas& canvas) {
     frontBackMaterials();
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
-    setLight(GL_LIGHT0, GL_POSITION, -0.3f, 1, 0.8f, 0);
+    setLight(GL_LIGHT0, GL_POSITION, 0.2f, 0.9f, 1, 0);
+    setLight(GL_LIGHT1, GL_POSITION, -0.5f, -0.3f, 1, 0);
+    setLight(GL_LIGHT1, GL_DIFFUSE, 0.4f, 0.4f, 0.4f, 1);
+    setLight(GL_LIGHT1, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1);
     glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
     openCylinder(40);
 }
 

@@ -28,18 +28,20 @@ void drawFloor() {
     glPopMatrix();
 }
 
-// A spot hanging above the floor, aimed slightly off the vertical (an exact axis would make ties).
+// A spot hanging above the far part of the floor, aimed down and back towards the camera: the
+// half-space of a 90 degree cutoff then crosses the floor, so 90 and 180 differ. No axis-aligned
+// direction, which would make ties.
 void spotOnFloor(const Canvas& canvas, float cutoff, float exponent) {
     beginSpotScene(canvas);
-    setLight(GL_LIGHT0, GL_POSITION, 0.3f, 1.8f, -8.2f, 1);
-    setLight(GL_LIGHT0, GL_SPOT_DIRECTION, 0.12f, -1, -0.31f, 0);
+    setLight(GL_LIGHT0, GL_POSITION, 0.3f, 1.6f, -11.5f, 1);
+    setLight(GL_LIGHT0, GL_SPOT_DIRECTION, 0.1f, -0.6f, 0.5f, 0);
     glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
     glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, exponent);
     glEnable(GL_LIGHT0);
     drawFloor();
     glPushMatrix();
-    glTranslatef(-0.9f, -0.6f, -8.6f);
-    drawSphere(0.6f, 24, 16);
+    glTranslatef(-1.0f, 0.9f, -12.3f); // behind the light's 90 degree half-space
+    drawSphere(0.5f, 24, 16);
     glPopMatrix();
 }
 

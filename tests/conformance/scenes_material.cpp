@@ -62,15 +62,15 @@ void colourMaterialScene(const Canvas& canvas, GLenum face, GLenum mode, bool tw
     for (int i = 0; i < 3; ++i) {
         glColor4f(colours[i][0], colours[i][1], colours[i][2], 1);
         glPushMatrix();
-        glTranslatef(-2.7f + 2.7f * float(i), 0.6f, -7);
-        drawSphere(1.15f, 24, 16);
+        glTranslatef(-2.1f + 2.1f * float(i), 0.75f, -7);
+        drawSphere(0.9f, 24, 16);
         glPopMatrix();
     }
     glColor3f(0.9f, 0.8f, 0.2f);
-    glTranslatef(0, -1.6f, -6.5f);
-    glRotatef(60, 1, 0, 0);
-    glRotatef(90, 0, 0, 1);
-    drawOpenCylinder(0.7f, 2.2f, 24, 4);
+    glTranslatef(0.3f, -1.3f, -6.5f);
+    glRotatef(55, 1, 0, 0);
+    glRotatef(-15, 0, 0, 1);
+    drawOpenCylinder(0.8f, 0.6f, 24, 3);
 }
 
 void colourMaterialAmbient(const Canvas& canvas) {
