@@ -27,3 +27,11 @@ add_test(NAME generated_files_up_to_date
 add_executable(arrays_api_test arrays_test.cpp)
 target_link_libraries(arrays_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(arrays_api_test)
+
+# State queries, errors and glReadPixels through libswgl, one OSMesa context per test.
+find_package(Threads REQUIRED)
+foreach(get_test state_test errors_test readpixels_test)
+  add_executable(${get_test} ${get_test}.cpp)
+  target_link_libraries(${get_test} PRIVATE swgl GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(${get_test})
+endforeach()
