@@ -29,6 +29,7 @@ add_compile_definitions(GL_GLEXT_PROTOTYPES)
 
 add_subdirectory(src/math)
 add_subdirectory(src/raster)
+add_subdirectory(src/lighting)
 add_subdirectory(src/geometry)
 add_subdirectory(src/context)
 add_subdirectory(src/api)
@@ -39,7 +40,7 @@ add_library(swgl SHARED src/platform/core_library.cpp)
 set_target_properties(swgl PROPERTIES SOVERSION 0 OUTPUT_NAME swgl)
 target_link_libraries(swgl PRIVATE
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,swgl_api,swgl_platform>"
-  swgl_context swgl_geometry swgl_raster swgl_math)
+  swgl_context swgl_geometry swgl_lighting swgl_raster swgl_math)
 target_link_options(swgl PRIVATE
   -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/exports.map -Wl,--no-undefined -Wl,-Bsymbolic)
 set_target_properties(swgl PROPERTIES LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/exports.map)

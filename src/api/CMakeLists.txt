@@ -17,8 +17,10 @@ set(SWGL_API_SUPPORT_SOURCES
 set(SWGL_API_ENTRY_POINT_SOURCES
   array_api.cpp
   enable_api.cpp
+  fog_api.cpp
   get_api.cpp
   fragment_api.cpp
+  lighting_api.cpp
   list_api.cpp
   matrix_api.cpp
   pixel_api.cpp

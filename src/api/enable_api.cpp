@@ -18,6 +18,7 @@ void setCapability(GLenum name, bool enabled) {
         if (flag == enabled) return;
         flag = enabled;
         ctx.dirty |= capability->dirtyBits;
+        if (name == GL_COLOR_MATERIAL) trackColorMaterial(ctx); // takes the current colour at once
     });
 }
 

@@ -3,6 +3,7 @@
 #include "context/submit.h"
 
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -159,9 +160,10 @@ void glPolygonOffset(GLfloat factor, GLfloat units) {
 void glShadeModel(GLenum mode) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (mode != GL_FLAT && mode != GL_SMOOTH) return setError(ctx, GL_INVALID_ENUM);
+        // GL_PHONG_WIN (GL_WIN_phong_shading) lights every fragment from the interpolated normal.
+        if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN) return setError(ctx, GL_INVALID_ENUM);
         ctx.lighting.shadeModel = mode;
-        ctx.dirty |= kDirtyRaster;
+        ctx.dirty |= kDirtyRaster | kDirtyLighting;
     });
 }
 
@@ -231,6 +233,7 @@ void glHint(GLenum target, GLenum mode) {
         case GL_LINE_SMOOTH_HINT: ctx.hints.lineSmooth = mode; break;
         case GL_POLYGON_SMOOTH_HINT: ctx.hints.polygonSmooth = mode; break;
         case GL_FOG_HINT: ctx.hints.fog = mode; break;
+        case GL_PHONG_HINT_WIN: ctx.hints.phong = mode; break;
         default: setError(ctx, GL_INVALID_ENUM);
         }
     });

@@ -24,7 +24,10 @@ void vertex(float x, float y, float z, float w) {
 }
 
 void color(float r, float g, float b, float a) {
-    submit([=](Context& ctx) { ctx.current.color = {r, g, b, a}; });
+    submit([=](Context& ctx) {
+        ctx.current.color = {r, g, b, a};
+        trackColorMaterial(ctx);
+    });
 }
 
 void normal(float x, float y, float z) {

@@ -7,9 +7,9 @@ add_library(swgl_context STATIC
   derive_texture.cpp
   display_list.cpp
   framebuffer.cpp
+  get_table.cpp
   texture_objects.cpp
   texture_unpack.cpp
-  get_table.cpp
   validate.cpp
 )
 target_link_libraries(swgl_context PUBLIC swgl_geometry swgl_raster swgl_math)

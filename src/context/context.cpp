@@ -2,8 +2,12 @@
 
 namespace swgl::context {
 
-Context::Context() {
-    batch.clear();
+Context::Context() { batch.clear(); }
+
+// Light 0 is white by default; the others are black (GL 1.5 table 6.12).
+LightingState::LightingState() {
+    lights[0].diffuse = {1, 1, 1, 1};
+    lights[0].specular = {1, 1, 1, 1};
 }
 
 MatrixStack& Context::currentMatrixStack() {
@@ -12,6 +16,14 @@ MatrixStack& Context::currentMatrixStack() {
     case GL_TEXTURE: return textureMatrix;
     default: return modelview;
     }
+}
+
+void trackColorMaterial(Context& ctx) {
+    LightingState& state = ctx.lighting;
+    if (!state.colorMaterial) return;
+    const lighting::ColorMaterial& tracking = state.colorMaterialTracking;
+    if (tracking.front) lighting::applyColorMaterial(tracking.property, ctx.current.color, state.material[0]);
+    if (tracking.back) lighting::applyColorMaterial(tracking.property, ctx.current.color, state.material[1]);
 }
 
 void setError(Context& ctx, GLenum error) {

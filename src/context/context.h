@@ -25,6 +25,8 @@ enum DirtyBit : uint32_t {
     kDirtyRaster = 1u << 3,      // depth, masks, scissor, shade model: the RasterState
     kDirtyPolygon = 1u << 4,     // culling, front face, polygon mode
     kDirtyFramebuffer = 1u << 5, // the drawing surface changed
+    kDirtyLighting = 1u << 6,    // lights, materials, light model, colour material, shade model
+    kDirtyFog = 1u << 7,         // fog parameters and enable
     kDirtyTexture = 1u << 12,    // texture objects, binding, environment, texture matrix (bit kept apart)
     kDirtyAll = ~0u,
 };
@@ -88,6 +90,10 @@ struct Context {
 
 // Records `error` unless an earlier one is still pending.
 void setError(Context& ctx, GLenum error);
+
+// With GL_COLOR_MATERIAL on, the current colour replaces the tracked material properties
+// (GL 1.5 section 2.14.3); called whenever the current colour or the tracking changes.
+void trackColorMaterial(Context& ctx);
 
 // Brings ctx.pipeline up to date with the state (validate.cpp).
 void validate(Context& ctx);

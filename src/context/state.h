@@ -4,9 +4,11 @@
 
 #include "math/mat4.h"
 #include "math/vec.h"
+#include "lighting/lighting_state.h"
 #include "raster/raster.h"
 
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/glext.h>
 
 #include <array>
@@ -66,10 +68,10 @@ struct ColorBufferState {
 struct StencilState {
     bool test = false;
     int clearValue = 0;
-    uint32_t writeMask = 0xFFFFFFFFu;
+    uint32_t writeMask = 0xFFu; // all stencil bits; Mesa 22 reports 255 by default (measured)
     GLenum func = GL_ALWAYS;
     int ref = 0;                      // stored as given; clamped to [0, 2^bits - 1] when used
-    uint32_t valueMask = 0xFFFFFFFFu;
+    uint32_t valueMask = 0xFFu; // all stencil bits; Mesa 22 reports 255 by default (measured)
     GLenum fail = GL_KEEP, depthFail = GL_KEEP, depthPass = GL_KEEP;
 };
 
@@ -89,17 +91,29 @@ struct PolygonState {
     float offsetFactor = 0, offsetUnits = 0;
 };
 
-constexpr int kMaxLights = 8;
+constexpr int kMaxLights = lighting::kMaxLights;
 
 struct LightingState {
+    LightingState();
     GLenum shadeModel = GL_SMOOTH;
     bool lighting = false;
     bool lightEnabled[kMaxLights] = {};
     bool colorMaterial = false;
+    GLenum colorMaterialFace = GL_FRONT_AND_BACK; // as given to glColorMaterial, for glGet
+    GLenum colorMaterialMode = GL_AMBIENT_AND_DIFFUSE;
+    lighting::ColorMaterial colorMaterialTracking;
+    lighting::Material material[2]; // front, back
+    lighting::Light lights[kMaxLights];
+    lighting::LightModel model;
 };
 
 struct FogState {
     bool enabled = false;
+    GLenum mode = GL_EXP;
+    float density = 1, start = 0, end = 1;
+    Vec4 color{0, 0, 0, 0};
+    float index = 0;
+    GLenum coordinateSource = GL_FRAGMENT_DEPTH;
 };
 
 struct TextureState {
@@ -123,6 +137,7 @@ struct HintState {
     GLenum lineSmooth = GL_DONT_CARE;
     GLenum polygonSmooth = GL_DONT_CARE;
     GLenum fog = GL_DONT_CARE;
+    GLenum phong = GL_DONT_CARE; // GL_PHONG_HINT_WIN
 };
 
 // glPixelStore's pack and unpack parameters (table 6.17).

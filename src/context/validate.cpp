@@ -1,7 +1,11 @@
 #include "context/context.h"
+
+#include <GL/glext.h>
 #include "context/derive_fragment.h"
+#include "context/derive_texture.h"
 
 #include <algorithm>
+#include <cmath>
 
 // validate(): the one place that turns GL state into the derived PipelineState. Each product below is
 // listed once, with exactly the dirty bits it depends on.
@@ -42,7 +46,6 @@ void deriveRasterState(const Context& ctx, raster::RasterState& raster) {
     raster.scissor = {ctx.scissor.x, ctx.scissor.y, ctx.scissor.width, ctx.scissor.height};
     raster.flatShading = ctx.lighting.shadeModel == GL_FLAT;
     raster.perspectiveCorrect = true; // llvmpipe interpolates perspective-correctly whatever the hint
-    raster.numVaryings = geometry::kVaryingCount;
     raster.colorVarying = geometry::kColorVarying;
     deriveFragmentState(ctx, raster);
 }
@@ -60,6 +63,71 @@ void deriveUserClipPlanes(const Context& ctx, geometry::ClipPlanes& planes) {
         planes.userPlanes[i] = invertible ? inverseProjection.transformRow(ctx.transform.eyeClipPlanes[i])
                                           : ctx.transform.eyeClipPlanes[i];
     }
+}
+
+// The vertex lighting stage: prepared lights, materials, the normal transform (GL 1.5 section 2.11.3).
+void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
+    geometry::VertexLighting& lighting = pipeline.lighting;
+    const LightingState& state = ctx.lighting;
+    lighting.enabled = state.lighting;
+    lighting.perPixel = state.shadeModel == GL_PHONG_WIN;
+    if (!lighting.enabled) return;
+    lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model, state.colorMaterial,
+                                                  state.colorMaterialTracking);
+    lighting.material[0] = state.material[0];
+    lighting.material[1] = state.material[1];
+    Mat4 inverseModelview = Mat4::identity();
+    ctx.modelview.top().inverse(&inverseModelview);
+    lighting.normalMatrix = inverseModelview.transposed();
+    lighting.normalize = ctx.transform.normalize;
+    lighting.rescaleNormal = ctx.transform.rescaleNormal;
+    // GL 1.5 equation 2.1: f = 1 / sqrt(m31^2 + m32^2 + m33^2) over the inverse modelview's third row.
+    const float rowLengthSquared = inverseModelview.at(2, 0) * inverseModelview.at(2, 0) +
+                                   inverseModelview.at(2, 1) * inverseModelview.at(2, 1) +
+                                   inverseModelview.at(2, 2) * inverseModelview.at(2, 2);
+    lighting.rescaleFactor = rowLengthSquared > 0.0f ? 1.0f / std::sqrt(rowLengthSquared) : 1.0f;
+
+    lighting::PerPixelLighting& perPixel = pipeline.perPixelLighting;
+    perPixel.prepared = lighting.prepared;
+    perPixel.material[0] = lighting.material[0];
+    perPixel.material[1] = lighting.material[1];
+    perPixel.colorVarying = geometry::kColorVarying;
+    perPixel.eyePositionVarying = geometry::kEyePositionVarying;
+    perPixel.eyeNormalVarying = geometry::kEyeNormalVarying;
+    perPixel.backFaceVarying = geometry::kBackFaceVarying;
+}
+
+raster::FogParams deriveFog(const FogState& fog) {
+    raster::FogParams params;
+    params.enabled = fog.enabled;
+    params.mode = fog.mode == GL_LINEAR ? raster::FogMode::Linear
+                  : fog.mode == GL_EXP2 ? raster::FogMode::Exp2
+                                        : raster::FogMode::Exp;
+    params.density = fog.density;
+    params.start = fog.start;
+    params.end = fog.end;
+    const float color[4] = {fog.color.x, fog.color.y, fog.color.z, fog.color.w};
+    std::copy_n(color, 4, params.color);
+    return params;
+}
+
+// Which varyings are carried and which per-fragment stages run, from lighting, fog and texturing.
+void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
+    const geometry::VertexLighting& lighting = pipeline.lighting;
+    raster::FragmentShading& shading = pipeline.raster.shading;
+    pipeline.fog = ctx.fog.enabled;
+    shading.fog = deriveFog(ctx.fog);
+    shading.primaryVarying = geometry::kColorVarying;
+    shading.fogDistanceVarying = geometry::kFogDistanceVarying;
+    const bool separateSpecular = lighting.enabled && lighting.prepared.separateSpecular;
+    shading.secondaryVarying = separateSpecular ? geometry::kSecondaryColorVarying : -1;
+    const bool perPixel = lighting.enabled && lighting.perPixel;
+    shading.lightFragment = perPixel ? lighting::lightFragment : nullptr;
+    shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
+    shading.enabled = ctx.fog.enabled || separateSpecular || perPixel || shading.texture.enabled;
+    const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
+    pipeline.clipVaryingCount = (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
+    pipeline.raster.numVaryings = perPixel ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
 }
 
 } // namespace
@@ -90,6 +158,15 @@ void validate(Context& ctx) {
         pipeline.frontMode = toPolygonMode(ctx.polygon.frontMode);
         pipeline.backMode = toPolygonMode(ctx.polygon.backMode);
     }
+    if (ctx.dirty & (kDirtyLighting | kDirtyTransform)) deriveLighting(ctx, pipeline);
+    if (ctx.dirty & kDirtyTransform) {
+        pipeline.textureMatrix = ctx.textureMatrix.top();
+        pipeline.textureMatrixIsIdentity = pipeline.textureMatrix.isIdentity();
+    }
+    // Texturing first: deriveShading ORs shading.texture.enabled into shading.enabled.
+    if (ctx.dirty & (kDirtyTexture | kDirtyRaster)) deriveTextureStage(ctx, pipeline.raster.shading);
+    if (ctx.dirty & (kDirtyLighting | kDirtyFog | kDirtyRaster | kDirtyTransform | kDirtyTexture))
+        deriveShading(ctx, pipeline);
     if (ctx.dirty & kDirtyFramebuffer)
         pipeline.framebuffer = ctx.drawSurface ? ctx.drawSurface->view() : raster::FramebufferView{};
     ctx.dirty = 0;

@@ -3,4 +3,4 @@ add_library(swgl_geometry STATIC
   pipeline.cpp
   viewport.cpp
 )
-target_link_libraries(swgl_geometry PUBLIC swgl_raster swgl_math)
+target_link_libraries(swgl_geometry PUBLIC swgl_lighting swgl_raster swgl_math)

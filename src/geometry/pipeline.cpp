@@ -3,6 +3,7 @@
 #include "geometry/primitive_assembly.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace swgl::geometry {
@@ -12,31 +13,101 @@ namespace {
 // A clipped triangle has at most 3 + one vertex per clip plane.
 constexpr int kMaxClippedVertices = kMaxClippedTriangleVertices;
 
-float clamp01(float value) { return std::clamp(value, 0.0f, 1.0f); }
+// Clamp to [0, 1] with NaN going to 0, so no NaN reaches a pixel.
+float clamp01(float value) { return value > 0.0f ? std::min(value, 1.0f) : 0.0f; }
 
-// Per-vertex work: object space to clip space, clip codes, varyings.
+void storeColor(float* varyings, const Vec4& color) {
+    varyings[0] = clamp01(color.x);
+    varyings[1] = clamp01(color.y);
+    varyings[2] = clamp01(color.z);
+    varyings[3] = clamp01(color.w);
+}
+
+void storeVec3(float* varyings, const Vec3& value) {
+    varyings[0] = value.x;
+    varyings[1] = value.y;
+    varyings[2] = value.z;
+}
+
+// The eye-space normal as lighting uses it (GL 1.5 section 2.11.3): inverse-transpose transform, then
+// GL_NORMALIZE or else GL_RESCALE_NORMAL.
+Vec3 eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
+    const Vec4 transformed = lighting.normalMatrix.transform({objectNormal.x, objectNormal.y, objectNormal.z, 0});
+    Vec3 normal{transformed.x, transformed.y, transformed.z};
+    if (lighting.normalize) return normalize(normal);
+    if (lighting.rescaleNormal) return normal * lighting.rescaleFactor;
+    return normal;
+}
+
+// Walks a batch's glMaterial changes in vertex order.
+class MaterialCursor {
+  public:
+    MaterialCursor(const VertexBatch& batch, const VertexLighting& lighting) : batch_(batch), lighting_(lighting) {}
+    const lighting::Material& material(int vertex, int face) {
+        const auto& changes = batch_.materialChanges;
+        if (changes.empty()) return lighting_.material[face];
+        while (next_ < changes.size() && changes[next_].firstVertex <= vertex) ++next_;
+        const MaterialChange& change = changes[next_ - 1];
+        return face == 0 ? change.front : change.back;
+    }
+
+  private:
+    const VertexBatch& batch_;
+    const VertexLighting& lighting_;
+    size_t next_ = 0;
+};
+
+void lightVertex(const VertexLighting& lighting, const lighting::Material& front, const lighting::Material& back,
+                 const Vec3& eyePos, const Vec3& eyeNormal, const Vec4& vertexColor, float* varyings) {
+    const lighting::PreparedLighting& prepared = lighting.prepared;
+    const lighting::LitColor lit = lighting::evaluateLighting(
+        prepared, lighting::effectiveMaterial(prepared, front, false, vertexColor), eyePos, eyeNormal);
+    storeColor(varyings + kColorVarying, lit.primary);
+    storeColor(varyings + kSecondaryColorVarying, lit.secondary);
+    if (!prepared.twoSide) return;
+    const lighting::LitColor backLit = lighting::evaluateLighting(
+        prepared, lighting::effectiveMaterial(prepared, back, true, vertexColor), eyePos, eyeNormal * -1.0f);
+    storeColor(varyings + kBackColorVarying, backLit.primary);
+    storeColor(varyings + kBackSecondaryVarying, backLit.secondary);
+}
+
+// Per-vertex work: object space to clip space, clip codes, lighting, varyings.
 void transformBatch(const VertexBatch& batch, const PipelineState& state, TransformedBatch& out) {
     const int count = batch.size();
     out.vertices.resize(count);
     out.clipCodes.resize(count);
-    const bool needEyePos =
-        state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye;
+    const VertexLighting& lighting = state.lighting;
+    const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
+    const bool needEyePos = lighting.enabled || state.fog ||
+                            (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
+    MaterialCursor materials(batch, lighting);
     for (int i = 0; i < count; ++i) {
         ClipVertex& vertex = out.vertices[i];
         vertex.clipPos = state.modelviewProjection.transform(batch.objectPos[i]);
         vertex.eyePos = needEyePos ? state.modelview.transform(batch.objectPos[i]) : Vec4{};
-        const Vec4& color = batch.color[i];
-        // Vertex colours are clamped before interpolation (GL 1.5 section 2.14.6).
-        vertex.varyings[kColorVarying + 0] = clamp01(color.x);
-        vertex.varyings[kColorVarying + 1] = clamp01(color.y);
-        vertex.varyings[kColorVarying + 2] = clamp01(color.z);
-        vertex.varyings[kColorVarying + 3] = clamp01(color.w);
-        const Vec4& texCoord = batch.texCoord[i];
-        vertex.varyings[kTexCoordVarying + 0] = texCoord.x;
-        vertex.varyings[kTexCoordVarying + 1] = texCoord.y;
-        vertex.varyings[kTexCoordVarying + 2] = texCoord.z;
-        vertex.varyings[kTexCoordVarying + 3] = texCoord.w;
         vertex.edgeFlag = true;
+        float* varyings = vertex.varyings;
+        std::fill_n(varyings, state.clipVaryingCount, 0.0f);
+        const Vec3 eyePos{vertex.eyePos.x, vertex.eyePos.y, vertex.eyePos.z};
+        if (perVertexLighting) {
+            lightVertex(lighting, materials.material(i, 0), materials.material(i, 1), eyePos,
+                        eyeNormalOf(lighting, batch.normal[i]), batch.color[i], varyings);
+        } else {
+            // Unlit, or lit per pixel: the colour (the colour-material input) is interpolated as is.
+            storeColor(varyings + kColorVarying, batch.color[i]);
+        }
+        if (lighting.enabled && lighting.perPixel) {
+            storeVec3(varyings + kEyePositionVarying, eyePos);
+            storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
+        }
+        const Vec4 texCoord =
+            state.textureMatrixIsIdentity ? batch.texCoord[i] : state.textureMatrix.transform(batch.texCoord[i]);
+        varyings[kTexCoordVarying + 0] = texCoord.x;
+        varyings[kTexCoordVarying + 1] = texCoord.y;
+        varyings[kTexCoordVarying + 2] = texCoord.z;
+        varyings[kTexCoordVarying + 3] = texCoord.w;
+        // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH.
+        if (state.fog) varyings[kFogDistanceVarying] = std::fabs(vertex.eyePos.z);
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
     }
 }
@@ -48,7 +119,7 @@ class PrimitiveSink {
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        raster::RasterVertex window = toWindow(batch_.vertices[index], state_.viewport, kVaryingCount);
+        raster::RasterVertex window = toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
         raster::drawPoint(state_.raster, state_.framebuffer, window);
     }
 
@@ -56,8 +127,8 @@ class PrimitiveSink {
         uint32_t codeA = batch_.clipCodes[line.end[0]], codeB = batch_.clipCodes[line.end[1]];
         if (codeA & codeB) return;
         ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
-        if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, kVaryingCount)) return;
-        drawWindowLine(toWindow(a, state_.viewport, kVaryingCount), toWindow(b, state_.viewport, kVaryingCount),
+        if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
+        drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount), toWindow(b, state_.viewport, state_.clipVaryingCount),
                        provokingVertex(line.provoking));
     }
 
@@ -77,7 +148,7 @@ class PrimitiveSink {
         int count = 3;
         const ClipVertex* polygon = corners;
         if (codeOr) {
-            count = clipPolygon(corners, 3, state_.clipPlanes, kVaryingCount, clipped, kMaxClippedVertices);
+            count = clipPolygon(corners, 3, state_.clipPlanes, state_.clipVaryingCount, clipped, kMaxClippedVertices);
             polygon = clipped;
         }
         if (count < 3) return;
@@ -88,7 +159,7 @@ class PrimitiveSink {
     raster::RasterVertex provokingVertex(int index) const {
         // Only its varyings are used (flat shading), so a provoking vertex outside the view volume is fine.
         raster::RasterVertex vertex{};
-        std::copy_n(batch_.vertices[index].varyings, kVaryingCount, vertex.varyings);
+        std::copy_n(batch_.vertices[index].varyings, state_.clipVaryingCount, vertex.varyings);
         return vertex;
     }
 
@@ -109,9 +180,22 @@ class PrimitiveSink {
 
     bool isFrontFacing(int64_t snappedArea) const { return (snappedArea > 0) == state_.frontFaceCCW; }
 
-    void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped, const raster::RasterVertex& provoking) {
+    // Two-sided lighting (GL 1.5 section 2.14.1): a back-facing polygon takes the back colours, or for
+    // per-pixel lighting is marked so the fragment stage uses the back material and flipped normal.
+    void selectBackFace(raster::RasterVertex& vertex) const {
+        const VertexLighting& lighting = state_.lighting;
+        if (!lighting.enabled || !lighting.prepared.twoSide) return;
+        if (lighting.perPixel) {
+            vertex.varyings[kBackFaceVarying] = 1.0f;
+            return;
+        }
+        std::copy_n(vertex.varyings + kBackColorVarying, 4, vertex.varyings + kColorVarying);
+        std::copy_n(vertex.varyings + kBackSecondaryVarying, 4, vertex.varyings + kSecondaryColorVarying);
+    }
+
+    void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped, raster::RasterVertex provoking) {
         raster::RasterVertex window[kMaxClippedVertices];
-        for (int i = 0; i < count; ++i) window[i] = toWindow(polygon[i], state_.viewport, kVaryingCount);
+        for (int i = 0; i < count; ++i) window[i] = toWindow(polygon[i], state_.viewport, state_.clipVaryingCount);
 
         // Polygon mode and culling need one facing for the whole polygon: the sign of its total area.
         int64_t polygonArea = 0;
@@ -121,6 +205,10 @@ class PrimitiveSink {
             return;
         bool front = isFrontFacing(polygonArea);
         if (isCulled(front)) return;
+        if (!front) {
+            for (int i = 0; i < count; ++i) selectBackFace(window[i]);
+            selectBackFace(provoking);
+        }
         PolygonMode mode = front ? state_.frontMode : state_.backMode;
         if (mode == PolygonMode::Point) {
             for (int i = 0; i < count; ++i)

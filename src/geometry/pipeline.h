@@ -6,6 +6,8 @@
 #include "geometry/clip.h"
 #include "geometry/vertex_batch.h"
 #include "geometry/viewport.h"
+#include "lighting/lighting_model.h"
+#include "lighting/per_pixel_lighting.h"
 #include "math/mat4.h"
 #include "raster/raster.h"
 
@@ -31,10 +33,31 @@ enum class PrimitiveType : uint8_t {
 enum class PolygonMode : uint8_t { Point, Line, Fill };
 enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
 
-// Where each attribute lives among the varyings handed to the rasterizer.
-constexpr int kColorVarying = 0;    // RGBA, clamped to [0, 1]
-constexpr int kTexCoordVarying = 4; // STRQ
-constexpr int kVaryingCount = 8;
+// Where each attribute lives among the varyings. The rasterizer interpolates a prefix of them; the
+// back-face colours are only carried through clipping, until facing picks front or back.
+constexpr int kColorVarying = 0;            // RGBA primary colour (front), clamped to [0, 1]
+constexpr int kTexCoordVarying = 4;         // STRQ
+constexpr int kSecondaryColorVarying = 8;   // RGB(A) specular colour (front), separate specular only
+constexpr int kFogDistanceVarying = 12;     // |z_eye|, the distance fog is computed from
+constexpr int kBackColorVarying = 13;       // two-sided lighting: the back face's primary colour
+constexpr int kBackSecondaryVarying = 17;   // ... and its secondary colour
+constexpr int kEyePositionVarying = 21;     // per-pixel lighting: eye-space position (xyz)
+constexpr int kEyeNormalVarying = 24;       // ... eye-space normal (xyz)
+constexpr int kBackFaceVarying = 27;        // ... 1 on back faces lit with the back material
+constexpr int kRasterVaryingCount = 13;     // what the rasterizer needs without per-pixel lighting
+constexpr int kVaryingCount = 28;           // everything
+
+// The vertex lighting stage as validate() derived it.
+struct VertexLighting {
+    bool enabled = false;
+    bool perPixel = false; // GL_PHONG_WIN: lighting is evaluated per fragment instead
+    lighting::PreparedLighting prepared;
+    lighting::Material material[2]; // front, back, as current when the batch began
+    Mat4 normalMatrix;              // inverse transpose of the modelview (upper 3x3 used)
+    bool normalize = false;
+    bool rescaleNormal = false;
+    float rescaleFactor = 1.0f;
+};
 
 struct PipelineState {
     Mat4 modelview;
@@ -47,6 +70,13 @@ struct PipelineState {
     PolygonMode backMode = PolygonMode::Fill;
     raster::RasterState raster;
     raster::FramebufferView framebuffer;
+
+    VertexLighting lighting;
+    lighting::PerPixelLighting perPixelLighting; // read by raster through raster.shading.lighting
+    bool fog = false;                            // compute kFogDistanceVarying
+    bool textureMatrixIsIdentity = true;
+    Mat4 textureMatrix = Mat4::identity();
+    int clipVaryingCount = kRasterVaryingCount;  // varyings carried through clipping
 };
 
 // Per-vertex results of one draw; owned by the caller and reused so draws do not reallocate.

@@ -3,6 +3,7 @@
 // attributes current when each vertex was specified. Structure of arrays, so later stages can run over
 // one attribute at a time.
 
+#include "lighting/lighting_state.h"
 #include "math/vec.h"
 
 #include <cstdint>
@@ -10,12 +11,21 @@
 
 namespace swgl::geometry {
 
+// glMaterial between glBegin and glEnd: vertices from firstVertex on use these materials.
+struct MaterialChange {
+    int firstVertex;
+    lighting::Material front, back;
+};
+
 struct VertexBatch {
     std::vector<Vec4> objectPos;
     std::vector<Vec4> color;
     std::vector<Vec3> normal;
     std::vector<Vec4> texCoord;
     std::vector<uint8_t> edgeFlag;
+    // Empty unless the material changed inside this glBegin/glEnd; then the first entry (vertex 0)
+    // holds the materials current at glBegin.
+    std::vector<MaterialChange> materialChanges;
 
     int size() const { return static_cast<int>(objectPos.size()); }
     void clear() {
@@ -24,6 +34,7 @@ struct VertexBatch {
         normal.clear();
         texCoord.clear();
         edgeFlag.clear();
+        materialChanges.clear();
     }
     void append(const Vec4& position, const Vec4& vertexColor, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
                 bool vertexEdgeFlag) {

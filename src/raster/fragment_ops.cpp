@@ -53,9 +53,9 @@ size_t pixelIndex(const FramebufferView& fb, const Fragment& fragment) {
 
 // GL 1.5 4.1.4: llvmpipe compares the fragment's float alpha with the float reference (clamped to
 // [0, 1] by glAlphaFunc) before any conversion to the 8-bit target.
-bool alphaTestPasses(const RasterState& state, const Fragment& fragment) {
+bool alphaTestPasses(const RasterState& state, const float* rgba) {
     if (!state.alphaTest) return true;
-    return compareValues(state.alphaFunc, fragment.varyings[state.colorVarying + 3], state.alphaRef);
+    return compareValues(state.alphaFunc, rgba[3], state.alphaRef);
 }
 
 // GL 1.5 4.1.6: with the test disabled (or no depth buffer) the fragment passes and the buffer is
@@ -82,10 +82,9 @@ bool stencilAndDepthPass(const RasterState& state, const FramebufferView& fb, co
     return depthPasses;
 }
 
-void writeColor(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
+void writeColor(const RasterState& state, const FramebufferView& fb, const Fragment& fragment, const float* rgba) {
     if (fb.color == nullptr) return;
     uint8_t* pixel = fb.color + pixelIndex(fb, fragment) * 4;
-    const float* rgba = fragment.varyings + state.colorVarying;
     uint8_t color[4];
     for (int channel = 0; channel < 4; ++channel)
         color[channel] = floatToUnorm8(rgba[channel]);
@@ -107,9 +106,16 @@ bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth
 }
 
 void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
-    if (!alphaTestPasses(state, fragment)) return;
+    // Texturing, colour sum, fog and per-pixel lighting come first (GL 1.5 sections 3.8-3.10).
+    float shaded[4];
+    const float* rgba = fragment.varyings + state.colorVarying;
+    if (state.shading.enabled) {
+        shadeFragment(state.shading, {fragment.x, fragment.y, fragment.varyings}, shaded);
+        rgba = shaded;
+    }
+    if (!alphaTestPasses(state, rgba)) return;
     if (!stencilAndDepthPass(state, fb, fragment)) return;
-    writeColor(state, fb, fragment);
+    writeColor(state, fb, fragment, rgba);
 }
 
 } // namespace swgl::raster

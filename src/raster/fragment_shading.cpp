@@ -40,8 +40,9 @@ void shadeFragment(const FragmentShading& shading, const FragmentInput& input, f
         const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;
         applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, rgbaOut);
     }
-    // Colour sum (3.9): the secondary colour is added to RGB, then clamped.
-    for (int c = 0; c < 3; ++c) rgbaOut[c] = std::min(rgbaOut[c] + secondary[c], 1.0f);
+    // Colour sum (3.9): the secondary colour is added to RGB. Mesa leaves the sum unclamped until the
+    // colour is written, so fog blends the unclamped sum (measured on a fogged highlight).
+    for (int c = 0; c < 3; ++c) rgbaOut[c] += secondary[c];
     if (shading.fog.enabled && shading.fogDistanceVarying >= 0) {
         const float factor = fogFactor(shading.fog, varyings[shading.fogDistanceVarying]);
         for (int c = 0; c < 3; ++c) rgbaOut[c] = factor * rgbaOut[c] + (1.0f - factor) * shading.fog.color[c];

@@ -1,0 +1,146 @@
+#include "lighting/lighting_model.h"
+
+#include <cmath>
+
+namespace swgl::lighting {
+
+namespace {
+
+Vec3 rgb(const Vec4& color) { return {color.x, color.y, color.z}; }
+Vec3 multiply(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+
+// pow as llvmpipe evaluates it for the fixed-function program: exp2(y * log2(x)), so any x <= 0
+// (including pow(0, 0)) gives 0.
+float powerAsMesa(float base, float exponent) { return base > 0.0f ? std::pow(base, exponent) : 0.0f; }
+
+// Unit vector, or zero for a zero (or non-finite) vector.
+Vec3 safeNormalize(const Vec3& v) {
+    const float lengthSquared = dot(v, v);
+    if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared)) return {0, 0, 0};
+    return v * (1.0f / std::sqrt(lengthSquared));
+}
+
+PreparedLight prepareLight(const Light& light) {
+    PreparedLight prepared;
+    prepared.positional = light.eyePosition.w != 0.0f;
+    const Vec3 position = {light.eyePosition.x, light.eyePosition.y, light.eyePosition.z};
+    if (prepared.positional) {
+        prepared.position = position * (1.0f / light.eyePosition.w);
+    } else {
+        prepared.direction = safeNormalize(position);
+        prepared.infiniteHalf = safeNormalize(prepared.direction + Vec3{0, 0, 1});
+    }
+    // Mesa applies the spot cone to directional lights too; only a cutoff of exactly 180 turns it off.
+    prepared.spot = light.spotCutoff != 180.0f;
+    prepared.spotDirection = safeNormalize(light.eyeSpotDirection);
+    prepared.spotCosCutoff = std::cos(light.spotCutoff * float(M_PI / 180.0));
+    prepared.spotExponent = light.spotExponent;
+    // Distance attenuation is skipped for directional lights (section 2.14.1).
+    prepared.attenuated = prepared.positional && (light.constantAttenuation != 1.0f ||
+                                                  light.linearAttenuation != 0.0f || light.quadraticAttenuation != 0.0f);
+    prepared.constantAttenuation = light.constantAttenuation;
+    prepared.linearAttenuation = light.linearAttenuation;
+    prepared.quadraticAttenuation = light.quadraticAttenuation;
+    prepared.ambient = rgb(light.ambient);
+    prepared.diffuse = rgb(light.diffuse);
+    prepared.specular = rgb(light.specular);
+    return prepared;
+}
+
+// The product of distance attenuation and spot factor for one light, and the unit vector to it.
+struct LightIncidence {
+    Vec3 toLight;
+    float factor;
+};
+
+LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
+    LightIncidence result{light.direction, 1.0f};
+    if (light.positional) {
+        const Vec3 offset = light.position - eyePos;
+        const float distance = std::sqrt(dot(offset, offset));
+        result.toLight = distance > 0.0f ? offset * (1.0f / distance) : Vec3{0, 0, 0};
+        if (light.attenuated) {
+            const float denominator = light.constantAttenuation + light.linearAttenuation * distance +
+                                      light.quadraticAttenuation * distance * distance;
+            // All-zero attenuation at d = 0 would divide by zero; GL leaves it undefined, we keep it finite.
+            result.factor = denominator > 0.0f ? 1.0f / denominator : 0.0f;
+        }
+    }
+    if (light.spot) {
+        const float spotCos = -dot(result.toLight, light.spotDirection);
+        // Strict, as Mesa tests it: a vertex exactly on the cone's edge is outside.
+        result.factor *= spotCos > light.spotCosCutoff ? powerAsMesa(spotCos, light.spotExponent) : 0.0f;
+    }
+    return result;
+}
+
+// (n . h) for GL's half-vector model, or (r . v) for the classic reflection-vector model.
+float specularCosine(const PreparedLighting& lighting, const PreparedLight& light, const Vec3& toLight,
+                     const Vec3& eyePos, const Vec3& normal, float normalDotLight) {
+    const Vec3 toViewer = lighting.localViewer ? safeNormalize(Vec3{0, 0, 0} - eyePos) : Vec3{0, 0, 1};
+    if (lighting.specularModel == SpecularModel::ReflectionVector) {
+        const Vec3 reflected = normal * (2.0f * normalDotLight) - toLight;
+        return dot(reflected, toViewer);
+    }
+    const Vec3 half = (!light.positional && !lighting.localViewer) ? light.infiniteHalf
+                                                                   : safeNormalize(toLight + toViewer);
+    return dot(normal, half);
+}
+
+} // namespace
+
+PreparedLighting prepareLighting(const Light* lights, const bool* lightEnabled, const LightModel& model,
+                                 bool colorMaterialEnabled, const ColorMaterial& colorMaterial) {
+    PreparedLighting prepared;
+    for (int i = 0; i < kMaxLights; ++i)
+        if (lightEnabled[i]) prepared.lights[prepared.lightCount++] = prepareLight(lights[i]);
+    prepared.modelAmbient = rgb(model.ambient);
+    prepared.localViewer = model.localViewer;
+    prepared.twoSide = model.twoSide;
+    prepared.separateSpecular = model.separateSpecular;
+    prepared.specularModel = model.specularModel;
+    prepared.colorMaterial = colorMaterialEnabled;
+    prepared.colorMaterialMode = colorMaterial;
+    return prepared;
+}
+
+Material effectiveMaterial(const PreparedLighting& lighting, const Material& material, bool backFace,
+                           const Vec4& vertexColor) {
+    Material result = material;
+    const bool tracksFace = backFace ? lighting.colorMaterialMode.back : lighting.colorMaterialMode.front;
+    if (lighting.colorMaterial && tracksFace) applyColorMaterial(lighting.colorMaterialMode.property, vertexColor, result);
+    return result;
+}
+
+LitColor evaluateLighting(const PreparedLighting& lighting, const Material& material, const Vec3& eyePos,
+                          const Vec3& eyeNormal) {
+    Vec3 color = rgb(material.emission) + multiply(lighting.modelAmbient, rgb(material.ambient));
+    Vec3 specular{0, 0, 0};
+    for (int i = 0; i < lighting.lightCount; ++i) {
+        const PreparedLight& light = lighting.lights[i];
+        const LightIncidence lit = incidence(light, eyePos);
+        if (lit.factor == 0.0f) continue;
+        Vec3 contribution = multiply(light.ambient, rgb(material.ambient));
+        const float normalDotLight = dot(eyeNormal, lit.toLight);
+        if (normalDotLight > 0.0f) {
+            contribution = contribution + multiply(light.diffuse, rgb(material.diffuse)) * normalDotLight;
+            // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
+            const float cosine = specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
+            const float highlight = powerAsMesa(cosine, material.shininess);
+            specular = specular + multiply(light.specular, rgb(material.specular)) * (highlight * lit.factor);
+        }
+        color = color + contribution * lit.factor;
+    }
+    LitColor result;
+    const float alpha = material.diffuse.w; // the lit alpha is the material's diffuse alpha
+    if (lighting.separateSpecular) {
+        result.primary = {color.x, color.y, color.z, alpha};
+        result.secondary = {specular.x, specular.y, specular.z, 0};
+    } else {
+        result.primary = {color.x + specular.x, color.y + specular.y, color.z + specular.z, alpha};
+        result.secondary = {0, 0, 0, 0};
+    }
+    return result;
+}
+
+} // namespace swgl::lighting
