@@ -35,3 +35,8 @@ foreach(get_test state_test errors_test readpixels_test)
   target_link_libraries(${get_test} PRIVATE swgl GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${get_test})
 endforeach()
+
+# Texture objects, images, parameters and environment through the exported API (GL 1.5 section 3.8).
+add_executable(texture_api_test texture_api_test.cpp)
+target_link_libraries(texture_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(texture_api_test)

@@ -29,6 +29,7 @@ set(CONFORMANCE_SCENE_SOURCES
   scenes_arrays.cpp
   scenes_readback.cpp
   scenes_robustness.cpp
+  scenes_texture.cpp
   lit_geometry.cpp
   scenes_lighting.cpp
   scenes_lighting_spot.cpp

@@ -11,7 +11,7 @@ std::vector<Scene> gatherScenes() {
     const std::span<const Scene> groups[] = {
         primitiveScenes(),   clippingScenes(),     depthScenes(),    polygonScenes(),  coverageScenes(),
         framebufferScenes(), transformScenes(),    arrayScenes(),    readbackScenes(), robustnessScenes(),
-        lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),
+        lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),      textureScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

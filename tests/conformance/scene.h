@@ -29,6 +29,7 @@ std::span<const Scene> transformScenes();
 std::span<const Scene> arrayScenes();
 std::span<const Scene> readbackScenes();
 std::span<const Scene> robustnessScenes();
+std::span<const Scene> textureScenes();
 std::span<const Scene> lightingScenes();
 std::span<const Scene> lightingSpotScenes();
 std::span<const Scene> materialScenes();

@@ -3,6 +3,7 @@ add_executable(raster_unit_test
   fragment_ops_test.cpp
   line_point_test.cpp
   blend_stencil_test.cpp
+  texture_test.cpp
   wide_primitive_test.cpp)
 target_link_libraries(raster_unit_test PRIVATE swgl_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_test)

@@ -1,0 +1,164 @@
+// Texture entry points through the exported API (GL 1.5 sections 3.8, 6.1.4), each test on its own
+// OSMesa context: object lifetime, errors, state round trips, and glTexImage2D inside a display list.
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace {
+
+constexpr int kSize = 8;
+
+class TextureApi : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+        ASSERT_NE(context_, nullptr);
+        ASSERT_TRUE(OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    }
+    void TearDown() override { OSMesaDestroyContext(context_); }
+
+    // Draws a full-viewport quad textured with REPLACE and returns the pixel at (x, y).
+    std::vector<uint8_t> drawAndRead(int x, int y) {
+        glEnable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0), glVertex2f(-1, -1);
+        glTexCoord2f(1, 0), glVertex2f(1, -1);
+        glTexCoord2f(1, 1), glVertex2f(1, 1);
+        glTexCoord2f(0, 1), glVertex2f(-1, 1);
+        glEnd();
+        glFinish();
+        const uint8_t* p = &pixels_[(y * kSize + x) * 4];
+        return {p[0], p[1], p[2], p[3]};
+    }
+
+    OSMesaContext context_ = nullptr;
+    std::vector<uint8_t> pixels_ = std::vector<uint8_t>(kSize * kSize * 4);
+};
+
+TEST_F(TextureApi, NamesBecomeTexturesWhenBoundAndGoAwayWhenDeleted) {
+    GLuint names[2] = {0, 0};
+    glGenTextures(2, names);
+    EXPECT_NE(names[0], 0u);
+    EXPECT_NE(names[0], names[1]);
+    EXPECT_FALSE(glIsTexture(names[0]));
+    glBindTexture(GL_TEXTURE_2D, names[0]);
+    EXPECT_TRUE(glIsTexture(names[0]));
+    GLint binding = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &binding);
+    EXPECT_EQ(binding, GLint(names[0]));
+    glDeleteTextures(2, names);
+    EXPECT_FALSE(glIsTexture(names[0]));
+    EXPECT_FALSE(glIsTexture(0));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(TextureApi, ErrorsOfTexImage2D) {
+    const uint8_t texels[16 * 4] = {};
+    const auto errorOf = [&](GLenum target, GLint level, GLint internalFormat, int w, int h, int border,
+                             GLenum format, GLenum type) {
+        glTexImage2D(target, level, internalFormat, w, h, border, format, type, texels);
+        return glGetError();
+    };
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(errorOf(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_ENUM));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_VALUE));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, 5, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE), GLenum(GL_INVALID_VALUE));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_VALUE));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_VALUE));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_ENUM));
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 3, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexSubImage2D(GL_TEXTURE_2D, 3, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    glBegin(GL_TRIANGLES);
+    glBindTexture(GL_TEXTURE_2D, 1);
+    glEnd();
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+}
+
+TEST_F(TextureApi, ParameterAndEnvironmentRoundTrips) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 3.0f);
+    const float border[4] = {2.0f, -1.0f, 0.5f, 1.0f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    GLint value = 0;
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &value);
+    EXPECT_EQ(value, GL_MIRRORED_REPEAT);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &value);
+    EXPECT_EQ(value, GL_LINEAR_MIPMAP_NEAREST);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &value);
+    EXPECT_EQ(value, GL_LINEAR);
+    float values[4] = {};
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, values);
+    EXPECT_EQ(values[0], 1.0f); // clamped, as Mesa does
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, values);
+    EXPECT_EQ(values[0], 1.0f);
+    EXPECT_EQ(values[1], 0.0f);
+    EXPECT_EQ(values[2], 0.5f);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_REPEAT);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &value);
+    EXPECT_EQ(value, GL_ADD);
+    const float envColor[4] = {0.25f, 2.0f, -1.0f, 0.5f};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColor);
+    glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, values);
+    EXPECT_EQ(values[0], 0.25f);
+    EXPECT_EQ(values[1], 1.0f);
+    EXPECT_EQ(values[2], 0.0f);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_LINEAR);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    const uint8_t texels[2 * 2 * 3] = {};
+    glTexImage2D(GL_TEXTURE_2D, 1, 3, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &value);
+    EXPECT_EQ(value, 2);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_INTERNAL_FORMAT, &value);
+    EXPECT_EQ(value, 3); // reported as given, as Mesa does
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_ALPHA_SIZE, &value);
+    EXPECT_EQ(value, 0);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(TextureApi, TexturedQuadShowsTheTexelsAndIncompleteTexturesAreIgnored) {
+    const uint8_t texels[2 * 2 * 3] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    // The default min filter needs mipmaps this texture lacks: incomplete, the quad stays grey.
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{128, 128, 128, 255}));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{255, 0, 0, 255}));
+    EXPECT_EQ(drawAndRead(6, 6), (std::vector<uint8_t>{255, 255, 0, 255}));
+}
+
+TEST_F(TextureApi, DisplayListKeepsTheImageAsCompiled) {
+    uint8_t texel[4] = {10, 20, 30, 255};
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    glEndList();
+    texel[0] = 99; // the list copied the pixels when it was compiled
+    GLint width = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+    EXPECT_EQ(width, 0); // GL_COMPILE did not execute
+    glCallList(list);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+    EXPECT_EQ(width, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    EXPECT_EQ(drawAndRead(3, 3), (std::vector<uint8_t>{10, 20, 30, 255}));
+}
+
+} // namespace

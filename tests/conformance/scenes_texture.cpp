@@ -1,0 +1,198 @@
+// Texturing (GL 1.5 section 3.8): filters and wrap modes on magnified quads, every texture function on
+// every base format, the texture matrix, unpack modes with glTexSubImage2D, and a perspective plane.
+// Vertex colours and texture coordinates are affine in position on quads (see README.md).
+#include "scene_helpers.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace conformance {
+
+namespace {
+
+// Deterministic texel bytes (a small linear congruential generator), so both libraries get one image.
+std::vector<uint8_t> patternBytes(int count, uint32_t seed) {
+    std::vector<uint8_t> bytes(count);
+    for (uint8_t& byte : bytes) {
+        seed = seed * 1664525u + 1013904223u;
+        byte = static_cast<uint8_t>(seed >> 24);
+    }
+    return bytes;
+}
+
+void uploadTexture(GLenum internalFormat, GLenum format, int components, int size, uint32_t seed) {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const std::vector<uint8_t> texels = patternBytes(size * size * components, seed);
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, size, size, 0, format, GL_UNSIGNED_BYTE, texels.data());
+}
+
+void setSampler(GLenum filter, GLenum wrap) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    const float border[4] = {0.9f, 0.2f, 0.6f, 0.8f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+}
+
+// A quad with texture coordinates (s0, t0) .. (s1, t1) across it and an affine colour gradient.
+void texturedRect(float left, float bottom, float right, float top, float s0, float t0, float s1, float t1) {
+    glBegin(GL_QUADS);
+    glColor4f(0.9f, 0.3f, 0.6f, 0.9f);
+    glTexCoord2f(s0, t0);
+    glVertex2f(left, bottom);
+    glColor4f(0.2f, 0.8f, 0.5f, 0.5f);
+    glTexCoord2f(s1, t0);
+    glVertex2f(right, bottom);
+    glColor4f(0.0f, 1.0f, 0.7f, 0.3f); // bottom-right + top-left - bottom-left: affine
+    glTexCoord2f(s1, t1);
+    glVertex2f(right, top);
+    glColor4f(0.7f, 0.5f, 0.8f, 0.7f);
+    glTexCoord2f(s0, t1);
+    glVertex2f(left, top);
+    glEnd();
+}
+
+// One stretched 8x8 RGBA texture over most of the canvas, coordinates past [0, 1] on both sides.
+template <GLenum Filter, GLenum Wrap> void filterAndWrap(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGBA, GL_RGBA, 4, 8, 7);
+    setSampler(Filter, Wrap);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    // No pixel centre maps exactly onto a texel edge: there NEAREST would follow interpolation rounding.
+    texturedRect(6, 5, 154, 115, -0.6f, -0.4417f, 1.7f, 1.5523f);
+}
+
+struct BaseFormat {
+    GLenum internalFormat, format;
+    int components;
+};
+
+// Every base format of table 3.15, including a sized and a legacy-count internal format.
+constexpr BaseFormat kBaseFormats[] = {
+    {GL_ALPHA, GL_ALPHA, 1},
+    {GL_LUMINANCE8, GL_LUMINANCE, 1},
+    {GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, 2},
+    {GL_INTENSITY, GL_LUMINANCE, 1},
+    {3, GL_RGB, 3},
+    {GL_RGBA8, GL_BGRA, 4},
+};
+
+// One texture function on each base format, six quads, blending on so alpha shows too.
+template <GLenum EnvMode> void environment(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.1f, 0.1f, 0.3f);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const float envColor[4] = {0.3f, 0.8f, 0.1f, 0.6f};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColor);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, EnvMode);
+    glEnable(GL_TEXTURE_2D);
+    for (int i = 0; i < 6; ++i) {
+        const BaseFormat& format = kBaseFormats[i];
+        uploadTexture(format.internalFormat, format.format, format.components, 4, 11 + i);
+        setSampler(GL_LINEAR, GL_REPEAT);
+        const float left = 4 + (i % 3) * 52.0f, bottom = 4 + (i / 3) * 58.0f;
+        texturedRect(left, bottom, left + 48, bottom + 54, 0.0f, 0.0f, 1.0f, 1.0f);
+    }
+}
+
+void textureMatrix(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGB, GL_RGB, 3, 4, 21);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glMatrixMode(GL_TEXTURE);
+    glTranslatef(0.25f, 0.1f, 0);
+    glRotatef(30, 0, 0, 1);
+    glScalef(1.5f, 0.75f, 1);
+    glMatrixMode(GL_MODELVIEW);
+    texturedRect(10, 10, 150, 110, 0, 0, 1, 1);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+}
+
+// A ground plane in perspective, drawn as triangles: perspective-correct coordinates and minification
+// toward the horizon (both filters LINEAR, so the min/mag choice does not matter).
+void perspectivePlane(const Canvas& canvas) {
+    glViewport(0, 0, canvas.width, canvas.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -0.75, 0.75, 1, 40);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGBA, GL_RGBA, 4, 8, 33);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][4] = {{-3, -1, -1.5f, 0}, {3, -1, -1.5f, 0}, {3, -1, -12, 0}, {-3, -1, -12, 0}};
+    const float texCoords[4][2] = {{0, 0}, {3, 0}, {3, 6}, {0, 6}};
+    for (int index : {0, 1, 2, 0, 2, 3}) {
+        glTexCoord2fv(texCoords[index]);
+        glVertex3fv(corners[index]);
+    }
+    glEnd();
+}
+
+// Unpack modes (alignment, row length, skips, BGR) and a glTexSubImage2D patch, nearest-filtered.
+void unpackAndSubImage(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    const std::vector<uint8_t> source = patternBytes(12 * 10 * 3 + 64, 41);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 11);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 2);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 8, 8, 0, GL_BGR, GL_UNSIGNED_BYTE, source.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    const std::vector<uint8_t> patch = patternBytes(3 * 2 * 4, 43);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 5, 3, 2, GL_RGBA, GL_UNSIGNED_BYTE, patch.data());
+    setSampler(GL_NEAREST, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    texturedRect(16, 12, 144, 108, 0, 0, 1, 1);
+}
+
+constexpr Scene kScenes[] = {
+    {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
+    {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
+    {"texture_nearest_clamp_to_border", filterAndWrap<GL_NEAREST, GL_CLAMP_TO_BORDER>},
+    {"texture_nearest_mirrored_repeat", filterAndWrap<GL_NEAREST, GL_MIRRORED_REPEAT>},
+    {"texture_linear_repeat", filterAndWrap<GL_LINEAR, GL_REPEAT>},
+    {"texture_linear_clamp_to_edge", filterAndWrap<GL_LINEAR, GL_CLAMP_TO_EDGE>},
+    {"texture_linear_clamp", filterAndWrap<GL_LINEAR, GL_CLAMP>},
+    {"texture_linear_clamp_to_border", filterAndWrap<GL_LINEAR, GL_CLAMP_TO_BORDER>},
+    {"texture_linear_mirrored_repeat", filterAndWrap<GL_LINEAR, GL_MIRRORED_REPEAT>},
+    {"texture_env_modulate", environment<GL_MODULATE>},
+    {"texture_env_replace", environment<GL_REPLACE>},
+    {"texture_env_decal", environment<GL_DECAL>},
+    {"texture_env_blend", environment<GL_BLEND>},
+    {"texture_env_add", environment<GL_ADD>},
+    {"texture_matrix", textureMatrix},
+    {"texture_perspective_plane", perspectivePlane},
+    {"texture_unpack_subimage", unpackAndSubImage},
+};
+
+} // namespace
+
+std::span<const Scene> textureScenes() {
+    return kScenes;
+}
+
+} // namespace conformance
