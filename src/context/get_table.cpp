@@ -5,6 +5,8 @@
 
 #include <GL/glext.h>
 
+#include <algorithm>
+
 namespace swgl::context {
 
 namespace {
@@ -50,6 +52,12 @@ void readStoreModes(const PixelStoreModes& modes, int field, double* out) {
 
 int surfaceBits(const Context& ctx, int (Framebuffer::*bits)() const) {
     return ctx.drawSurface ? (ctx.drawSurface->*bits)() : 0;
+}
+
+// The stencil reference is reported clamped to [0, 2^bits - 1] (Mesa 22: 300 reads 255, -3 reads 0).
+int stencilRefAsReported(const Context& ctx) {
+    const int maximum = (1 << surfaceBits(ctx, &Framebuffer::stencilBits)) - 1;
+    return std::clamp(ctx.stencil.ref, 0, maximum);
 }
 
 constexpr GetKind kB = GetKind::Boolean, kI = GetKind::Integer, kE = GetKind::Enum, kF = GetKind::Float,
@@ -138,6 +146,25 @@ const GetRow kRows[] = {
      }},
     {GL_STENCIL_WRITEMASK, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.writeMask; }},
     {GL_STENCIL_CLEAR_VALUE, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.clearValue; }},
+    {GL_STENCIL_FUNC, kE, 1, [](Context& c, double* v) { v[0] = c.stencil.func; }},
+    {GL_STENCIL_REF, kI, 1, [](Context& c, double* v) { v[0] = stencilRefAsReported(c); }},
+    {GL_STENCIL_VALUE_MASK, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.valueMask; }},
+    {GL_STENCIL_FAIL, kE, 1, [](Context& c, double* v) { v[0] = c.stencil.fail; }},
+    {GL_STENCIL_PASS_DEPTH_FAIL, kE, 1, [](Context& c, double* v) { v[0] = c.stencil.depthFail; }},
+    {GL_STENCIL_PASS_DEPTH_PASS, kE, 1, [](Context& c, double* v) { v[0] = c.stencil.depthPass; }},
+    {GL_ALPHA_TEST_FUNC, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.alphaFunc; }},
+    {GL_ALPHA_TEST_REF, kN, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.alphaRef; }},
+    {GL_BLEND_SRC, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendSrcRGB; }},
+    {GL_BLEND_DST, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendDstRGB; }},
+    {GL_BLEND_SRC_RGB, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendSrcRGB; }},
+    {GL_BLEND_DST_RGB, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendDstRGB; }},
+    {GL_BLEND_SRC_ALPHA, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendSrcAlpha; }},
+    {GL_BLEND_DST_ALPHA, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendDstAlpha; }},
+    {GL_BLEND_EQUATION, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendEquationRGB; }},
+    {GL_BLEND_EQUATION_ALPHA, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendEquationAlpha; }},
+    {GL_BLEND_COLOR, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.colorBuffer.blendColor[i]; }},
+    {GL_LOGIC_OP_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.logicOp; }},
+    {GL_TEXTURE_BINDING_2D, kI, 1, [](Context& c, double* v) { v[0] = c.texture.binding2D; }},
     {GL_DRAW_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
     {GL_READ_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
     // --- pixel store (table 6.17) ---
