@@ -114,6 +114,22 @@ const GetRow kRows[] = {
          v[0] = c.viewport.x, v[1] = c.viewport.y, v[2] = c.viewport.width, v[3] = c.viewport.height;
      }},
     {GL_DEPTH_RANGE, kN, 2, [](Context& c, double* v) { v[0] = c.viewport.zNear, v[1] = c.viewport.zFar; }},
+    // --- lighting and fog (tables 6.9-6.10) ---
+    {GL_COLOR_MATERIAL_FACE, kE, 1, [](Context& c, double* v) { v[0] = c.lighting.colorMaterialFace; }},
+    {GL_COLOR_MATERIAL_PARAMETER, kE, 1, [](Context& c, double* v) { v[0] = c.lighting.colorMaterialMode; }},
+    {GL_LIGHT_MODEL_AMBIENT, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.lighting.model.ambient[i]; }},
+    {GL_LIGHT_MODEL_LOCAL_VIEWER, kB, 1, [](Context& c, double* v) { v[0] = c.lighting.model.localViewer; }},
+    {GL_LIGHT_MODEL_TWO_SIDE, kB, 1, [](Context& c, double* v) { v[0] = c.lighting.model.twoSide; }},
+    {GL_LIGHT_MODEL_COLOR_CONTROL, kE, 1, [](Context& c, double* v) {
+         v[0] = c.lighting.model.separateSpecular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR;
+     }},
+    {GL_FOG_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.fog.mode; }},
+    {GL_FOG_DENSITY, kF, 1, [](Context& c, double* v) { v[0] = c.fog.density; }},
+    {GL_FOG_START, kF, 1, [](Context& c, double* v) { v[0] = c.fog.start; }},
+    {GL_FOG_END, kF, 1, [](Context& c, double* v) { v[0] = c.fog.end; }},
+    {GL_FOG_INDEX, kF, 1, [](Context& c, double* v) { v[0] = c.fog.index; }},
+    {GL_FOG_COLOR, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.fog.color[i]; }},
+    {GL_FOG_COORDINATE_SOURCE, kE, 1, [](Context& c, double* v) { v[0] = c.fog.coordinateSource; }},
     // --- coloring and rasterization (tables 6.11-6.12) ---
     {GL_SHADE_MODEL, kE, 1, [](Context& c, double* v) { v[0] = c.lighting.shadeModel; }},
     {GL_POINT_SIZE, kF, 1, [](Context& c, double* v) { v[0] = c.pointLine.pointSize; }},

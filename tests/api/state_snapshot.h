@@ -176,6 +176,19 @@ inline const std::vector<GLenum>& allGetPnames() {
         GL_BLEND_COLOR,
         GL_LOGIC_OP_MODE,
         GL_TEXTURE_BINDING_2D,
+        GL_COLOR_MATERIAL_FACE,
+        GL_COLOR_MATERIAL_PARAMETER,
+        GL_LIGHT_MODEL_AMBIENT,
+        GL_LIGHT_MODEL_LOCAL_VIEWER,
+        GL_LIGHT_MODEL_TWO_SIDE,
+        GL_LIGHT_MODEL_COLOR_CONTROL,
+        GL_FOG_MODE,
+        GL_FOG_DENSITY,
+        GL_FOG_START,
+        GL_FOG_END,
+        GL_FOG_INDEX,
+        GL_FOG_COLOR,
+        GL_FOG_COORDINATE_SOURCE,
     };
     return pnames;
 }
