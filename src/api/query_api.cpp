@@ -12,7 +12,8 @@ namespace {
 constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.1 (geometry pipeline; lighting, texturing and pixel transfer in progress)";
-constexpr const char* kExtensions = "";
+// Only what is built: per-pixel Phong shading, and our reflection-vector specular option.
+constexpr const char* kExtensions = "GL_WIN_phong_shading GL_SWGL_reflection_specular";
 
 void flushToPlatform(Context& ctx) {
     if (ctx.platform) ctx.platform->flush(ctx);
