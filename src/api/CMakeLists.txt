@@ -16,6 +16,7 @@ set(SWGL_API_SUPPORT_SOURCES
 # Hand-written entry points, one file per GL area.
 set(SWGL_API_ENTRY_POINT_SOURCES
   array_api.cpp
+  attrib_api.cpp
   enable_api.cpp
   fog_api.cpp
   get_api.cpp

@@ -1,5 +1,6 @@
 add_library(swgl_context STATIC
   array_fetch.cpp
+  attrib_stack.cpp
   capabilities.cpp
   context.cpp
   current.cpp

@@ -2,6 +2,7 @@
 // One GL context: all of its state, its display lists, the vertices of the glBegin/glEnd in progress,
 // and the state derived for drawing. Entry points reach it through currentContext() (current.h).
 
+#include "context/attrib_stack.h"
 #include "context/client_arrays.h"
 #include "context/display_list.h"
 #include "context/framebuffer.h"
@@ -67,6 +68,7 @@ struct Context {
     MatrixStack& currentMatrixStack();
 
     DisplayListStore lists;
+    AttribStack attribStack; // glPushAttrib / glPushClientAttrib (attrib_stack.h)
     TextureObjects textures;
 
     // --- glBegin/glEnd in progress ---

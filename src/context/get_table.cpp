@@ -256,6 +256,10 @@ const GetRow kRows[] = {
     {GL_ACCUM_GREEN_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_ACCUM_BLUE_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_ACCUM_ALPHA_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
+    // --- attribute stacks (table 6.33; helper "attrib", attrib_stack.h) ---
+    {GL_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.depth(); }},
+    {GL_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.clientDepth(); }},
+    // --- end of attribute stacks ---
 };
 
 const GetRow* findRow(GLenum pname) {
