@@ -1,0 +1,194 @@
+// evaluateLighting (float, prepared once) against the double reference on random scenes: random lights,
+// materials, normals, positions and light-model switches, fixed seed, reporting the largest error of
+// each channel.
+
+#include "lighting_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdio>
+#include <random>
+
+namespace swgl::lighting_test {
+namespace {
+
+// Error budget, relative to the reference's termMagnitude (the sum of |every product| in the channel) plus
+// its exponentSensitivity (the same products times their exponents, since x^s turns a relative error e of
+// x into s * e). Each channel sums up to 1 + 2 + 8 * 3 products of ~10 float operations each (dot
+// products, a sqrt and a division to normalize, the attenuation polynomial and its reciprocal, std::pow's
+// <= 1 ulp), each rounding by at most FLT_EPSILON / 2. Rounding errors of independent operations add like
+// a random walk, so ~27 * 10 of them stay within about sqrt(270) ~ 16 half-epsilons; the worst case
+// (all of one sign) would be ~135. Measured: 1.2 FLT_EPSILON on 20000 comparisons, so 16 FLT_EPSILON
+// (1.9e-6 relative) holds that with room and still catches any wrong term (errors of order 1e-2 and up).
+constexpr double kRelativeBudget = 16 * FLT_EPSILON;
+
+double toleranceFor(const reference::ReferenceColor& ref) {
+    return kRelativeBudget * (ref.termMagnitude + ref.exponentSensitivity) + FLT_MIN;
+}
+
+class SceneGenerator {
+  public:
+    explicit SceneGenerator(uint32_t seed) : random_(seed) {}
+
+    float uniform(float low, float high) { return std::uniform_real_distribution<float>(low, high)(random_); }
+    bool coin() { return std::bernoulli_distribution(0.5)(random_); }
+    Vec4 color() { return {uniform(0, 1), uniform(0, 1), uniform(0, 1), uniform(0, 1)}; }
+    Vec3 point(float range) {
+        return {uniform(-range, range), uniform(-range, range), uniform(-range, range)};
+    }
+    Vec3 unitVector() {
+        std::normal_distribution<float> gaussian;
+        return normalize(Vec3{gaussian(random_), gaussian(random_), gaussian(random_)});
+    }
+    // An exponent: often the bounds 0 and 128, else anywhere between.
+    float exponent() {
+        const int pick = std::uniform_int_distribution<int>(0, 5)(random_);
+        return pick == 0 ? 0.0f : pick == 1 ? 128.0f : uniform(0, 128);
+    }
+
+    lighting::Light light() {
+        lighting::Light light;
+        light.ambient = color();
+        light.diffuse = color();
+        light.specular = color();
+        const Vec3 position = point(10);
+        const float w = coin() ? 0.0f : uniform(0.25f, 4);
+        light.eyePosition = {position.x, position.y, position.z, w};
+        light.eyeSpotDirection = unitVector() * uniform(0.5f, 2); // GL does not require a unit direction
+        light.spotCutoff = coin() ? 180.0f : uniform(0, 90);
+        light.spotExponent = exponent();
+        if (coin()) {
+            light.constantAttenuation = uniform(0, 2);
+            light.linearAttenuation = uniform(0, 1);
+            light.quadraticAttenuation = uniform(0, 0.5f);
+        }
+        return light;
+    }
+
+    lighting::Material material() {
+        lighting::Material material;
+        material.ambient = color();
+        material.diffuse = color();
+        material.specular = color();
+        material.emission = color() * 0.25f;
+        material.shininess = exponent();
+        return material;
+    }
+
+    LightingScene scene() {
+        LightingScene scene;
+        const int lightCount = std::uniform_int_distribution<int>(1, lighting::kMaxLights)(random_);
+        for (int i = 0; i < lightCount; ++i) {
+            const int slot = std::uniform_int_distribution<int>(0, lighting::kMaxLights - 1)(random_);
+            scene.lights[slot] = light();
+            scene.lightEnabled[slot] = true;
+        }
+        scene.model.ambient = color();
+        scene.model.localViewer = coin();
+        scene.model.twoSide = coin();
+        scene.model.separateSpecular = coin();
+        scene.model.specularModel =
+            coin() ? lighting::SpecularModel::HalfVector : lighting::SpecularModel::ReflectionVector;
+        scene.material[0] = material();
+        scene.material[1] = material();
+        scene.colorMaterial = coin();
+        scene.colorMaterialMode.front = coin();
+        scene.colorMaterialMode.back = coin();
+        scene.colorMaterialMode.property =
+            static_cast<lighting::ColorMaterialProperty>(std::uniform_int_distribution<int>(0, 4)(random_));
+        return scene;
+    }
+
+  private:
+    std::mt19937 random_;
+};
+
+struct ErrorStatistics {
+    double maxAbsError[7] = {};
+    double maxBudgetFraction = 0; // the largest error / tolerance seen
+    int compared = 0, skippedNearStep = 0, beyondFloatRange = 0;
+};
+
+// Compares one face at one point; counts and returns false on the first channel beyond tolerance.
+bool compareOne(const LightingScene& scene, Face face, const Vec3& eyePos, const Vec3& eyeNormal,
+                const Vec4& color, ErrorStatistics& stats) {
+    const reference::ReferenceColor ref = referenceFor(scene, face, eyePos, eyeNormal, color);
+    if (ref.nearDiscontinuity) {
+        ++stats.skippedNearStep;
+        return true;
+    }
+    const Channels expected = channelsOf(ref);
+    const Channels actual = channelsOf(fastLighting(scene, face, eyePos, eyeNormal, color));
+    if (ref.beyondFloatRange) {
+        // Float overflows (or flushes the factor that would cancel the overflow): no value to compare,
+        // but never NaN, which the clamp would turn into black.
+        ++stats.beyondFloatRange;
+        for (int c = 0; c < 7; ++c)
+            EXPECT_FALSE(std::isnan(actual.value[c])) << channelName(c);
+        return true;
+    }
+    const double tolerance = toleranceFor(ref);
+    ++stats.compared;
+    bool within = true;
+    for (int c = 0; c < 7; ++c) {
+        const double error = std::fabs(actual.value[c] - expected.value[c]);
+        stats.maxAbsError[c] = std::max(stats.maxAbsError[c], error);
+        stats.maxBudgetFraction = std::max(stats.maxBudgetFraction, error / tolerance);
+        if (!(error <= tolerance)) {
+            ADD_FAILURE() << channelName(c) << ": fast " << actual.value[c] << " reference "
+                          << expected.value[c] << " tolerance " << tolerance;
+            within = false;
+        }
+    }
+    return within;
+}
+
+void report(const char* name, const ErrorStatistics& stats) {
+    std::printf(
+        "[%s] %d comparisons; skipped: %d within 1e-5 of a step, %d with an intermediate beyond float's "
+        "range; largest error %.2f FLT_EPSILON x (termMagnitude + "
+        "exponentSensitivity)\n",
+        name, stats.compared, stats.skippedNearStep, stats.beyondFloatRange, stats.maxBudgetFraction * 16);
+    for (int c = 0; c < 7; ++c)
+        std::printf("  max |fast - reference| %-12s %.3g\n", channelName(c), stats.maxAbsError[c]);
+}
+
+TEST(RandomLighting, FastPathMatchesReferenceOnRandomScenes) {
+    SceneGenerator generate(20240611);
+    ErrorStatistics stats;
+    int failures = 0;
+    for (int sceneIndex = 0; sceneIndex < 400 && failures < 10; ++sceneIndex) {
+        const LightingScene scene = generate.scene();
+        for (int sample = 0; sample < 25; ++sample) {
+            const Vec3 eyePos = generate.point(10);
+            const Vec3 eyeNormal = generate.unitVector();
+            const Vec4 color = generate.color();
+            for (Face face : {Face::Front, Face::Back})
+                if (!compareOne(scene, face, eyePos, eyeNormal, color, stats)) ++failures;
+        }
+    }
+    report("random scenes", stats);
+    EXPECT_GT(stats.compared, 19000); // the near-step skips must stay rare
+}
+
+// Normals that are not unit length (no GL_NORMALIZE, a scaled modelview) enter the equation as they are.
+TEST(RandomLighting, FastPathMatchesReferenceWithUnnormalizedNormals) {
+    SceneGenerator generate(777);
+    ErrorStatistics stats;
+    for (int sceneIndex = 0; sceneIndex < 200; ++sceneIndex) {
+        const LightingScene scene = generate.scene();
+        for (int sample = 0; sample < 10; ++sample) {
+            const Vec3 eyeNormal = generate.unitVector() * generate.uniform(0.1f, 3);
+            const Vec3 eyePos = generate.point(10);
+            const Vec4 color = generate.color();
+            compareOne(scene, Face::Front, eyePos, eyeNormal, color, stats);
+        }
+    }
+    report("unnormalized normals", stats);
+    EXPECT_GT(stats.compared, 1900);
+}
+
+} // namespace
+} // namespace swgl::lighting_test
