@@ -1,20 +1,51 @@
 #include "lighting/lighting_model.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace swgl::lighting {
 
 namespace {
 
-Vec3 rgb(const Vec4& color) { return {color.x, color.y, color.z}; }
-Vec3 multiply(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+Vec3 rgb(const Vec4& color) {
+    return {color.x, color.y, color.z};
+}
+Vec3 multiply(const Vec3& a, const Vec3& b) {
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
 
 // pow as llvmpipe evaluates it for the fixed-function program: exp2(y * log2(x)), so any x <= 0
 // (including pow(0, 0)) gives 0.
-float powerAsMesa(float base, float exponent) { return base > 0.0f ? std::pow(base, exponent) : 0.0f; }
+// The result is capped at FLT_MAX: a non-unit normal (no GL_NORMALIZE) can make x^s overflow, and inf
+// times a zero specular colour would be NaN where the highlight should add nothing.
+float powerAsMesa(float base, float exponent) {
+    return base > 0.0f ? std::min(std::pow(base, exponent), FLT_MAX) : 0.0f;
+}
+
+// v divided by its largest |component| when |v|^2 would leave float's normal range: components beyond
+// ~1.8e19 overflow the square, below ~1e-19 underflow it (GL does not bound positions). The direction
+// is unchanged; in range (the usual case) v is returned as it is.
+Vec3 withinSquareRange(const Vec3& v) {
+    const float lengthSquared = dot(v, v);
+    if (lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX) return v;
+    const float largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    if (!(largest > 0.0f) || !std::isfinite(largest)) return v;
+    return {v.x / largest, v.y / largest, v.z / largest};
+}
+
+// |v|, also where |v|^2 leaves float's range.
+float lengthOf(const Vec3& v) {
+    const float lengthSquared = dot(v, v);
+    const Vec3 scaled = withinSquareRange(v);
+    if (scaled.x == v.x && scaled.y == v.y && scaled.z == v.z) return std::sqrt(lengthSquared); // usual case
+    const float largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    return largest * std::sqrt(dot(scaled, scaled));
+}
 
 // Unit vector, or zero for a zero (or non-finite) vector.
-Vec3 safeNormalize(const Vec3& v) {
+Vec3 safeNormalize(const Vec3& original) {
+    const Vec3 v = withinSquareRange(original);
     const float lengthSquared = dot(v, v);
     if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared)) return {0, 0, 0};
     return v * (1.0f / std::sqrt(lengthSquared));
@@ -36,8 +67,9 @@ PreparedLight prepareLight(const Light& light) {
     prepared.spotCosCutoff = std::cos(light.spotCutoff * float(M_PI / 180.0));
     prepared.spotExponent = light.spotExponent;
     // Distance attenuation is skipped for directional lights (section 2.14.1).
-    prepared.attenuated = prepared.positional && (light.constantAttenuation != 1.0f ||
-                                                  light.linearAttenuation != 0.0f || light.quadraticAttenuation != 0.0f);
+    prepared.attenuated =
+        prepared.positional && (light.constantAttenuation != 1.0f || light.linearAttenuation != 0.0f ||
+                                light.quadraticAttenuation != 0.0f);
     prepared.constantAttenuation = light.constantAttenuation;
     prepared.linearAttenuation = light.linearAttenuation;
     prepared.quadraticAttenuation = light.quadraticAttenuation;
@@ -57,9 +89,9 @@ LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
     LightIncidence result{light.direction, 1.0f};
     if (light.positional) {
         const Vec3 offset = light.position - eyePos;
-        const float distance = std::sqrt(dot(offset, offset));
-        result.toLight = distance > 0.0f ? offset * (1.0f / distance) : Vec3{0, 0, 0};
+        result.toLight = safeNormalize(offset);
         if (light.attenuated) {
+            const float distance = lengthOf(offset);
             const float denominator = light.constantAttenuation + light.linearAttenuation * distance +
                                       light.quadraticAttenuation * distance * distance;
             // All-zero attenuation at d = 0 would divide by zero; GL leaves it undefined, we keep it finite.
@@ -82,8 +114,8 @@ float specularCosine(const PreparedLighting& lighting, const PreparedLight& ligh
         const Vec3 reflected = normal * (2.0f * normalDotLight) - toLight;
         return dot(reflected, toViewer);
     }
-    const Vec3 half = (!light.positional && !lighting.localViewer) ? light.infiniteHalf
-                                                                   : safeNormalize(toLight + toViewer);
+    const Vec3 half =
+        (!light.positional && !lighting.localViewer) ? light.infiniteHalf : safeNormalize(toLight + toViewer);
     return dot(normal, half);
 }
 
@@ -108,7 +140,8 @@ Material effectiveMaterial(const PreparedLighting& lighting, const Material& mat
                            const Vec4& vertexColor) {
     Material result = material;
     const bool tracksFace = backFace ? lighting.colorMaterialMode.back : lighting.colorMaterialMode.front;
-    if (lighting.colorMaterial && tracksFace) applyColorMaterial(lighting.colorMaterialMode.property, vertexColor, result);
+    if (lighting.colorMaterial && tracksFace)
+        applyColorMaterial(lighting.colorMaterialMode.property, vertexColor, result);
     return result;
 }
 
@@ -125,7 +158,8 @@ LitColor evaluateLighting(const PreparedLighting& lighting, const Material& mate
         if (normalDotLight > 0.0f) {
             contribution = contribution + multiply(light.diffuse, rgb(material.diffuse)) * normalDotLight;
             // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
-            const float cosine = specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
+            const float cosine =
+                specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
             const float highlight = powerAsMesa(cosine, material.shininess);
             specular = specular + multiply(light.specular, rgb(material.specular)) * (highlight * lit.factor);
         }

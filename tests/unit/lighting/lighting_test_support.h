@@ -5,6 +5,7 @@
 #include "lighting/lighting_model.h"
 #include "reference/lighting_reference.h"
 
+#include <cfloat>
 #include <cmath>
 
 namespace swgl::lighting_test {
@@ -34,6 +35,20 @@ inline reference::ReferenceColor referenceFor(const LightingScene& scene, Face f
                                               const Vec3& eyeNormal, const Vec4& vertexColor) {
     return reference::referenceLighting(scene, face, reference::toDouble(eyePos),
                                         reference::toDouble(eyeNormal), reference::toDouble(vertexColor));
+}
+
+// Error budget, relative to the reference's termMagnitude (the sum of |every product| in the channel) plus
+// its exponentSensitivity (the same products times their exponents, since x^s turns a relative error e of
+// x into s * e). Each channel sums up to 1 + 2 + 8 * 3 products of ~10 float operations each (dot
+// products, a sqrt and a division to normalize, the attenuation polynomial and its reciprocal, std::pow's
+// <= 1 ulp), each rounding by at most FLT_EPSILON / 2. Rounding errors of independent operations add like
+// a random walk, so ~27 * 10 of them stay within about sqrt(270) ~ 16 half-epsilons; the worst case
+// (all of one sign) would be ~135. Measured: 1.2 FLT_EPSILON on 20000 comparisons, so 16 FLT_EPSILON
+// (1.9e-6 relative) holds that with room and still catches any wrong term (errors of order 1e-2 and up).
+inline constexpr double kRelativeBudget = 16 * FLT_EPSILON;
+
+inline double toleranceFor(const reference::ReferenceColor& ref) {
+    return kRelativeBudget * (ref.termMagnitude + ref.exponentSensitivity) + FLT_MIN;
 }
 
 // The seven lit channels in one array: primary RGBA, secondary RGB.

@@ -14,20 +14,6 @@
 namespace swgl::lighting_test {
 namespace {
 
-// Error budget, relative to the reference's termMagnitude (the sum of |every product| in the channel) plus
-// its exponentSensitivity (the same products times their exponents, since x^s turns a relative error e of
-// x into s * e). Each channel sums up to 1 + 2 + 8 * 3 products of ~10 float operations each (dot
-// products, a sqrt and a division to normalize, the attenuation polynomial and its reciprocal, std::pow's
-// <= 1 ulp), each rounding by at most FLT_EPSILON / 2. Rounding errors of independent operations add like
-// a random walk, so ~27 * 10 of them stay within about sqrt(270) ~ 16 half-epsilons; the worst case
-// (all of one sign) would be ~135. Measured: 1.2 FLT_EPSILON on 20000 comparisons, so 16 FLT_EPSILON
-// (1.9e-6 relative) holds that with room and still catches any wrong term (errors of order 1e-2 and up).
-constexpr double kRelativeBudget = 16 * FLT_EPSILON;
-
-double toleranceFor(const reference::ReferenceColor& ref) {
-    return kRelativeBudget * (ref.termMagnitude + ref.exponentSensitivity) + FLT_MIN;
-}
-
 class SceneGenerator {
   public:
     explicit SceneGenerator(uint32_t seed) : random_(seed) {}
