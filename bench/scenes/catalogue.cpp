@@ -1,0 +1,36 @@
+#include "scene.h"
+
+namespace bench {
+
+Scene* makeLitSpheres(long triangles);
+Scene* makeColouredLights(long lights);
+Scene* makeFog(long triangles);
+Scene* makePhong(long triangles);
+Scene* makeFill(long resolution);
+Scene* makeGears(long);
+Scene* makeTiny(long count);
+Scene* makeImmediate(long count);
+Scene* makeElements(long triangles);
+
+const std::vector<SceneKind>& sceneKinds() {
+    static const std::vector<SceneKind> kinds = {
+        {"lit_spheres", "triangles", 200'000, false, makeLitSpheres},
+        {"fill", "width = height", 1024, true, makeFill},
+        {"lights", "coloured point lights (1..8)", 8, false, makeColouredLights},
+        {"fog", "triangles", 200'000, false, makeFog},
+        {"phong", "triangles", 200'000, false, makePhong},
+        {"gears", "unused", 0, false, makeGears},
+        {"tiny", "triangles", 200'000, false, makeTiny},
+        {"immediate", "triangles", 100'000, false, makeImmediate},
+        {"elements", "triangles", 1'000'000, false, makeElements},
+    };
+    return kinds;
+}
+
+const SceneKind* findSceneKind(std::string_view name) {
+    for (const auto& kind : sceneKinds())
+        if (kind.name == name) return &kind;
+    return nullptr;
+}
+
+} // namespace bench

@@ -1,0 +1,156 @@
+// Lit-geometry scenes: a 16x16 grid of tessellated spheres drawn with glDrawElements, and 20 layers of
+// lit full-screen quads (fill rate).
+#include "lights.h"
+#include "mesh.h"
+#include "scene.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+
+namespace bench {
+
+namespace {
+
+constexpr int kGridSide = 16;
+
+enum class Lights { three, coloured };
+
+struct GridOptions {
+    long triangles = 200'000;
+    Lights lights = Lights::three;
+    int lightCount = 3;
+    bool fog = false;
+    bool phong = false;
+};
+
+class SphereGrid : public Scene {
+  public:
+    explicit SphereGrid(GridOptions options) : options_(options) {}
+
+    SceneFacts setUp(FrameSize) override {
+        SceneFacts facts;
+        sphere_ = makeSphere(0.45f, stacksForTriangles(options_.triangles / (kGridSide * kGridSide)));
+        facts.triangles = sphere_.triangles() * kGridSide * kGridSide;
+        facts.lights = options_.lightCount;
+        usePerspective();
+        if (options_.lights == Lights::three)
+            useThreeLights();
+        else
+            useColouredLights(options_.lightCount);
+        glShadeModel(GL_SMOOTH);
+        if (options_.phong) facts.note = usePhong();
+        if (options_.fog) useFog();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, sphere_.positions.data());
+        glNormalPointer(GL_FLOAT, 0, sphere_.normals.data());
+        glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+        return facts;
+    }
+
+    void draw() override {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        for (int row = 0; row < kGridSide; ++row)
+            for (int column = 0; column < kGridSide; ++column)
+                drawSphere(row, column);
+    }
+
+  private:
+    void drawSphere(int row, int column) {
+        // A tilted grid, so depth (and fog) varies across the frame.
+        const float x = float(column) - 7.5f, y = float(row) - 7.5f;
+        glPushMatrix();
+        glTranslatef(x, y * 0.87f, -17.0f - 0.5f * y);
+        useShinyMaterial(0.35f + 0.04f * float(column), 0.3f + 0.04f * float(row), 0.6f);
+        glDrawElements(GL_TRIANGLES, GLsizei(sphere_.indices.size()), GL_UNSIGNED_INT,
+                       sphere_.indices.data());
+        glPopMatrix();
+    }
+
+    // Mesa has no GL_WIN_phong_shading: there the call fails and the frame is drawn smooth, as reported.
+    static std::string usePhong() {
+        while (glGetError() != GL_NO_ERROR) {
+        }
+        glShadeModel(GL_PHONG_WIN);
+        if (glGetError() == GL_NO_ERROR) return "GL_PHONG_WIN";
+        glShadeModel(GL_SMOOTH);
+        return "GL_PHONG_WIN unsupported: drew GL_SMOOTH";
+    }
+
+    static void useFog() {
+        const GLfloat colour[4] = {0.5f, 0.55f, 0.6f, 1.0f};
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_EXP2);
+        glFogf(GL_FOG_DENSITY, 0.06f);
+        glFogfv(GL_FOG_COLOR, colour);
+        glHint(GL_FOG_HINT, GL_NICEST);
+    }
+
+    GridOptions options_;
+    IndexedMesh sphere_;
+};
+
+// Layers back to front, each passing the depth test: every layer writes every pixel.
+class FillLayers : public Scene {
+  public:
+    SceneFacts setUp(FrameSize) override {
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glShadeModel(GL_SMOOTH);
+        useThreeLights();
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        return {2 * kLayers, 3, ""};
+    }
+
+    void draw() override {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        for (int layer = 0; layer < kLayers; ++layer) {
+            const float z = 0.95f - 0.09f * float(layer); // eye z: -0.95 (far) first
+            useShinyMaterial(0.3f + 0.03f * float(layer), 0.8f - 0.03f * float(layer), 0.5f);
+            // Two explicit triangles: which diagonal splits a GL_QUAD is left open by the spec.
+            glBegin(GL_TRIANGLES);
+            corner(-1.0f, -1.0f, -z, 0.3f);
+            corner(1.0f, -1.0f, -z, -0.3f);
+            corner(1.0f, 1.0f, -z, 0.3f);
+            corner(-1.0f, -1.0f, -z, 0.3f);
+            corner(1.0f, 1.0f, -z, 0.3f);
+            corner(-1.0f, 1.0f, -z, -0.3f);
+            glEnd();
+        }
+    }
+
+  private:
+    static constexpr int kLayers = 20;
+    static void corner(float x, float y, float z, float tilt) {
+        const float length = std::sqrt(1.0f + 2.0f * tilt * tilt); // unit: GL_NORMALIZE stays off
+        glNormal3f(tilt / length, -tilt / length, 1.0f / length);
+        glVertex3f(x, y, z);
+    }
+};
+
+} // namespace
+
+Scene* makeLitSpheres(long triangles) {
+    return new SphereGrid({.triangles = triangles});
+}
+Scene* makeColouredLights(long lights) {
+    return new SphereGrid({.lights = Lights::coloured, .lightCount = int(lights)});
+}
+Scene* makeFog(long triangles) {
+    return new SphereGrid({.triangles = triangles, .fog = true});
+}
+Scene* makePhong(long triangles) {
+    return new SphereGrid({.triangles = triangles, .phong = true});
+}
+Scene* makeFill(long) {
+    return new FillLayers();
+}
+
+} // namespace bench
