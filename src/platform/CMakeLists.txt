@@ -1,7 +1,22 @@
-# The window-system side: OSMesa (later GLX and EGL). Linked into libswgl as a whole archive, like
+# The window-system side: OSMesa and GLX over Xlib (later EGL). Linked into libswgl as a whole archive, like
 # swgl_api, whose proc table it uses through the global include path.
 add_library(swgl_platform STATIC
   osmesa/osmesa.cpp
   osmesa/osmesa_surface.cpp
+  glx/drawable_record.cpp
+  glx/fb_config.cpp
+  glx/glx_api.cpp
+  glx/glx_context.cpp
+  glx/glx_drawables_api.cpp
+  glx/glx_extensions_api.cpp
+  glx/glx_fbconfig_api.cpp
+  glx/glx_proc_address.cpp
+  glx/glx_unsupported.cpp
+  glx/presenter.cpp
+  glx/registry.cpp
+  glx/x_font.cpp
+  glx/x_protocol.cpp
 )
-target_link_libraries(swgl_platform PUBLIC swgl_context)
+# GLX presents through Xlib, with MIT-SHM from libXext where the display offers it.
+find_package(X11 REQUIRED)
+target_link_libraries(swgl_platform PUBLIC swgl_context X11::X11 X11::Xext)

@@ -1,0 +1,56 @@
+#include "platform/glx/drawable_record.h"
+
+#include <algorithm>
+
+namespace swgl::platform::glx {
+
+DrawableRecord::DrawableRecord(Display* display, GLXDrawable id, Drawable xDrawable, DrawableKind kind,
+                               const Config* config, Visual* visual, int depth)
+    : display(display), id(id), xDrawable(xDrawable), kind(kind), config(config), visual_(visual),
+      depth_(depth) {}
+
+bool DrawableRecord::followSize() {
+    if (kind == DrawableKind::Pbuffer) return true;
+    Window root;
+    int x, y;
+    unsigned int width, height, border, depth;
+    if (!XGetGeometry(display, xDrawable, &root, &x, &y, &width, &height, &border, &depth)) return false;
+    if (!framebuffer_ || framebuffer_->width() != static_cast<int>(width) ||
+        framebuffer_->height() != static_cast<int>(height))
+        reallocate(static_cast<int>(width), static_cast<int>(height));
+    return true;
+}
+
+void DrawableRecord::makePbufferStorage(int width, int height) {
+    reallocate(width, height);
+}
+
+void DrawableRecord::reallocate(int width, int height) {
+    framebuffer_ =
+        std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
+    framebuffer_->setAlphaBits(config->alphaBits);
+    for (context::Context* gl : boundContexts_) {
+        gl->drawSurface = framebuffer_.get();
+        gl->dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;
+    }
+}
+
+void DrawableRecord::present() {
+    if (kind == DrawableKind::Pbuffer || !framebuffer_) return;
+    if (!presenter_) presenter_ = std::make_unique<Presenter>(display, xDrawable, visual_, depth_);
+    presenter_->present(*framebuffer_);
+}
+
+void DrawableRecord::attach(context::Context& gl) {
+    if (std::find(boundContexts_.begin(), boundContexts_.end(), &gl) == boundContexts_.end())
+        boundContexts_.push_back(&gl);
+    gl.drawSurface = framebuffer_.get();
+    gl.dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;
+}
+
+void DrawableRecord::detach(context::Context& gl) {
+    std::erase(boundContexts_, &gl);
+    if (gl.drawSurface == framebuffer_.get()) gl.drawSurface = nullptr;
+}
+
+} // namespace swgl::platform::glx
