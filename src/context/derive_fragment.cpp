@@ -129,6 +129,8 @@ void deriveFragmentState(const Context& ctx, raster::RasterState& raster) {
     raster.lineStippleFactor = ctx.pointLine.lineStippleFactor;
     raster.lineStipplePattern = ctx.pointLine.lineStipplePattern;
     raster.offsetFill = ctx.polygon.offsetFill;
+    raster.offsetLine = ctx.polygon.offsetLine;
+    raster.offsetPoint = ctx.polygon.offsetPoint;
     raster.offsetFactor = ctx.polygon.offsetFactor;
     raster.offsetUnits = ctx.polygon.offsetUnits;
     raster.alphaTest = ctx.colorBuffer.alphaTest;

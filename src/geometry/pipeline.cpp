@@ -1,6 +1,7 @@
 #include "geometry/pipeline.h"
 
 #include "geometry/primitive_assembly.h"
+#include "raster/polygon_offset.h"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +116,8 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, Transf
 // Receives assembled primitives and carries each through clipping, facing and rasterization.
 class PrimitiveSink {
   public:
-    PrimitiveSink(const TransformedBatch& batch, const PipelineState& state) : batch_(batch), state_(state) {}
+    PrimitiveSink(const TransformedBatch& batch, const PipelineState& state, PrimitiveType type)
+        : batch_(batch), state_(state), type_(type) {}
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
@@ -127,6 +129,9 @@ class PrimitiveSink {
         uint32_t codeA = batch_.clipCodes[line.end[0]], codeB = batch_.clipCodes[line.end[1]];
         if (codeA & codeB) return;
         ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
+        // gallium restarts the stipple at every line of GL_LINES, and only at glBegin for strips and
+        // loops (a loop's closing segment continues the pattern).
+        if (type_ == PrimitiveType::Lines) stippleCounter_ = 0;
         if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
         drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount), toWindow(b, state_.viewport, state_.clipVaryingCount),
                        provokingVertex(line.provoking));
@@ -165,7 +170,26 @@ class PrimitiveSink {
 
     void drawWindowLine(const raster::RasterVertex& a, const raster::RasterVertex& b,
                         const raster::RasterVertex& provoking) {
-        raster::drawLine(state_.raster, state_.framebuffer, a, b, provoking);
+        raster::drawLine(state_.raster, state_.framebuffer, a, b, provoking, &stippleCounter_);
+    }
+
+    // gallium's draw module restarts the stipple of polygon outlines at every triangle of
+    // GL_TRIANGLES and at the first triangle of each quad; strips, fans and polygons only at glBegin.
+    void restartOutlineStipple() {
+        const bool restart = type_ == PrimitiveType::Triangles ||
+                             (type_ == PrimitiveType::Quads && outlineTriangles_ % 2 == 0);
+        if (restart) stippleCounter_ = 0;
+        ++outlineTriangles_;
+    }
+
+    // Polygon offset of GL_POINT / GL_LINE polygons, applied to the vertices as gallium's offset stage
+    // does before its unfilled stage (polygon_offset.h).
+    void offsetOutline(raster::RasterVertex* window, int count, bool enabled) const {
+        if (!enabled) return;
+        const raster::RasterState& raster = state_.raster;
+        raster::applyDepthOffset(
+            raster::polygonOffsetOf(raster.offsetFactor, raster.offsetUnits, window[0], window[1], window[2]), window,
+            count);
     }
 
     bool isCulled(bool frontFacing) const {
@@ -211,13 +235,19 @@ class PrimitiveSink {
         }
         PolygonMode mode = front ? state_.frontMode : state_.backMode;
         if (mode == PolygonMode::Point) {
+            offsetOutline(window, count, state_.raster.offsetPoint);
             for (int i = 0; i < count; ++i)
                 if (polygon[i].edgeFlag) raster::drawPoint(state_.raster, state_.framebuffer, window[i]);
             return;
         }
         if (mode == PolygonMode::Line) {
-            for (int i = 0; i < count; ++i)
+            offsetOutline(window, count, state_.raster.offsetLine);
+            restartOutlineStipple();
+            // gallium's unfilled stage emits the closing edge first: (last, 0), then (0, 1), (1, 2), ...
+            for (int k = 0; k < count; ++k) {
+                const int i = (k + count - 1) % count;
                 if (polygon[i].edgeFlag) drawWindowLine(window[i], window[(i + 1) % count], provoking);
+            }
             return;
         }
         // Fill: each triangle with its own facing test, as llvmpipe's setup culls each triangle. An
@@ -239,13 +269,16 @@ class PrimitiveSink {
 
     const TransformedBatch& batch_;
     const PipelineState& state_;
+    PrimitiveType type_;
+    int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
+    int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
 };
 
 } // namespace
 
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, TransformedBatch& scratch) {
     transformBatch(batch, state, scratch);
-    PrimitiveSink sink(scratch, state);
+    PrimitiveSink sink(scratch, state, type);
     assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
 }
 

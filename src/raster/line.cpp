@@ -15,6 +15,7 @@
 #include "raster/edge.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
+#include "raster/line_stipple.h"
 #include "raster/raster.h"
 
 #include <algorithm>
@@ -165,6 +166,12 @@ EdgeFunction quadEdge(const LineQuad& q, int i) {
 
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
               const RasterVertex& v1, const RasterVertex& provoking) {
+    int stippleCounter = 0;
+    drawLine(state, fb, v0, v1, provoking, &stippleCounter);
+}
+
+void drawSolidLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& provoking) {
     if (!isUsableCoordinate(v0.x) || !isUsableCoordinate(v0.y) || !isUsableCoordinate(v1.x) ||
         !isUsableCoordinate(v1.y)) {
         return;

@@ -108,8 +108,10 @@ struct RasterState {
     bool lineStipple = false;
     int lineStippleFactor = 1;
     uint16_t lineStipplePattern = 0xFFFF;
-    // Polygon offset (3.5.5): added to the depth of filled triangles when offsetFill is set.
-    bool offsetFill = false;
+    // Polygon offset (3.5.5): added to the depth of filled triangles when offsetFill is set;
+    // offsetLine / offsetPoint are applied by the caller to the vertices of GL_LINE / GL_POINT
+    // polygons (polygon_offset.h), as gallium's draw module does before unfilling.
+    bool offsetFill = false, offsetLine = false, offsetPoint = false;
     float offsetFactor = 0.0f, offsetUnits = 0.0f;
     // Per-fragment operations (chapter 4) after scissor.
     bool alphaTest = false;
@@ -142,6 +144,11 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
 // One-pixel-wide line and one-pixel point (full line/point rules come later).
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
               const RasterVertex& v1, const RasterVertex& provoking);
+// The same, continuing the line stipple (GL 1.5 section 3.4.2) from *stippleCounter and advancing
+// it, as along a line strip or loop; the caller sets it to 0 where GL resets the pattern
+// (line_stipple.cpp). The overload above starts every line at 0.
+void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+              const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter);
 void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v);
 
 // glClear's work on one buffer, restricted to the scissor rectangle when state.scissorTest is set.

@@ -7,6 +7,7 @@
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
 #include "raster/plane.h"
+#include "raster/polygon_offset.h"
 #include "raster/raster.h"
 
 #include <algorithm>
@@ -115,11 +116,19 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     if (!counterClockwise) std::swap(p[1], p[2]);
     const EdgeFunction edges[3] = {makeEdge(p[0], p[1]), makeEdge(p[1], p[2]), makeEdge(p[2], p[0])};
 
+    // Polygon offset moves the vertices' depth before the planes are set up (polygon_offset.h).
+    const RasterVertex* corner[3] = {&v0, &v1, &v2};
+    RasterVertex offsetCorners[3];
+    if (state.offsetFill) {
+        offsetCorners[0] = v0, offsetCorners[1] = v1, offsetCorners[2] = v2;
+        applyDepthOffset(polygonOffsetOf(state.offsetFactor, state.offsetUnits, v0, v1, v2), offsetCorners, 3);
+        corner[0] = &offsetCorners[0], corner[1] = &offsetCorners[1], corner[2] = &offsetCorners[2];
+    }
     TriangleSetup setup;
     if (counterClockwise) {
-        setupAttributes(state, v1, v0, v2, provoking, &setup);
+        setupAttributes(state, *corner[1], *corner[0], *corner[2], provoking, &setup);
     } else {
-        setupAttributes(state, v0, v1, v2, provoking, &setup);
+        setupAttributes(state, *corner[0], *corner[1], *corner[2], provoking, &setup);
     }
 
     for (int py = bounds.y0; py < bounds.y1; ++py) {

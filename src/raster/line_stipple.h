@@ -1,0 +1,19 @@
+#pragma once
+// Line stipple (GL 1.5 section 3.4.2), done as gallium's draw module does it for llvmpipe: a
+// stippled line is cut into the sub-lines its pattern turns on, each drawn as an ordinary line.
+
+#include "raster/raster.h"
+
+namespace swgl::raster {
+
+// One line without stipple (line.cpp).
+void drawSolidLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& provoking);
+
+// Whether stipple counter value `counter` falls on a set bit of `pattern` repeated `factor` times.
+inline bool stippleBitSet(int counter, uint16_t pattern, int factor) {
+    const int bit = (counter / factor) & 15;
+    return (pattern >> bit) & 1u;
+}
+
+} // namespace swgl::raster
