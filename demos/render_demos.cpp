@@ -1,15 +1,21 @@
-// Renders the demo scenes headless through swgl's OSMesa API and writes them as PNG files.
+// Renders the demo scenes headless through swgl's OSMesa API and writes them as PNG files: a few small
+// scenes, the lighting explorer's scene in each shading model, with each light-model switch and with each
+// material preset, and the gears.
 // Usage: render_demos --out DIR
+
+#include "materials.h"
+#include "png_image.h"
+#include "scene_common.h"
+#include "scene_gears.h"
+#include "scene_lighting.h"
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,21 +24,16 @@ namespace {
 constexpr int kWidth = 512, kHeight = 384;
 
 struct Demo {
-    const char* name;
-    void (*draw)();
+    std::string name;
+    std::function<void()> draw; // runs with a fresh context current; then the buffer is written
 };
-
-void perspective(double fovyDegrees, double aspect, double zNear, double zFar) {
-    const double top = zNear * std::tan(fovyDegrees * M_PI / 360.0);
-    glFrustum(-top * aspect, top * aspect, -top, top, zNear, zFar);
-}
 
 void beginScene(float r, float g, float b) {
     glClearColor(r, g, b, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    perspective(45, double(kWidth) / kHeight, 1, 50);
+    demos::setPerspective(45, double(kWidth) / kHeight, 1, 50);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glEnable(GL_DEPTH_TEST);
@@ -46,7 +47,8 @@ void colourCube() {
     glRotatef(40, 0, 1, 0);
     static const float corners[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
                                         {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-    static const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 4, 7, 3}, {1, 2, 6, 5}};
+    static const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                    {2, 3, 7, 6}, {0, 4, 7, 3}, {1, 2, 6, 5}};
     glBegin(GL_QUADS);
     for (const auto& face : faces) {
         for (int corner : face) {
@@ -89,8 +91,10 @@ void sphereModes() {
         glBegin(GL_QUAD_STRIP);
         for (int slice = 0; slice <= kSlices; ++slice) {
             for (int k = 1; k >= 0; --k) {
-                const float phi = float(M_PI) * (stack + k) / kStacks, theta = 2 * float(M_PI) * slice / kSlices;
-                const float x = std::sin(phi) * std::cos(theta), y = std::cos(phi), z = std::sin(phi) * std::sin(theta);
+                const float phi = float(M_PI) * (stack + k) / kStacks,
+                            theta = 2 * float(M_PI) * slice / kSlices;
+                const float x = std::sin(phi) * std::cos(theta), y = std::cos(phi),
+                            z = std::sin(phi) * std::sin(theta);
                 glColor3f(0.5f + 0.5f * x, 0.5f + 0.5f * y, 0.5f + 0.5f * z);
                 glVertex3f(x, y, z);
             }
@@ -111,22 +115,64 @@ void sphereModes() {
     glDeleteLists(list, 1);
 }
 
-const Demo kDemos[] = {
-    {"colour_cube", colourCube},
-    {"wave", wave},
-    {"sphere_modes", sphereModes},
-};
+void lightingScene(const demos::LightingOptions& options) {
+    const demos::LightingScene scene;
+    scene.draw(options, kWidth, kHeight);
+}
 
-bool writePng(const std::string& path, const std::vector<unsigned char>& rgba) {
-    // OSMesa's buffer is bottom-up (OSMESA_Y_UP); PNG rows run top-down.
-    std::vector<unsigned char> flipped(rgba.size());
-    const size_t rowBytes = size_t(kWidth) * 4;
-    for (int y = 0; y < kHeight; ++y)
-        std::memcpy(&flipped[y * rowBytes], &rgba[(kHeight - 1 - y) * rowBytes], rowBytes);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) return false;
-    OIIO::ImageSpec spec(kWidth, kHeight, 4, OIIO::TypeDesc::UINT8);
-    return out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, flipped.data()) && out->close();
+// The explorer's scene in each shading model, then one variation per switch, then each preset.
+void addLightingDemos(std::vector<Demo>& list) {
+    using demos::LightingOptions, demos::Shading;
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        LightingOptions options;
+        options.shading = shading;
+        list.push_back(
+            {std::string("lighting_") + demos::shadingName(shading), [=] { lightingScene(options); }});
+    }
+    struct Variation {
+        const char* name;
+        void (*change)(LightingOptions&);
+    };
+    const Variation variations[] = {
+        {"all_lights", [](LightingOptions& o) { o.lightOn.fill(true); }},
+        {"spotlight_only", [](LightingOptions& o) { o.lightOn = {true}; }},
+        {"gouraud_spotlight_only",
+         [](LightingOptions& o) {
+             o.lightOn = {true};
+             o.shading = Shading::Gouraud;
+         }},
+        {"local_viewer", [](LightingOptions& o) { o.localViewer = true; }},
+        {"one_sided", [](LightingOptions& o) { o.twoSided = false; }},
+        {"fog", [](LightingOptions& o) { o.fog = true; }},
+        {"reflection_vector", [](LightingOptions& o) { o.halfVectorSpecular = false; }},
+    };
+    for (const Variation& variation : variations) {
+        LightingOptions options;
+        variation.change(options);
+        list.push_back({std::string("lighting_") + variation.name, [=] { lightingScene(options); }});
+    }
+    const auto presets = demos::materialPresets();
+    for (size_t index = 0; index < presets.size(); ++index) {
+        LightingOptions options;
+        options.materialIndex = int(index);
+        list.push_back({std::string("material_") + presets[index].name, [=] { lightingScene(options); }});
+    }
+}
+
+void addGearsDemos(std::vector<Demo>& list) {
+    list.push_back({"gears", [] { demos::GearsScene().draw(0, kWidth, kHeight); }});
+    list.push_back({"gears_turned", [] { demos::GearsScene().draw(7.5f, kWidth, kHeight, 40, -25); }});
+}
+
+std::vector<Demo> allDemos() {
+    std::vector<Demo> list = {
+        {"colour_cube", colourCube},
+        {"wave", wave},
+        {"sphere_modes", sphereModes},
+    };
+    addLightingDemos(list);
+    addGearsDemos(list);
+    return list;
 }
 
 } // namespace
@@ -137,17 +183,17 @@ int main(int argc, char** argv) {
         if (std::strcmp(argv[i], "--out") == 0) outDir = argv[i + 1];
     std::vector<unsigned char> buffer(size_t(kWidth) * kHeight * 4);
     int failures = 0;
-    for (const Demo& demo : kDemos) {
+    for (const Demo& demo : allDemos()) {
         OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
         if (!context || !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kWidth, kHeight)) {
-            std::fprintf(stderr, "%s: could not create an OSMesa context\n", demo.name);
+            std::fprintf(stderr, "%s: could not create an OSMesa context\n", demo.name.c_str());
             return 1;
         }
         demo.draw();
         glFinish();
         const std::string path = outDir + "/" + demo.name + ".png";
-        if (!writePng(path, buffer)) {
-            std::fprintf(stderr, "%s: could not write %s\n", demo.name, path.c_str());
+        if (!demos::writePngBottomUp(path, kWidth, kHeight, buffer)) {
+            std::fprintf(stderr, "%s: could not write %s\n", demo.name.c_str(), path.c_str());
             ++failures;
         } else {
             std::printf("%s\n", path.c_str());
