@@ -11,6 +11,7 @@ set(SWGL_API_GENERATED_SOURCES
 set(SWGL_API_SUPPORT_SOURCES
   proc_table.cpp
   unimplemented.cpp
+  pixel_image.cpp
 )
 
 # Hand-written entry points, one file per GL area.
@@ -25,7 +26,9 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   list_api.cpp
   matrix_api.cpp
   pixel_api.cpp
+  pixel_rect_api.cpp
   query_api.cpp
+  raster_pos_api.cpp
   raster_state_api.cpp
   texture_api.cpp
   texture_parameter_api.cpp

@@ -61,6 +61,8 @@ struct Context {
     HintState hints;
     PixelStoreState pixelStore;
     ClientArrayState arrays;
+    RasterPosState rasterPos;    // helper "pixels": glRasterPos, glWindowPos
+    PixelTransferState pixelTransfer; // glPixelTransfer, glPixelZoom
 
     MatrixStack modelview{kMaxModelviewStackDepth};
     MatrixStack projection{kMaxProjectionStackDepth};

@@ -260,6 +260,41 @@ const GetRow kRows[] = {
     {GL_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.depth(); }},
     {GL_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.clientDepth(); }},
     // --- end of attribute stacks ---
+    // --- raster position, pixel transfer and zoom (tables 6.5, 6.18; helper "pixels") ---
+    {GL_CURRENT_RASTER_POSITION, kF, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.rasterPos.windowPos[i];
+     }},
+    {GL_CURRENT_RASTER_POSITION_VALID, kB, 1, [](Context& c, double* v) { v[0] = c.rasterPos.valid; }},
+    {GL_CURRENT_RASTER_DISTANCE, kF, 1, [](Context& c, double* v) { v[0] = c.rasterPos.distance; }},
+    {GL_CURRENT_RASTER_COLOR, kN, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.rasterPos.color[i];
+     }},
+    {GL_CURRENT_RASTER_TEXTURE_COORDS, kF, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.rasterPos.texCoord[i];
+     }},
+    {GL_ZOOM_X, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.zoomX; }},
+    {GL_ZOOM_Y, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.zoomY; }},
+    {GL_MAP_COLOR, kB, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.mapColor; }},
+    {GL_MAP_STENCIL, kB, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.mapStencil; }},
+    {GL_INDEX_SHIFT, kI, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.indexShift; }},
+    {GL_INDEX_OFFSET, kI, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.indexOffset; }},
+    {GL_RED_SCALE, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorScale[0]; }},
+    {GL_GREEN_SCALE, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorScale[1]; }},
+    {GL_BLUE_SCALE, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorScale[2]; }},
+    {GL_ALPHA_SCALE, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorScale[3]; }},
+    {GL_RED_BIAS, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorBias[0]; }},
+    {GL_GREEN_BIAS, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorBias[1]; }},
+    {GL_BLUE_BIAS, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorBias[2]; }},
+    {GL_ALPHA_BIAS, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.colorBias[3]; }},
+    {GL_DEPTH_SCALE, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.depthScale; }},
+    {GL_DEPTH_BIAS, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.depthBias; }},
+    // --- end of raster position, pixel transfer and zoom ---
 };
 
 const GetRow* findRow(GLenum pname) {

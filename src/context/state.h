@@ -151,4 +151,25 @@ struct PixelStoreState {
     PixelStoreModes pack, unpack;
 };
 
+// The current raster position (GL 1.5 section 2.13): set by glRasterPos / glWindowPos, read by glBitmap,
+// glDrawPixels and glCopyPixels. An invalid position keeps the other values (Mesa 22 leaves them as they
+// were, measured). Part of glPushAttrib's GL_CURRENT_BIT.
+struct RasterPosState {
+    bool valid = true;
+    Vec4 windowPos{0, 0, 0, 1}; // window x, y, z; w holds the clip-space w (as Mesa reports it)
+    float distance = 0;         // eye-space distance, for fog
+    Vec4 color{1, 1, 1, 1};     // lit if lighting was on, clamped to [0, 1]
+    Vec4 texCoord{0, 0, 0, 1};  // transformed by the texture matrix
+};
+
+// glPixelTransfer and glPixelZoom (tables 6.18, 6.19); glPushAttrib's GL_PIXEL_MODE_BIT.
+struct PixelTransferState {
+    float colorScale[4] = {1, 1, 1, 1}; // GL_RED_SCALE .. GL_ALPHA_SCALE
+    float colorBias[4] = {0, 0, 0, 0};
+    float depthScale = 1, depthBias = 0;
+    int indexShift = 0, indexOffset = 0;
+    bool mapColor = false, mapStencil = false; // accepted and reported; glPixelMap is not implemented
+    float zoomX = 1, zoomY = 1;
+};
+
 } // namespace swgl::context

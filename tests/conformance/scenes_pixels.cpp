@@ -1,0 +1,180 @@
+// Pixel rectangles (GL 1.5 sections 2.13, 3.6-3.7, 4.3.3): glBitmap glyphs, glDrawPixels in several
+// formats with zoom, glCopyPixels, an invalid raster position, and images through the depth test and
+// blending. Zooms are 1, 2, 3, -1 and 0.5: non-dyadic zooms such as 1.5 put some pixel centres exactly
+// on a source-pixel boundary, where llvmpipe's float texture coordinate decides either way.
+#include "scene_helpers.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace conformance {
+
+namespace {
+
+// An 8 x 8 glyph, bottom row first, most significant bit leftmost.
+constexpr std::uint8_t kGlyphA[8] = {0x82, 0x82, 0xFE, 0x82, 0x44, 0x28, 0x10, 0x00};
+constexpr std::uint8_t kGlyphB[8] = {0xFC, 0x82, 0x82, 0xFC, 0x82, 0x82, 0xFC, 0x00};
+
+std::vector<std::uint8_t> gradientImage(int width, int height, int channels) {
+    std::vector<std::uint8_t> image(std::size_t(width) * height * channels);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < channels; ++c)
+                image[(std::size_t(y) * width + x) * channels + c] =
+                    std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
+    return image;
+}
+
+void bitmapText(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.1f, 0.1f, 0.2f);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int line = 0; line < 6; ++line) {
+        glColor3f(1.0f - line * 0.15f, 0.4f + line * 0.1f, 0.2f);
+        glRasterPos2f(6.3f + line, 10.0f + line * 17.0f);
+        for (int i = 0; i < 14; ++i)
+            glBitmap(8, 8, 0.5f, 0.0f, 10.0f, 0.0f, (i + line) % 3 ? kGlyphA : kGlyphB);
+    }
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glColor3f(0, 1, 1);
+    glRasterPos2i(120, 110);
+    glBitmap(8, 8, 0, 0, 0, -10, kGlyphA); // mirrored by the bit order
+    glBitmap(8, 8, 0, 0, 0, 0, kGlyphB);
+}
+
+void drawPixelsZoomed(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.2f, 0.2f, 0.2f);
+    const auto rgba = gradientImage(16, 12, 4);
+    const auto rgb = gradientImage(13, 9, 3);
+    const auto luminance = gradientImage(10, 10, 1);
+    glRasterPos2i(4, 4);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelZoom(2, 2);
+    glRasterPos2i(30, 4);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelZoom(3, 2);
+    glRasterPos2i(70, 4);
+    glDrawPixels(13, 9, GL_RGB, GL_UNSIGNED_BYTE, rgb.data()); // rows of 39 bytes, padded to 40
+    glPixelZoom(-1, -1);
+    glRasterPos2f(40.4f, 80.6f);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelZoom(0.5f, 0.5f);
+    glRasterPos2i(60, 70);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelZoom(4, 3);
+    glRasterPos2i(100, 70);
+    glDrawPixels(10, 10, GL_LUMINANCE, GL_UNSIGNED_BYTE, luminance.data());
+    glPixelZoom(1, 1);
+}
+
+void drawPixelsFormats(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.0f, 0.3f, 0.3f);
+    const auto bytes = gradientImage(20, 20, 4);
+    const GLenum formats[] = {GL_RGBA, GL_RGB,   GL_BGRA, GL_BGR,  GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                              GL_RED,  GL_GREEN, GL_BLUE, GL_ALPHA};
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (int i = 0; i < 10; ++i) {
+        glRasterPos2i(4 + (i % 5) * 30, 10 + (i / 5) * 50);
+        glDrawPixels(20, 20, formats[i], GL_UNSIGNED_BYTE, bytes.data());
+    }
+    glDisable(GL_BLEND);
+    std::vector<float> floats(8 * 8 * 4);
+    for (std::size_t i = 0; i < floats.size(); ++i)
+        floats[i] = float(i % 29) / 20.0f - 0.2f; // some out of [0, 1]
+    glRasterPos2i(140, 100);
+    glDrawPixels(8, 8, GL_RGBA, GL_FLOAT, floats.data());
+}
+
+void copyPixelsRegion(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.1f, 0.1f, 0.1f);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0, 0);
+    glVertex2f(5, 5);
+    glColor3f(0, 1, 0);
+    glVertex2f(55, 10);
+    glColor3f(0, 0, 1);
+    glVertex2f(25, 50);
+    glEnd();
+    glRasterPos2i(70, 5);
+    glCopyPixels(0, 0, 60, 55, GL_COLOR);
+    glPixelZoom(1, -1);
+    glRasterPos2i(5, 115);
+    glCopyPixels(0, 0, 60, 55, GL_COLOR);
+    glPixelZoom(2, 1);
+    glRasterPos2i(30, 40); // overlaps its own source
+    glCopyPixels(20, 20, 30, 20, GL_COLOR);
+    glPixelZoom(1, 1);
+    glRasterPos2i(140, 100);
+    glCopyPixels(150, 110, 30, 30, GL_COLOR); // source partly outside the window
+}
+
+void rasterPosClipped(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.3f, 0.0f, 0.3f);
+    const auto rgba = gradientImage(12, 12, 4);
+    glRasterPos2i(-3, 20); // outside: invalid, nothing drawn
+    glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBitmap(8, 8, 0, 0, 0, 0, kGlyphA);
+    glRasterPos2i(10, 10);
+    glBitmap(0, 0, 0, 0, -20, 0, nullptr); // valid, moved off-screen: images clip at the window edge
+    glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glWindowPos2i(150, 100);
+    glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(60, 50, 20, 20);
+    glPixelZoom(3, 3);
+    glRasterPos2i(55, 45);
+    glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glPixelZoom(1, 1);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void drawPixelsDepthBlend(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.0f, 0.0f, 0.0f);
+    glEnable(GL_DEPTH_TEST);
+    glBegin(GL_TRIANGLES);
+    glColor3f(0.8f, 0.8f, 0.2f);
+    glVertex3f(10, 10, -0.8f);
+    glVertex3f(150, 30, 0.8f);
+    glVertex3f(60, 110, 0.0f);
+    glEnd();
+    auto rgba = gradientImage(40, 30, 4);
+    for (std::size_t i = 3; i < rgba.size(); i += 4)
+        rgba[i] = std::uint8_t(128 + (i / 4) % 100);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    for (int i = 0; i < 4; ++i) {
+        glRasterPos3f(15.0f + i * 35.0f, 20.0f + i * 20.0f, -0.6f + i * 0.4f);
+        glDrawPixels(40, 30, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    }
+    glDisable(GL_BLEND);
+    std::vector<float> depths(30 * 20);
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 30; ++x)
+            depths[y * 30 + x] = float(x) / 30.0f;
+    glColor3f(0, 0.5f, 1);
+    glRasterPos2i(120, 90);
+    glDrawPixels(30, 20, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
+}
+
+const Scene kScenes[] = {
+    {"pixels_bitmap_text", bitmapText},
+    {"pixels_draw_zoom", drawPixelsZoomed},
+    {"pixels_draw_formats", drawPixelsFormats},
+    {"pixels_copy_region", copyPixelsRegion},
+    {"pixels_rasterpos_clipped", rasterPosClipped},
+    {"pixels_draw_depth_blend", drawPixelsDepthBlend},
+};
+
+} // namespace
+
+std::span<const Scene> pixelScenes() {
+    return kScenes;
+}
+
+} // namespace conformance
