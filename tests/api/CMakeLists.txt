@@ -45,3 +45,8 @@ gtest_discover_tests(texture_api_test)
 add_executable(attrib_api_test attrib_test.cpp)
 target_link_libraries(attrib_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(attrib_api_test)
+
+# Raster position, glBitmap, glDrawPixels, glCopyPixels, zoom and pixel transfer (GL 1.5 2.13, 3.6-3.7, 4.3.3).
+add_executable(pixel_rect_test pixel_rect_test.cpp)
+target_link_libraries(pixel_rect_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(pixel_rect_test)

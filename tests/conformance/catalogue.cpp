@@ -12,6 +12,7 @@ std::vector<Scene> gatherScenes() {
         primitiveScenes(),   clippingScenes(),     depthScenes(),    polygonScenes(),  coverageScenes(),
         framebufferScenes(), transformScenes(),    arrayScenes(),    readbackScenes(), robustnessScenes(),
         lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),      textureScenes(),
+        pixelScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

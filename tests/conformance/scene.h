@@ -34,5 +34,6 @@ std::span<const Scene> lightingScenes();
 std::span<const Scene> lightingSpotScenes();
 std::span<const Scene> materialScenes();
 std::span<const Scene> fogScenes();
+std::span<const Scene> pixelScenes();
 
 } // namespace conformance
