@@ -41,6 +41,11 @@ add_executable(texture_api_test texture_api_test.cpp)
 target_link_libraries(texture_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(texture_api_test)
 
+# The OSMesa API itself, against Mesa 22's measured behaviour.
+add_executable(osmesa_api_test osmesa_test.cpp)
+target_link_libraries(osmesa_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(osmesa_api_test)
+
 # glPushAttrib / glPopAttrib and the client pair (GL 1.5 section 6.1.14).
 add_executable(attrib_api_test attrib_test.cpp)
 target_link_libraries(attrib_api_test PRIVATE swgl GTest::gtest_main)
