@@ -8,6 +8,7 @@ OUT_DIR="${OUT_DIR:-$SWGL_ROOT/out}"
 mkdir -p "$OUT_DIR/demos" "$OUT_DIR/conformance"/{llvmpipe,softpipe,swgl}
 
 "$BUILD_DIR/demos/render_demos" --out "$OUT_DIR/demos"
+mkdir -p "$OUT_DIR/lighting" && "$BUILD_DIR/bench/lighting_accuracy" --out "$OUT_DIR/lighting"
 
 runner="$BUILD_DIR/tests/conformance/conformance_runner"
 "$runner" --out "$OUT_DIR/conformance/llvmpipe" > /dev/null
@@ -20,4 +21,5 @@ LD_LIBRARY_PATH="$BUILD_DIR/lib" "$runner" --out "$OUT_DIR/conformance/swgl" > /
 
 echo
 echo "Demo images (rendered by swgl):   $OUT_DIR/demos/*.png"
+echo "Lighting accuracy (flat|Gouraud|Phong vs double reference): $OUT_DIR/lighting/lighting_accuracy.html"
 echo "Conformance images and report:     $OUT_DIR/conformance/report/index.html"
