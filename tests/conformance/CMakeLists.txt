@@ -35,6 +35,7 @@ set(CONFORMANCE_SCENE_SOURCES
   scenes_lighting_spot.cpp
   scenes_material.cpp
   scenes_fog.cpp
+  scenes_offset.cpp
   scenes_pixels.cpp)
 add_executable(conformance_runner runner_main.cpp catalogue.cpp ${CONFORMANCE_SCENE_SOURCES})
 target_link_libraries(conformance_runner PRIVATE conformance_images ${SWGL_MESA_OSMESA})

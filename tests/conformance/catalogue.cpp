@@ -13,6 +13,7 @@ std::vector<Scene> gatherScenes() {
         framebufferScenes(), transformScenes(),    arrayScenes(),    readbackScenes(), robustnessScenes(),
         lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),      textureScenes(),
         pixelScenes(),
+        offsetScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

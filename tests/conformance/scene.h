@@ -35,5 +35,6 @@ std::span<const Scene> lightingSpotScenes();
 std::span<const Scene> materialScenes();
 std::span<const Scene> fogScenes();
 std::span<const Scene> pixelScenes();
+std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
 
 } // namespace conformance
