@@ -88,7 +88,7 @@ int runFrameLoop(GLFWwindow* window, const RunOptions& options, const FrameLoop&
         if (width > 0 && height > 0) loop.drawFrame(width, height, step);
         const bool last = options.frames > 0 && frame + 1 >= options.frames;
         if (last && !options.screenshotPath.empty()) {
-            glReadBuffer(GL_BACK); // the frame just drawn, before the swap hands it to the window
+            // Read before the swap: a double-buffered window reads GL_BACK by default, the frame just drawn.
             if (saveFramebufferPng(options.screenshotPath, width, height))
                 std::printf("%s\n", options.screenshotPath.c_str());
             else

@@ -278,7 +278,7 @@ void LightingScene::draw(const LightingOptions& options, int width, int height) 
     glPushMatrix();
     glTranslatef(2.5f, 1.0f, 0.4f);
     glRotatef(options.spinDegrees, 0, 1, 0);
-    glRotatef(60, 1, 0, 0);
+    glRotatef(-25, 1, 0, 0); // tipped back a little so the hole shows
     placeAndCall(torusList_, 0, 0, 0, 0.75f);
     glPopMatrix();
 
