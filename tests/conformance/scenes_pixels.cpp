@@ -70,7 +70,7 @@ void drawPixelsZoomed(const Canvas& canvas) {
 
 void drawPixelsFormats(const Canvas& canvas) {
     usePixelCoordinates(canvas);
-    clearAll(0.0f, 0.3f, 0.3f);
+    clearAll(0.0f, 0.4f, 0.4f);
     const auto bytes = gradientImage(20, 20, 4);
     const GLenum formats[] = {GL_RGBA, GL_RGB,   GL_BGRA, GL_BGR,  GL_LUMINANCE, GL_LUMINANCE_ALPHA,
                               GL_RED,  GL_GREEN, GL_BLUE, GL_ALPHA};
@@ -114,7 +114,7 @@ void copyPixelsRegion(const Canvas& canvas) {
 
 void rasterPosClipped(const Canvas& canvas) {
     usePixelCoordinates(canvas);
-    clearAll(0.3f, 0.0f, 0.3f);
+    clearAll(0.4f, 0.0f, 0.4f);
     const auto rgba = gradientImage(12, 12, 4);
     glRasterPos2i(-3, 20); // outside: invalid, nothing drawn
     glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
