@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <thread>
 
@@ -93,13 +94,16 @@ TEST(GlxPrograms, GlxgearsDrawsGearsLikeMesa) {
     EXPECT_NE(oursLog.find("GL_RENDERER   = swgl"), std::string::npos) << oursLog; // -info: it ran on ours
     EXPECT_EQ(mesaLog.find("GL_RENDERER   = swgl"), std::string::npos) << mesaLog;
     EXPECT_GT(ours.background, 0);
-    // Each gear visible, in an area within a third of Mesa's (the gears turn, the area barely does).
+    std::printf("gear pixels red/green/blue: ours %d/%d/%d, Mesa %d/%d/%d\n", ours.red, ours.green, ours.blue,
+                mesa.red, mesa.green, mesa.blue);
+    // Each gear visible, in an area within 5% of Mesa's (the gears turn, their area barely changes: measured
+    // 17202/4733/3613 red/green/blue pixels for ours against 17205/4735/3622 for Mesa 22).
     for (auto [name, our, theirs] :
          {std::tuple{"red", ours.red, mesa.red}, std::tuple{"green", ours.green, mesa.green},
           std::tuple{"blue", ours.blue, mesa.blue}}) {
         EXPECT_GT(our, 500) << name << " gear missing (Mesa: " << theirs << ")";
         if (theirs > 500) {
-            EXPECT_NEAR(our, theirs, theirs / 3) << name << " gear area differs from Mesa's";
+            EXPECT_NEAR(our, theirs, theirs / 20) << name << " gear area differs from Mesa's";
         }
     }
 }

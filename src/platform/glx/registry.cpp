@@ -7,8 +7,10 @@
 namespace swgl::platform::glx {
 
 Registry& Registry::instance() {
-    static Registry registry;
-    return registry;
+    // Never destroyed: programs call GLX from atexit handlers (freeglut's fgDeinitialize makes its
+    // context current while exiting), which run after function-local statics are gone.
+    static Registry* const registry = new Registry;
+    return *registry;
 }
 
 DisplayRecord& Registry::display(Display* display) {
