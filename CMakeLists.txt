@@ -57,6 +57,7 @@ endfunction()
 swgl_soname(swgl_libGL GL 1)
 swgl_soname(swgl_libOpenGL OpenGL 0)
 swgl_soname(swgl_libOSMesa OSMesa 8)
+swgl_soname(swgl_libEGL EGL 1)
 
 enable_testing()
 add_subdirectory(tests)

@@ -16,7 +16,18 @@ add_library(swgl_platform STATIC
   glx/registry.cpp
   glx/x_font.cpp
   glx/x_protocol.cpp
+  egl/egl_config.cpp
+  egl/egl_context.cpp
+  egl/egl_context_api.cpp
+  egl/egl_display.cpp
+  egl/egl_display_api.cpp
+  egl/egl_proc_address.cpp
+  egl/egl_surface_api.cpp
+  egl/egl_unsupported.cpp
+  egl/x_window.cpp
 )
+# EGL is compiled against the system's EGL/egl.h (libegl-dev): khronos-api on Debian 12 ships no egl.xml
+# to generate it from.
 # GLX presents through Xlib, with MIT-SHM from libXext where the display offers it.
 find_package(X11 REQUIRED)
 target_link_libraries(swgl_platform PUBLIC swgl_context X11::X11 X11::Xext)
