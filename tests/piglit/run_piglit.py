@@ -69,10 +69,10 @@ def read_known_failures():
 
 
 def ctest_subset(tests):
-    """REQUIRED plus every third test of the rest (by list order: deterministic), multisample
+    """REQUIRED plus every second test of the rest (by list order: deterministic), multisample
     variants left out (they only skip on a GL 1.x library), to stay within a few minutes."""
     rest = [t for t in tests if t.short not in REQUIRED and "samples=" not in t.short]
-    return [t for t in tests if t.short in REQUIRED] + rest[::3]
+    return [t for t in tests if t.short in REQUIRED] + rest[::2]
 
 
 class Xvfb:
@@ -154,7 +154,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--lib-dir", required=True, type=Path)
     parser.add_argument("--out", required=True, type=Path)
-    parser.add_argument("--subset", action="store_true", help="REQUIRED + a fixed third of the rest")
+    parser.add_argument("--subset", action="store_true", help="REQUIRED + every second test of the rest")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--timeout", type=float, default=10)
     parser.add_argument("names", nargs="*", help="short test names (default: the whole list)")
