@@ -20,6 +20,12 @@ struct AttributeRule {
 };
 
 constexpr EGLint kSurfaceTypes = EGL_WINDOW_BIT | EGL_PBUFFER_BIT;
+// Desktop OpenGL only, yet EGL_RENDERABLE_TYPE also carries EGL_OPENGL_ES_BIT: Debian's xscreensaver
+// 6.06 hacks choose configs with EGL_RENDERABLE_TYPE EGL_OPENGL_ES_BIT (measured) and then bind
+// EGL_OPENGL_API and draw with glBegin, which only works if such a config exists. No OpenGL ES context
+// can be made (eglBindAPI(EGL_OPENGL_ES_API) fails), and EGL_CONFORMANT says OpenGL only.
+constexpr EGLint kRenderableTypes = EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT;
+constexpr EGLint kConformantTypes = EGL_OPENGL_BIT;
 
 EGLint colorBits(const Config& c) {
     return c.format.redBits + c.format.greenBits + c.format.blueBits + c.format.alphaBits;
@@ -40,7 +46,7 @@ const AttributeRule kRules[] = {
      [](const Config&) { return EGLint{EGL_RGB_BUFFER}; }},
     {EGL_CONFIG_CAVEAT, Match::Exact, EGL_DONT_CARE, [](const Config&) { return EGLint{EGL_NONE}; }},
     {EGL_CONFIG_ID, Match::Exact, EGL_DONT_CARE, [](const Config& c) { return EGLint{c.id}; }},
-    {EGL_CONFORMANT, Match::Mask, 0, [](const Config&) { return EGLint{EGL_OPENGL_BIT}; }},
+    {EGL_CONFORMANT, Match::Mask, 0, [](const Config&) { return kConformantTypes; }},
     {EGL_DEPTH_SIZE, Match::AtLeast, 0, [](const Config& c) { return EGLint{c.format.depthBits}; }},
     {EGL_LEVEL, Match::Exact, 0, [](const Config&) { return EGLint{0}; }},
     {EGL_MAX_PBUFFER_WIDTH, Match::Ignore, 0, [](const Config&) { return EGLint{kMaxPbufferSide}; }},
@@ -56,8 +62,7 @@ const AttributeRule kRules[] = {
      [](const Config& c) { return static_cast<EGLint>(c.format.visualId); }},
     {EGL_NATIVE_VISUAL_TYPE, Match::Exact, EGL_DONT_CARE,
      [](const Config& c) { return EGLint{c.visualClass}; }},
-    {EGL_RENDERABLE_TYPE, Match::Mask, EGL_OPENGL_ES_BIT,
-     [](const Config&) { return EGLint{EGL_OPENGL_BIT}; }},
+    {EGL_RENDERABLE_TYPE, Match::Mask, EGL_OPENGL_ES_BIT, [](const Config&) { return kRenderableTypes; }},
     {EGL_SAMPLE_BUFFERS, Match::AtLeast, 0, [](const Config&) { return EGLint{0}; }},
     {EGL_SAMPLES, Match::AtLeast, 0, [](const Config&) { return EGLint{0}; }},
     {EGL_STENCIL_SIZE, Match::AtLeast, 0, [](const Config& c) { return EGLint{c.format.stencilBits}; }},

@@ -1,0 +1,95 @@
+// Unmodified xscreensaver-gl hacks (Debian's 6.06 uses EGL, not GLX) on our libEGL.so.1, libGL.so.1
+// and libOpenGL.so.0 through LD_LIBRARY_PATH, each on its own Xvfb: the hack must load our library
+// (LD_DEBUG=libs shows which libswgl.so.0 it initialised), keep running for about three seconds
+// without crashing, and leave a window that is not one flat colour.
+
+// gtest before any X header: Xlib #defines None and Bool, names gtest uses.
+#include <gtest/gtest.h>
+
+#include "xvfb_server.h"
+
+#include <X11/Xlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+#include <thread>
+
+namespace {
+
+const std::string kLibDir = SWGL_LIB_DIR;
+const std::string kHackDir = "/usr/libexec/xscreensaver/";
+
+// The first mapped top-level window: the hack's, since the server is this test's alone.
+Window hackWindow(Display* display) {
+    Window root, parent, *children = nullptr;
+    unsigned int count = 0;
+    Window found = None;
+    if (!XQueryTree(display, DefaultRootWindow(display), &root, &parent, &children, &count)) return None;
+    for (unsigned int i = 0; i < count && found == None; ++i) {
+        XWindowAttributes attributes;
+        if (XGetWindowAttributes(display, children[i], &attributes) && attributes.map_state == IsViewable)
+            found = children[i];
+    }
+    if (children) XFree(children);
+    return found;
+}
+
+struct HackRun {
+    int status = -1;
+    std::string log;
+    size_t distinctColours = 0;
+    int width = 0, height = 0;
+};
+
+// Starts the hack in a window smaller than the screen (XGetImage needs it all on screen), captures
+// its window after `seconds`, then stops it.
+HackRun runHack(const std::string& hack, double seconds) {
+    swgl::test::XvfbServer server(640, 480);
+    HackRun run;
+    if (!server.running()) return run;
+    swgl::test::BackgroundProgram program(
+        {kHackDir + hack, "-window", "-geometry", "320x240+0+0"},
+        {"DISPLAY=" + server.display(), "LD_LIBRARY_PATH=" + kLibDir, "LD_DEBUG=libs"});
+    Display* display = XOpenDisplay(server.display().c_str());
+    if (display) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+        if (Window window = hackWindow(display); window != None) {
+            const std::vector<uint32_t> pixels =
+                swgl::test::captureWindow(display, window, &run.width, &run.height);
+            run.distinctColours = std::set<uint32_t>(pixels.begin(), pixels.end()).size();
+        }
+        XCloseDisplay(display);
+    }
+    run.status = program.stop();
+    run.log = program.output();
+    return run;
+}
+
+class XscreensaverHack : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(XscreensaverHack, RunsOnOursAndDraws) {
+    const std::string hack = GetParam();
+    if (access((kHackDir + hack).c_str(), X_OK) != 0)
+        GTEST_SKIP() << hack << " not installed (xscreensaver-gl)";
+    const HackRun run = runHack(hack, 3.0);
+    // LD_DEBUG=libs names every library it initialises: ours must be the one.
+    EXPECT_NE(run.log.find("calling init: " + kLibDir + "/libswgl.so.0"), std::string::npos)
+        << hack << " did not load our library";
+    // Still running after three seconds: stopped by our SIGTERM, not by a crash or an exit.
+    EXPECT_TRUE(WIFSIGNALED(run.status) && WTERMSIG(run.status) == SIGTERM)
+        << hack << " status " << run.status << "\n"
+        << run.log.substr(run.log.size() > 4000 ? run.log.size() - 4000 : 0);
+    EXPECT_EQ(run.width, 320);
+    EXPECT_GT(run.distinctColours, 8u) << hack << " window is blank";
+    std::printf("%s: %zu distinct colours in its %dx%d window\n", hack.c_str(), run.distinctColours,
+                run.width, run.height);
+}
+
+// Fixed-function hacks of different kinds: lit display lists, textures, GLU quadrics.
+INSTANTIATE_TEST_SUITE_P(Hacks, XscreensaverHack,
+                         ::testing::Values("gears", "pipes", "superquadrics", "morph3d"));
+
+} // namespace
