@@ -1,6 +1,7 @@
 // Per-fragment and polygon state setters and glClear (GL 1.5 sections 2.12, 3.3-3.5, 4.1-4.2).
 
 #include "context/submit.h"
+#include "raster/fixed_point.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -20,7 +21,6 @@ bool isPolygonMode(GLenum mode) { return mode == GL_POINT || mode == GL_LINE || 
 // Clear values given as floats are clamped to [0, 1] (GL 1.5 section 4.2.3); NaN becomes 0.
 float clamp01(double value) { return std::isnan(value) ? 0.0f : static_cast<float>(std::clamp(value, 0.0, 1.0)); }
 
-uint8_t toUnorm8(float value) { return static_cast<uint8_t>(std::lround(value * 255.0f)); }
 
 void clearBuffers(Context& ctx, GLbitfield mask) {
     validate(ctx);
@@ -28,7 +28,9 @@ void clearBuffers(Context& ctx, GLbitfield mask) {
     const raster::RasterState& state = ctx.pipeline.raster;
     if (mask & GL_COLOR_BUFFER_BIT) {
         const Vec4& c = ctx.colorBuffer.clearColor;
-        const uint8_t rgba[4] = {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), toUnorm8(c.w)};
+        // The same float-to-8-bit rounding as drawn fragments (round half to even in float, as llvmpipe).
+        const uint8_t rgba[4] = {raster::floatToUnorm8(c.x), raster::floatToUnorm8(c.y), raster::floatToUnorm8(c.z),
+                                 raster::floatToUnorm8(c.w)};
         raster::clearColor(state, view, rgba);
     }
     if ((mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask)

@@ -2,6 +2,7 @@
 
 #include "context/attribute_conversion.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace swgl::context {
@@ -76,15 +77,36 @@ Vec3 xyz(Vec4 v) {
     return {v.x, v.y, v.z};
 }
 
+// A dense index list (the usual mesh) fetches the vertices it spans once each and keeps the indices,
+// so the geometry stage transforms and lights every vertex once. A sparse one (a few indices far apart)
+// fetches vertex by vertex instead of spanning a huge range.
 template <class Index>
 void fetchIndices(const ArrayFetcher& fetcher, const CurrentState& current, const void* indices, size_t count,
                   geometry::VertexBatch& batch) {
     const auto* bytes = static_cast<const unsigned char*>(indices);
+    std::vector<uint32_t>& elementIndices = batch.indices;
+    elementIndices.resize(count);
+    uint32_t lowest = ~0u, highest = 0;
     for (size_t i = 0; i < count; ++i) {
         Index index;
         std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
-        fetcher.appendVertex(index, current, batch);
+        elementIndices[i] = index;
+        lowest = std::min<uint32_t>(lowest, index);
+        highest = std::max<uint32_t>(highest, index);
     }
+    if (count == 0) return elementIndices.clear();
+    const size_t span = size_t(highest) - lowest + 1;
+    if (span > 2 * count + 64) {
+        elementIndices.clear();
+        for (size_t i = 0; i < count; ++i) {
+            Index index;
+            std::memcpy(&index, bytes + i * sizeof(Index), sizeof(Index));
+            fetcher.appendVertex(index, current, batch);
+        }
+        return;
+    }
+    for (size_t i = 0; i < span; ++i) fetcher.appendVertex(lowest + i, current, batch);
+    for (uint32_t& index : elementIndices) index -= lowest;
 }
 
 } // namespace

@@ -15,6 +15,7 @@
 #include <GL/gl.h>
 
 #include <cstdint>
+#include <memory>
 
 namespace swgl::context {
 
@@ -89,7 +90,8 @@ struct Context {
     // --- derived state, written only by validate() ---
     uint32_t dirty = kDirtyAll;
     geometry::PipelineState pipeline;
-    geometry::TransformedBatch scratch;
+    geometry::DrawScratch scratch;
+    std::unique_ptr<raster::WorkerPool> workers; // created at the first draw
 };
 
 // Records `error` unless an earlier one is still pending.

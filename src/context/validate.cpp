@@ -111,6 +111,16 @@ raster::FogParams deriveFog(const FogState& fog) {
     return params;
 }
 
+// How many varyings (a prefix, see pipeline.h) the rasterizer interpolates: only what the enabled
+// per-fragment stages read, since interpolation is per pixel.
+int rasterVaryingCount(bool perPixel, bool separateSpecular, bool fog, bool texture) {
+    if (perPixel) return geometry::kVaryingCount;
+    if (fog) return geometry::kFogDistanceVarying + 1;
+    if (separateSpecular) return geometry::kSecondaryColorVarying + 4;
+    if (texture) return geometry::kTexCoordVarying + 4;
+    return geometry::kColorVarying + 4;
+}
+
 // Which varyings are carried and which per-fragment stages run, from lighting, fog and texturing.
 void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     const geometry::VertexLighting& lighting = pipeline.lighting;
@@ -127,7 +137,7 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     shading.enabled = ctx.fog.enabled || separateSpecular || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
     pipeline.clipVaryingCount = (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
-    pipeline.raster.numVaryings = perPixel ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
+    pipeline.raster.numVaryings = rasterVaryingCount(perPixel, separateSpecular, ctx.fog.enabled, shading.texture.enabled);
 }
 
 } // namespace
@@ -175,6 +185,10 @@ void validate(Context& ctx) {
 void flushBatch(Context& ctx, GLenum mode) {
     if (ctx.batch.size() > 0 && ctx.drawSurface) {
         validate(ctx);
+        if (!ctx.workers) {
+            ctx.workers = std::make_unique<raster::WorkerPool>(raster::WorkerPool::defaultThreadCount());
+            ctx.scratch.workers = ctx.workers.get();
+        }
         geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline, ctx.scratch);
     }
     ctx.batch.clear();

@@ -73,16 +73,13 @@ void lightVertex(const VertexLighting& lighting, const lighting::Material& front
 }
 
 // Per-vertex work: object space to clip space, clip codes, lighting, varyings.
-void transformBatch(const VertexBatch& batch, const PipelineState& state, TransformedBatch& out) {
-    const int count = batch.size();
-    out.vertices.resize(count);
-    out.clipCodes.resize(count);
+void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end, TransformedBatch& out) {
     const VertexLighting& lighting = state.lighting;
     const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
     const bool needEyePos = lighting.enabled || state.fog ||
                             (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
     MaterialCursor materials(batch, lighting);
-    for (int i = 0; i < count; ++i) {
+    for (int i = begin; i < end; ++i) {
         ClipVertex& vertex = out.vertices[i];
         vertex.clipPos = state.modelviewProjection.transform(batch.objectPos[i]);
         vertex.eyePos = needEyePos ? state.modelview.transform(batch.objectPos[i]) : Vec4{};
@@ -113,15 +110,40 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, Transf
     }
 }
 
+// Vertices are independent of each other unless glMaterial changed inside the batch (the material
+// cursor walks in order), so large batches are split into one contiguous range per worker.
+void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch) {
+    constexpr int kMinVerticesPerWorker = 1024;
+    const int count = batch.size();
+    TransformedBatch& out = scratch.transformed;
+    out.vertices.resize(count);
+    out.clipCodes.resize(count);
+    raster::WorkerPool* workers = scratch.workers;
+    const bool parallel = workers && workers->threadCount() > 1 && batch.materialChanges.empty() &&
+                          count >= 2 * kMinVerticesPerWorker;
+    if (!parallel) return transformRange(batch, state, 0, count, out);
+    const int workerCount = workers->threadCount();
+    workers->run([&](int worker) {
+        const int begin = int(int64_t(count) * worker / workerCount);
+        const int end = int(int64_t(count) * (worker + 1) / workerCount);
+        transformRange(batch, state, begin, end, out);
+    });
+}
+
 // Receives assembled primitives and carries each through clipping, facing and rasterization.
 class PrimitiveSink {
   public:
-    PrimitiveSink(const TransformedBatch& batch, const PipelineState& state, PrimitiveType type)
-        : batch_(batch), state_(state), type_(type) {}
+    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type)
+        : batch_(scratch.transformed), state_(state), type_(type), triangles_(scratch.triangles),
+          workers_(scratch.workers) {}
+
+    // Queued triangles go to the framebuffer before anything else is drawn, keeping GL's order.
+    void flushTriangles() { triangles_.flush(workers_); }
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
         raster::RasterVertex window = toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
+        flushTriangles();
         raster::drawPoint(state_.raster, state_.framebuffer, window);
     }
 
@@ -170,6 +192,7 @@ class PrimitiveSink {
 
     void drawWindowLine(const raster::RasterVertex& a, const raster::RasterVertex& b,
                         const raster::RasterVertex& provoking) {
+        flushTriangles();
         raster::drawLine(state_.raster, state_.framebuffer, a, b, provoking, &stippleCounter_);
     }
 
@@ -237,7 +260,10 @@ class PrimitiveSink {
         if (mode == PolygonMode::Point) {
             offsetOutline(window, count, state_.raster.offsetPoint);
             for (int i = 0; i < count; ++i)
-                if (polygon[i].edgeFlag) raster::drawPoint(state_.raster, state_.framebuffer, window[i]);
+                if (polygon[i].edgeFlag) {
+                    flushTriangles();
+                    raster::drawPoint(state_.raster, state_.framebuffer, window[i]);
+                }
             return;
         }
         if (mode == PolygonMode::Line) {
@@ -264,7 +290,8 @@ class PrimitiveSink {
                             const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
         int64_t area = raster::snappedTriangleArea(a, b, c);
         if (area == 0 || isCulled(isFrontFacing(area))) return;
-        raster::drawTriangle(state_.raster, state_.framebuffer, a, b, c, provoking);
+        triangles_.add(state_.raster, state_.framebuffer, a, b, c, provoking);
+        if (triangles_.full()) flushTriangles();
     }
 
     const TransformedBatch& batch_;
@@ -272,14 +299,47 @@ class PrimitiveSink {
     PrimitiveType type_;
     int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
     int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
+    raster::TriangleQueue& triangles_;
+    raster::WorkerPool* workers_;
+};
+
+// Turns element numbers (positions in an index list) into vertex numbers for the sink.
+template <class Sink> class IndexedSink {
+  public:
+    IndexedSink(Sink& sink, const std::vector<uint32_t>& indices) : sink_(sink), indices_(indices) {}
+    void point(int element) { sink_.point(vertexOf(element)); }
+    void line(AssembledLine line) {
+        for (int& end : line.end) end = vertexOf(end);
+        line.provoking = vertexOf(line.provoking);
+        sink_.line(line);
+    }
+    void triangle(AssembledTriangle triangle) {
+        for (int& corner : triangle.corner) corner = vertexOf(corner);
+        triangle.provoking = vertexOf(triangle.provoking);
+        sink_.triangle(triangle);
+    }
+
+  private:
+    int vertexOf(int element) const { return static_cast<int>(indices_[element]); }
+    Sink& sink_;
+    const std::vector<uint32_t>& indices_;
 };
 
 } // namespace
 
-void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, TransformedBatch& scratch) {
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch) {
     transformBatch(batch, state, scratch);
     PrimitiveSink sink(scratch, state, type);
-    assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
+    if (batch.indices.empty()) {
+        assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
+    } else {
+        std::vector<uint8_t>& edgeFlags = scratch.elementEdgeFlags;
+        edgeFlags.resize(batch.indices.size());
+        for (size_t i = 0; i < batch.indices.size(); ++i) edgeFlags[i] = batch.edgeFlag[batch.indices[i]];
+        IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
+        assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
+    }
+    sink.flushTriangles();
 }
 
 } // namespace swgl::geometry

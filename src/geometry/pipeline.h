@@ -9,6 +9,7 @@
 #include "lighting/lighting_model.h"
 #include "lighting/per_pixel_lighting.h"
 #include "math/mat4.h"
+#include "raster/parallel_raster.h"
 #include "raster/raster.h"
 
 #include <cstdint>
@@ -85,7 +86,17 @@ struct TransformedBatch {
     std::vector<uint32_t> clipCodes;
 };
 
+// What drawBatch works in, owned by the caller and reused from draw to draw: per-vertex results, the
+// triangles waiting for the rasterizer, and the threads that share the work (may be null: one thread).
+struct DrawScratch {
+    TransformedBatch transformed;
+    raster::TriangleQueue triangles;
+    raster::WorkerPool* workers = nullptr;
+    std::vector<uint8_t> elementEdgeFlags; // edge flags per element of an indexed batch
+};
+
 // Draws `batch` as primitives of `type` (incomplete trailing primitives are ignored, GL 1.5 section 2.6.1).
-void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, TransformedBatch& scratch);
+// Everything is in the framebuffer when it returns.
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch);
 
 } // namespace swgl::geometry

@@ -26,6 +26,9 @@ struct VertexBatch {
     // Empty unless the material changed inside this glBegin/glEnd; then the first entry (vertex 0)
     // holds the materials current at glBegin.
     std::vector<MaterialChange> materialChanges;
+    // glDrawElements: the primitives' vertices as indices into the arrays above, so each vertex is
+    // transformed and lit once however often the mesh uses it. Empty: vertices in order.
+    std::vector<uint32_t> indices;
 
     int size() const { return static_cast<int>(objectPos.size()); }
     void clear() {
@@ -35,7 +38,10 @@ struct VertexBatch {
         texCoord.clear();
         edgeFlag.clear();
         materialChanges.clear();
+        indices.clear();
     }
+    // How many vertices the primitives take, counting repeats.
+    int elementCount() const { return indices.empty() ? size() : static_cast<int>(indices.size()); }
     void append(const Vec4& position, const Vec4& vertexColor, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
                 bool vertexEdgeFlag) {
         objectPos.push_back(position);

@@ -5,10 +5,12 @@ add_library(swgl_raster STATIC
   fragment_shading.cpp
   texture.cpp
   line.cpp
+  parallel_raster.cpp
   pixel_rect.cpp
   point.cpp
   polygon_offset.cpp
   line_stipple.cpp
   stencil.cpp
   triangle.cpp)
-target_link_libraries(swgl_raster PUBLIC swgl_math)
+find_package(Threads REQUIRED)
+target_link_libraries(swgl_raster PUBLIC swgl_math Threads::Threads)

@@ -6,18 +6,30 @@
 #include "raster/raster.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace swgl::raster {
 
 void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4]) {
     const PixelBounds bounds = scissorBounds(state, fb);
     if (fb.color == nullptr || bounds.empty()) return;
+    // Per channel: keep the old byte where the mask is off, write the clear value where it is on;
+    // done on whole pixels as 32-bit words so the common unmasked clear is a plain fill.
+    uint8_t keepBytes[4], writeBytes[4];
+    for (int channel = 0; channel < 4; ++channel) {
+        keepBytes[channel] = state.colorWrite[channel] ? 0x00 : 0xFF;
+        writeBytes[channel] = state.colorWrite[channel] ? rgba[channel] : 0x00;
+    }
+    uint32_t keep, value;
+    std::memcpy(&keep, keepBytes, 4);
+    std::memcpy(&value, writeBytes, 4);
     for (int y = bounds.y0; y < bounds.y1; ++y) {
-        uint8_t* pixel = fb.color + (size_t(y) * size_t(fb.width) + size_t(bounds.x0)) * 4;
-        for (int x = bounds.x0; x < bounds.x1; ++x, pixel += 4) {
-            for (int channel = 0; channel < 4; ++channel) {
-                if (state.colorWrite[channel]) pixel[channel] = rgba[channel];
-            }
+        uint8_t* row = fb.color + (size_t(y) * size_t(fb.width) + size_t(bounds.x0)) * 4;
+        for (int x = 0; x < bounds.x1 - bounds.x0; ++x) {
+            uint32_t pixel;
+            std::memcpy(&pixel, row + 4 * x, 4);
+            pixel = (pixel & keep) | value;
+            std::memcpy(row + 4 * x, &pixel, 4);
         }
     }
 }

@@ -63,7 +63,8 @@ bool alphaTestPasses(const RasterState& state, const float* rgba) {
 bool depthTestAndWrite(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
     if (!state.depthTest || fb.depth == nullptr) return true;
     uint32_t& stored = fb.depth[pixelIndex(fb, fragment)];
-    if (!compareDepth(state.depthFunc, fragment.depth24, stored & kDepthMax)) return false;
+    if (!fragment.depthTestPassed && !compareDepth(state.depthFunc, fragment.depth24, stored & kDepthMax))
+        return false;
     if (state.depthWrite) stored = (stored & ~kDepthMax) | fragment.depth24;
     return true;
 }
@@ -103,6 +104,15 @@ void writeColor(const RasterState& state, const FramebufferView& fb, const Fragm
 
 bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth) {
     return compareValues(func, fragmentDepth, storedDepth);
+}
+
+bool earlyDepthTest(const RasterState& state, const FramebufferView& fb) {
+    return state.depthTest && fb.depth != nullptr && !state.alphaTest && !(state.stencil.enabled && fb.stencil);
+}
+
+bool depthTestPasses(const RasterState& state, const FramebufferView& fb, int x, int y, uint32_t depth24) {
+    const uint32_t stored = fb.depth[size_t(y) * size_t(fb.width) + size_t(x)];
+    return compareDepth(state.depthFunc, depth24, stored & kDepthMax);
 }
 
 void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {

@@ -25,7 +25,17 @@ struct Fragment {
     int x = 0, y = 0;
     uint32_t depth24 = 0;
     const float* varyings = nullptr;
+    // Set by a rasterizer that already ran the depth test (passing) before interpolating, which is
+    // allowed when nothing earlier in the order can discard the fragment (earlyDepthTest()).
+    bool depthTestPassed = false;
 };
+
+// True when the depth test may run before interpolation and shading: no alpha test and no stencil
+// test, the only earlier stages that can discard a fragment or that depend on the depth result.
+bool earlyDepthTest(const RasterState& state, const FramebufferView& fb);
+
+// The depth test alone, for earlyDepthTest(): does the fragment at (x, y) with depth24 pass?
+bool depthTestPasses(const RasterState& state, const FramebufferView& fb, int x, int y, uint32_t depth24);
 
 bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth);
 

@@ -136,10 +136,29 @@ struct FramebufferView {
 // facing (culling, two-sided lighting) with this so it agrees exactly with coverage.
 int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2);
 
+// The rows one worker of the parallel rasterizer owns (parallel_raster.h): bands of bandHeight rows,
+// band b belonging to worker b % workerCount. The default owns every row.
+struct RowSubset {
+    int worker = 0;
+    int workerCount = 1;
+    int bandHeight = 16;
+    bool contains(int y) const { return workerCount == 1 || (y / bandHeight) % workerCount == worker; }
+    // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
+    bool intersects(int y0, int y1) const {
+        if (workerCount == 1) return y0 < y1;
+        const int firstBand = y0 / bandHeight, lastBand = (y1 - 1) / bandHeight;
+        if (lastBand - firstBand + 1 >= workerCount) return y0 < y1;
+        for (int band = firstBand; band <= lastBand; ++band)
+            if (band % workerCount == worker) return true;
+        return false;
+    }
+};
+
 // Fills the triangle with GL's rules (see triangle.cpp for the sub-pixel grid and tie rule).
 // `provoking` supplies the varyings when state.flatShading is set.
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                  const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
+                  const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
+                  const RowSubset& rows = {});
 
 // One-pixel-wide line and one-pixel point (full line/point rules come later).
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,

@@ -64,9 +64,13 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
     Fragment fragment;
     fragment.y = py;
     fragment.varyings = setup.flat ? setup.flatVaryings : interpolated;
+    // Hidden fragments skip interpolation and shading when the order of operations allows it.
+    const bool earlyDepth = earlyDepthTest(state, fb);
+    fragment.depthTestPassed = earlyDepth;
     for (int px = x0; px < x1; ++px) {
         fragment.x = px;
         fragment.depth24 = depthToUnorm24(setup.depth.at(px, py));
+        if (earlyDepth && !depthTestPasses(state, fb, px, py, fragment.depth24)) continue;
         if (!setup.flat) {
             const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
             for (int i = 0; i < setup.varyingCount; ++i) {
@@ -99,7 +103,8 @@ int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, cons
 }
 
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                  const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
+                  const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
+                  const RowSubset& rows) {
     SnappedPoint p[3];
     if (!snapPoint(v0.x, v0.y, &p[0]) || !snapPoint(v1.x, v1.y, &p[1]) || !snapPoint(v2.x, v2.y, &p[2])) {
         return;
@@ -107,7 +112,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     const int64_t area = areaOf(p[0], p[1], p[2]);
     if (area == 0 || activeVaryingCount(state) == 0) return;
     const PixelBounds bounds = coverageBounds(p, scissorBounds(state, fb));
-    if (bounds.empty()) return;
+    if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return;
 
     // Edges need counter-clockwise order. llvmpipe sees GL's counter-clockwise triangles clockwise
     // (its y points down) and then sets up attributes from (v1, v0, v2); do the same so the float
@@ -132,6 +137,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     }
 
     for (int py = bounds.y0; py < bounds.y1; ++py) {
+        if (!rows.contains(py)) continue;
         int64_t x0 = bounds.x0, x1 = bounds.x1;
         for (const EdgeFunction& edge : edges)
             clipSpanToEdge(edge.atRow(py), edge.stepX, &x0, &x1);

@@ -85,6 +85,10 @@ void OSMesaSurface::copyRowToUser(int y) {
     const int userRow = yUp ? y : height - 1 - y;
     auto* row = static_cast<uint8_t*>(userBuffer) + static_cast<size_t>(userRow) * stridePixels * pixelBytes;
     const uint8_t* source = framebuffer->colorRow(y);
+    if (format == OSMESA_RGBA && userType == GL_UNSIGNED_BYTE) { // the internal layout already
+        std::memcpy(row, source, static_cast<size_t>(width) * 4);
+        return;
+    }
     // Channel order in the user's buffer, as indices into our RGBA.
     static constexpr int kRgba[4] = {0, 1, 2, 3}, kBgra[4] = {2, 1, 0, 3}, kArgb[4] = {3, 0, 1, 2};
     const int* order = format == OSMESA_BGRA || format == OSMESA_BGR ? kBgra : format == OSMESA_ARGB ? kArgb : kRgba;
