@@ -15,13 +15,15 @@ namespace {
 constexpr std::uint8_t kGlyphA[8] = {0x82, 0x82, 0xFE, 0x82, 0x44, 0x28, 0x10, 0x00};
 constexpr std::uint8_t kGlyphB[8] = {0xFC, 0x82, 0x82, 0xFC, 0x82, 0x82, 0xFC, 0x00};
 
+// Rows are padded to 4 bytes, the default GL_UNPACK_ALIGNMENT, so GL reads only bytes the image has
+// (an unpadded 13-pixel RGB row would make glDrawPixels read past the end of the buffer).
 std::vector<std::uint8_t> gradientImage(int width, int height, int channels) {
-    std::vector<std::uint8_t> image(std::size_t(width) * height * channels);
+    const std::size_t rowBytes = (std::size_t(width) * channels + 3) / 4 * 4;
+    std::vector<std::uint8_t> image(rowBytes * height, 0);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             for (int c = 0; c < channels; ++c)
-                image[(std::size_t(y) * width + x) * channels + c] =
-                    std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
+                image[y * rowBytes + std::size_t(x) * channels + c] = std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
     return image;
 }
 
