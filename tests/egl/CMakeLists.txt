@@ -30,3 +30,11 @@ target_compile_definitions(xscreensaver_hacks_test PRIVATE SWGL_LIB_DIR="${SWGL_
 target_link_libraries(xscreensaver_hacks_test PRIVATE swgl_xvfb_helper GTest::gtest_main)
 add_dependencies(xscreensaver_hacks_test swgl swgl_libEGL swgl_libGL swgl_libOpenGL)
 gtest_discover_tests(xscreensaver_hacks_test PROPERTIES TIMEOUT 60)
+
+find_package(glfw3 QUIET)
+if(glfw3_FOUND)
+  add_executable(glfw_egl_test glfw_egl_test.cpp)
+  target_link_libraries(glfw_egl_test PRIVATE swgl_xvfb_helper glfw OpenGL::GL GTest::gtest_main)
+  add_dependencies(glfw_egl_test swgl swgl_libEGL swgl_libGL)
+  gtest_discover_tests(glfw_egl_test PROPERTIES ENVIRONMENT "${egl_test_environment}" TIMEOUT 30)
+endif()
