@@ -13,7 +13,13 @@ void setCapability(GLenum name, bool enabled) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         const Capability* capability = findCapability(name);
-        if (!capability) return setError(ctx, GL_INVALID_ENUM);
+        if (!capability) {
+            // Mesa's compatibility contexts take the client arrays in glEnable too (piglit relies on it).
+            bool* arrayFlag = findClientArrayFlag(ctx, name);
+            if (!arrayFlag) return setError(ctx, GL_INVALID_ENUM);
+            *arrayFlag = enabled;
+            return;
+        }
         bool& flag = capability->flag(ctx);
         if (flag == enabled) return;
         flag = enabled;

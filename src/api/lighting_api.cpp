@@ -133,6 +133,22 @@ void submitLight(GLenum light, GLenum pname, const Values& values) {
 
 // ---------------------------------------------------------------- glMaterial
 
+// With GL_COLOR_MATERIAL on, glMaterial leaves the tracked properties alone: they follow the current
+// colour (Mesa drops those updates; piglit's dlist-color-material checks it).
+bool tracked(const LightingState& state, bool backFace, GLenum pname) {
+    const lighting::ColorMaterial& tracking = state.colorMaterialTracking;
+    if (!state.colorMaterial || !(backFace ? tracking.back : tracking.front)) return false;
+    using Property = ColorMaterialProperty;
+    switch (tracking.property) {
+    case Property::Ambient: return pname == GL_AMBIENT;
+    case Property::Diffuse: return pname == GL_DIFFUSE;
+    case Property::Specular: return pname == GL_SPECULAR;
+    case Property::Emission: return pname == GL_EMISSION;
+    case Property::AmbientAndDiffuse: return pname == GL_AMBIENT || pname == GL_DIFFUSE;
+    }
+    return false;
+}
+
 void assignMaterial(lighting::Material& material, GLenum pname, const Values& values) {
     switch (pname) {
     case GL_AMBIENT: material.ambient = vec4Of(values); break;
@@ -154,8 +170,16 @@ void setMaterial(Context& ctx, GLenum face, GLenum pname, const Values& values) 
     lighting::Material* materials = ctx.lighting.material;
     if (ctx.insideBeginEnd && ctx.batch.materialChanges.empty())
         ctx.batch.materialChanges.push_back({0, materials[0], materials[1]});
-    if (face != GL_BACK) assignMaterial(materials[0], pname, values);
-    if (face != GL_FRONT) assignMaterial(materials[1], pname, values);
+    for (int side = 0; side < 2; ++side) {
+        if (face == (side == 0 ? GL_BACK : GL_FRONT)) continue;
+        if (pname == GL_AMBIENT_AND_DIFFUSE) {
+            // Each half of GL_AMBIENT_AND_DIFFUSE is tracked, or not, on its own.
+            if (!tracked(ctx.lighting, side == 1, GL_AMBIENT)) assignMaterial(materials[side], GL_AMBIENT, values);
+            if (!tracked(ctx.lighting, side == 1, GL_DIFFUSE)) assignMaterial(materials[side], GL_DIFFUSE, values);
+        } else if (!tracked(ctx.lighting, side == 1, pname)) {
+            assignMaterial(materials[side], pname, values);
+        }
+    }
     if (ctx.insideBeginEnd) ctx.batch.materialChanges.push_back({ctx.batch.size(), materials[0], materials[1]});
     ctx.dirty |= kDirtyLighting;
 }

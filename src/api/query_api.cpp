@@ -11,9 +11,10 @@ namespace {
 // The version says what the library is built to be; the text after it says honestly what works now.
 constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
-constexpr const char* kVersion = "1.5 swgl 0.1 (geometry pipeline; lighting, texturing and pixel transfer in progress)";
+constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
 // Only what is built: per-pixel Phong shading, and our reflection-vector specular option.
-constexpr const char* kExtensions = "GL_WIN_phong_shading GL_SWGL_reflection_specular";
+// Ends with a space like Mesa's: some programs print it and rely on the separator.
+constexpr const char* kExtensions = "GL_WIN_phong_shading GL_SWGL_reflection_specular ";
 
 void flushToPlatform(Context& ctx) {
     if (ctx.platform) ctx.platform->flush(ctx);
