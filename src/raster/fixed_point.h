@@ -4,8 +4,21 @@
 
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace swgl::raster {
+
+// Round to nearest, ties to even, in the current rounding mode (the default): what llvmpipe's cvtps
+// does. One cvtss2si instruction on x86-64, where std::nearbyint is a library call.
+inline int32_t roundToNearestEven(float value) {
+#if defined(__SSE2__)
+    return _mm_cvtss_si32(_mm_set_ss(value));
+#else
+    return static_cast<int32_t>(std::nearbyint(value));
+#endif
+}
 
 // 8 fractional bits: llvmpipe's FIXED_ORDER (lp_rast.h), 1/256 pixel.
 constexpr int kSubpixelBits = 8;
@@ -23,16 +36,16 @@ inline bool isUsableCoordinate(float value) {
 
 // llvmpipe's triangle setup (calc_fixed_position, SSE path) computes cvtps((x - 0.5f) * 256.0f): the
 // half-pixel offset is subtracted in float, then rounded to nearest even (MXCSR default). Pixel
-// centres then sit on multiples of 256. std::nearbyint uses the same current rounding mode.
+// centres then sit on multiples of 256.
 inline int32_t snapToSubpixel(float windowCoordinate) {
-    return static_cast<int32_t>(std::nearbyint((windowCoordinate - 0.5f) * float(kSubpixelOne)));
+    return roundToNearestEven((windowCoordinate - 0.5f) * float(kSubpixelOne));
 }
 
 // Colour to an 8-bit UNORM channel: clamp, multiply by 255 in float, round to nearest even. Matched
 // bit-exactly against llvmpipe on 4096 values including every k/255 +- half-step boundary.
 inline uint8_t floatToUnorm8(float value) {
     const float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f; // NaN -> 0
-    return static_cast<uint8_t>(std::nearbyint(clamped * 255.0f));
+    return static_cast<uint8_t>(roundToNearestEven(clamped * 255.0f));
 }
 
 constexpr uint32_t kDepthMax = 0xFFFFFF;
@@ -42,7 +55,7 @@ constexpr uint32_t kDepthMax = 0xFFFFFF;
 // product or truncation each disagree on ~10% of them). The depth test compares these integers.
 inline uint32_t depthToUnorm24(float depth) {
     const float clamped = depth > 0.0f ? (depth < 1.0f ? depth : 1.0f) : 0.0f;
-    return static_cast<uint32_t>(std::nearbyint(clamped * float(kDepthMax)));
+    return static_cast<uint32_t>(roundToNearestEven(clamped * float(kDepthMax)));
 }
 
 } // namespace swgl::raster

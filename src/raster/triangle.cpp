@@ -57,9 +57,48 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
     }
 }
 
-// The per-fragment inputs of pixel (px, py). This is where a fragment-colouring hook will plug in.
+// True when fragments need nothing but the depth test and a plain colour write: no per-fragment
+// shading, alpha test, stencil, blending or logic op, every colour channel written. Those spans take
+// shadeSimpleSpan(), which does exactly what writeFragment() would, without its per-fragment branches.
+bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
+    const bool allChannels = state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
+    return fb.color && allChannels && !state.shading.enabled && !state.alphaTest &&
+           !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled;
+}
+
+void shadeSimpleSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
+                     int x0, int x1) {
+    const size_t rowStart = size_t(py) * size_t(fb.width);
+    uint8_t* colorRow = fb.color + rowStart * 4;
+    uint32_t* depthRow = (state.depthTest && fb.depth) ? fb.depth + rowStart : nullptr;
+    const int colorIndex = state.colorVarying;
+    uint8_t flatColor[4];
+    if (setup.flat)
+        for (int c = 0; c < 4; ++c) flatColor[c] = floatToUnorm8(setup.flatVaryings[colorIndex + c]);
+    for (int px = x0; px < x1; ++px) {
+        if (depthRow) {
+            const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
+            const uint32_t stored = depthRow[px];
+            if (!compareDepth(state.depthFunc, depth24, stored & kDepthMax)) continue;
+            if (state.depthWrite) depthRow[px] = (stored & ~kDepthMax) | depth24;
+        }
+        uint8_t* pixel = colorRow + size_t(px) * 4;
+        if (setup.flat) {
+            for (int c = 0; c < 4; ++c) pixel[c] = flatColor[c];
+            continue;
+        }
+        const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
+        for (int c = 0; c < 4; ++c) {
+            const float value = setup.varyings[colorIndex + c].at(px, py);
+            pixel[c] = floatToUnorm8(setup.perspective ? value * w : value);
+        }
+    }
+}
+
+// The per-fragment inputs of pixel (px, py), through the full fragment pipeline.
 void shadeSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
                int x0, int x1) {
+    if (isSimpleFragmentPath(state, fb)) return shadeSimpleSpan(state, fb, setup, py, x0, x1);
     float interpolated[kMaxVaryings];
     Fragment fragment;
     fragment.y = py;
