@@ -107,6 +107,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH.
         if (state.fog) varyings[kFogDistanceVarying] = std::fabs(vertex.eyePos.z);
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
+        if (out.clipCodes[i] == 0) out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);
     }
 }
 
@@ -118,6 +119,7 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
     TransformedBatch& out = scratch.transformed;
     out.vertices.resize(count);
     out.clipCodes.resize(count);
+    out.windowVertices.resize(count);
     raster::WorkerPool* workers = scratch.workers;
     const bool parallel = workers && workers->threadCount() > 1 && batch.materialChanges.empty() &&
                           count >= 2 * kMinVerticesPerWorker;
@@ -166,6 +168,7 @@ class PrimitiveSink {
             codeAnd &= batch_.clipCodes[corner];
         }
         if (codeAnd) return;
+        if (codeOr == 0 && sharesWindowVertices()) return drawUnclippedFilledTriangle(triangle);
         ClipVertex corners[3];
         for (int k = 0; k < 3; ++k) {
             corners[k] = batch_.vertices[triangle.corner[k]];
@@ -183,6 +186,19 @@ class PrimitiveSink {
     }
 
   private:
+    // A filled triangle inside the view volume with no per-face colour choice can be drawn from the
+    // per-vertex window coordinates directly; anything else takes the general path below.
+    bool sharesWindowVertices() const {
+        const bool twoSided = state_.lighting.enabled && state_.lighting.prepared.twoSide;
+        return state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill && !twoSided;
+    }
+
+    void drawUnclippedFilledTriangle(const AssembledTriangle& triangle) {
+        const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
+        drawFilledTriangle(window[triangle.corner[0]], window[triangle.corner[1]], window[triangle.corner[2]],
+                           window[triangle.provoking]);
+    }
+
     raster::RasterVertex provokingVertex(int index) const {
         // Only its varyings are used (flat shading), so a provoking vertex outside the view volume is fine.
         raster::RasterVertex vertex{};

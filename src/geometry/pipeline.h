@@ -84,6 +84,9 @@ struct PipelineState {
 struct TransformedBatch {
     std::vector<ClipVertex> vertices;
     std::vector<uint32_t> clipCodes;
+    // Window coordinates of the vertices inside the view volume (clip code 0), computed once per
+    // vertex so that triangles needing no clipping share them.
+    std::vector<raster::RasterVertex> windowVertices;
 };
 
 // What drawBatch works in, owned by the caller and reused from draw to draw: per-vertex results, the
