@@ -26,6 +26,16 @@ void trackColorMaterial(Context& ctx) {
     if (tracking.back) lighting::applyColorMaterial(tracking.property, ctx.current.color, state.material[1]);
 }
 
+void initializeViewportOnce(Context& ctx, int surfaceWidth, int surfaceHeight) {
+    if (ctx.viewportInitialized) return;
+    ctx.viewport.width = surfaceWidth;
+    ctx.viewport.height = surfaceHeight;
+    ctx.scissor.width = surfaceWidth;
+    ctx.scissor.height = surfaceHeight;
+    ctx.viewportInitialized = true;
+    ctx.dirty |= kDirtyViewport | kDirtyRaster;
+}
+
 void setError(Context& ctx, GLenum error) {
     if (ctx.pendingError == GL_NO_ERROR) ctx.pendingError = error;
 }

@@ -101,6 +101,10 @@ void setError(Context& ctx, GLenum error);
 // (GL 1.5 section 2.14.3); called whenever the current colour or the tracking changes.
 void trackColorMaterial(Context& ctx);
 
+// The first binding of a context to a surface sets the viewport and scissor box to the surface's size
+// (GL 1.5 section 2.11.1); later bindings keep them, as Mesa does. For OSMesa, GLX and EGL alike.
+void initializeViewportOnce(Context& ctx, int surfaceWidth, int surfaceHeight);
+
 // Brings ctx.pipeline up to date with the state (validate.cpp).
 void validate(Context& ctx);
 

@@ -8,18 +8,6 @@ namespace swgl::platform::egl {
 
 namespace {
 
-// The first binding sets viewport and scissor to the surface (GL 1.5 section 2.11.1, EGL 1.5
-// section 3.7.3); later ones keep them, as GL says.
-void initializeViewport(context::Context& gl, const glx::DrawableRecord& drawable) {
-    if (gl.viewportInitialized) return;
-    gl.viewport.width = drawable.width();
-    gl.viewport.height = drawable.height();
-    gl.scissor.width = drawable.width();
-    gl.scissor.height = drawable.height();
-    gl.viewportInitialized = true;
-    gl.dirty |= context::kDirtyViewport | context::kDirtyRaster;
-}
-
 // A surface is bound to at most one context at a time (EGL_BAD_ACCESS otherwise).
 bool boundElsewhere(const Surface* surface, const Context* context) {
     return surface->boundTo && surface->boundTo != context;
@@ -84,7 +72,7 @@ EGLint makeCurrent(Context* context, Surface* draw, Surface* read) {
     context->draw = draw;
     context->read = read;
     context->current = true;
-    initializeViewport(context->gl, draw->drawable);
+    context::initializeViewportOnce(context->gl, draw->drawable.width(), draw->drawable.height());
     state.context = context;
     context::setCurrentContext(&context->gl);
     return EGL_SUCCESS;

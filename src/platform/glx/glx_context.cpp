@@ -51,18 +51,6 @@ void releaseCurrent() {
     if (previous->destroyPending) registry.deleteContext(previous);
 }
 
-// The first binding sets viewport and scissor to the drawable (GL 1.5 section 2.11.1); later ones
-// keep them, as GL says.
-void initializeViewport(context::Context& gl, const DrawableRecord& drawable) {
-    if (gl.viewportInitialized) return;
-    gl.viewport.width = drawable.width();
-    gl.viewport.height = drawable.height();
-    gl.scissor.width = drawable.width();
-    gl.scissor.height = drawable.height();
-    gl.viewportInitialized = true;
-    gl.dirty |= context::kDirtyViewport | context::kDirtyRaster;
-}
-
 } // namespace
 
 CurrentBinding& currentBinding() {
@@ -106,7 +94,7 @@ bool makeCurrent(Display* display, GLXDrawable draw, GLXDrawable read, GlxContex
     context->drawId = draw;
     context->readId = read;
     context->current = true;
-    initializeViewport(context->gl, *drawable);
+    context::initializeViewportOnce(context->gl, drawable->width(), drawable->height());
     currentBinding() = {context, display, draw, read};
     context::setCurrentContext(&context->gl);
     return true;

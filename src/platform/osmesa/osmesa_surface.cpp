@@ -62,15 +62,7 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
     height = newHeight;
     gl.drawSurface = framebuffer.get();
     gl.dirty |= context::kDirtyFramebuffer | context::kDirtyRaster;
-    // Only the first binding sets the viewport and scissor box to the surface (Mesa keeps them after).
-    if (!gl.viewportInitialized) {
-        gl.viewport.width = newWidth;
-        gl.viewport.height = newHeight;
-        gl.scissor.width = newWidth;
-        gl.scissor.height = newHeight;
-        gl.viewportInitialized = true;
-        gl.dirty |= context::kDirtyViewport;
-    }
+    context::initializeViewportOnce(gl, newWidth, newHeight);
     return true;
 }
 
