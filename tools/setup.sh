@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   khronos-api         # gl.xml / glx.xml, the source of the generated headers
   libglfw3-dev libx11-dev libxext-dev xvfb mesa-utils
+  freeglut3-dev libglu1-mesa-dev  # freeglut and GLU programs run on our libraries in the tests
   libegl-dev xscreensaver-gl  # EGL headers (no egl.xml in khronos-api) and the EGL programs tests/egl runs
   piglit              # tests/piglit: the GL 1.x piglit tests, on ours and on Mesa
 )

@@ -55,3 +55,13 @@ gtest_discover_tests(attrib_api_test)
 add_executable(pixel_rect_test pixel_rect_test.cpp)
 target_link_libraries(pixel_rect_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(pixel_rect_test)
+
+# GLU (Debian's libGLU links libOpenGL.so.0) reaching our context; LD_LIBRARY_PATH puts our sonames first.
+find_library(SWGL_GLU_LIBRARY NAMES GLU)
+if(SWGL_GLU_LIBRARY)
+  add_executable(glu_api_test glu_test.cpp)
+  target_link_libraries(glu_api_test PRIVATE swgl ${SWGL_GLU_LIBRARY} GTest::gtest_main)
+  target_compile_definitions(glu_api_test PRIVATE SWGL_LIB_DIR="${SWGL_LIB_DIR}")
+  add_dependencies(glu_api_test swgl_libOpenGL)
+  gtest_discover_tests(glu_api_test PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
+endif()
