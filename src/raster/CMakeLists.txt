@@ -8,6 +8,7 @@ add_library(swgl_raster STATIC
   parallel_raster.cpp
   pixel_rect.cpp
   point.cpp
+  simple_span.cpp
   polygon_offset.cpp
   line_stipple.cpp
   stencil.cpp

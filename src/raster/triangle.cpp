@@ -9,6 +9,7 @@
 #include "raster/plane.h"
 #include "raster/polygon_offset.h"
 #include "raster/raster.h"
+#include "raster/simple_span.h"
 
 #include <algorithm>
 
@@ -61,7 +62,8 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
 // shading, alpha test, stencil, blending or logic op, every colour channel written. Those spans take
 // shadeSimpleSpan(), which does exactly what writeFragment() would, without its per-fragment branches.
 bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
-    const bool allChannels = state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
+    const bool allChannels =
+        state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
     return fb.color && allChannels && !state.shading.enabled && !state.alphaTest &&
            !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled;
 }
@@ -74,7 +76,16 @@ void shadeSimpleSpan(const RasterState& state, const FramebufferView& fb, const 
     const int colorIndex = state.colorVarying;
     uint8_t flatColor[4];
     if (setup.flat)
-        for (int c = 0; c < 4; ++c) flatColor[c] = floatToUnorm8(setup.flatVaryings[colorIndex + c]);
+        for (int c = 0; c < 4; ++c)
+            flatColor[c] = floatToUnorm8(setup.flatVaryings[colorIndex + c]);
+    // Smooth, perspective-correct spans (the usual case) go four pixels at a time; the rest and the
+    // remainder take the scalar loop below, which computes the same values.
+    if (!setup.flat && setup.perspective) {
+        const SimpleSpan span{&setup.depth,    &setup.invW, &setup.varyings[colorIndex],
+                              colorRow,        depthRow,    state.depthFunc,
+                              state.depthWrite};
+        x0 = shadeSimpleSpanFourWide(span, py, x0, x1);
+    }
     for (int px = x0; px < x1; ++px) {
         if (depthRow) {
             const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
@@ -84,7 +95,8 @@ void shadeSimpleSpan(const RasterState& state, const FramebufferView& fb, const 
         }
         uint8_t* pixel = colorRow + size_t(px) * 4;
         if (setup.flat) {
-            for (int c = 0; c < 4; ++c) pixel[c] = flatColor[c];
+            for (int c = 0; c < 4; ++c)
+                pixel[c] = flatColor[c];
             continue;
         }
         const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
@@ -165,7 +177,8 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     RasterVertex offsetCorners[3];
     if (state.offsetFill) {
         offsetCorners[0] = v0, offsetCorners[1] = v1, offsetCorners[2] = v2;
-        applyDepthOffset(polygonOffsetOf(state.offsetFactor, state.offsetUnits, v0, v1, v2), offsetCorners, 3);
+        applyDepthOffset(polygonOffsetOf(state.offsetFactor, state.offsetUnits, v0, v1, v2), offsetCorners,
+                         3);
         corner[0] = &offsetCorners[0], corner[1] = &offsetCorners[1], corner[2] = &offsetCorners[2];
     }
     TriangleSetup setup;
