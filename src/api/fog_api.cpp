@@ -14,14 +14,17 @@ namespace {
 
 int fogValueCount(GLenum pname) {
     switch (pname) {
-    case GL_FOG_COLOR: return 4;
+    case GL_FOG_COLOR:
+        return 4;
     case GL_FOG_MODE:
     case GL_FOG_DENSITY:
     case GL_FOG_START:
     case GL_FOG_END:
     case GL_FOG_INDEX:
-    case GL_FOG_COORDINATE_SOURCE: return 1;
-    default: return 0;
+    case GL_FOG_COORDINATE_SOURCE:
+        return 1;
+    default:
+        return 0;
     }
 }
 
@@ -44,9 +47,15 @@ void setFog(Context& ctx, GLenum pname, const FogValues& values) {
         if (!(value >= 0.0f)) return setError(ctx, GL_INVALID_VALUE);
         fog.density = value;
         break;
-    case GL_FOG_START: fog.start = value; break;
-    case GL_FOG_END: fog.end = value; break;
-    case GL_FOG_INDEX: fog.index = value; break;
+    case GL_FOG_START:
+        fog.start = value;
+        break;
+    case GL_FOG_END:
+        fog.end = value;
+        break;
+    case GL_FOG_INDEX:
+        fog.index = value;
+        break;
     case GL_FOG_COLOR:
         // The fog colour is clamped to [0, 1] when specified (GL 1.5 section 3.10).
         fog.color = {std::clamp(values.v[0], 0.0f, 1.0f), std::clamp(values.v[1], 0.0f, 1.0f),
@@ -58,13 +67,16 @@ void setFog(Context& ctx, GLenum pname, const FogValues& values) {
         fog.coordinateSource = source;
         break;
     }
-    default: return setError(ctx, GL_INVALID_ENUM);
+    default:
+        return setError(ctx, GL_INVALID_ENUM);
     }
     ctx.dirty |= kDirtyFog;
 }
 
 // Integer fog colours map to [-1, 1] like other integer colours (GL 1.5 section 2.14.2).
-float fogColorFromInt(GLint value) { return static_cast<float>((2.0 * value + 1.0) / 4294967295.0); }
+float fogColorFromInt(GLint value) {
+    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
+}
 
 // glFogf/glFogi with GL_FOG_COLOR set (param, 0, 0, 0) without an error, as in Mesa (measured).
 void submitFog(GLenum pname, const FogValues& values) {
@@ -75,13 +87,18 @@ void submitFog(GLenum pname, const FogValues& values) {
 
 extern "C" {
 
-void glFogf(GLenum pname, GLfloat param) { submitFog(pname, FogValues{{param}}); }
-void glFogi(GLenum pname, GLint param) { submitFog(pname, FogValues{{pname == GL_FOG_COLOR ? fogColorFromInt(param) : static_cast<float>(param)}}); }
+void glFogf(GLenum pname, GLfloat param) {
+    submitFog(pname, FogValues{{param}});
+}
+void glFogi(GLenum pname, GLint param) {
+    submitFog(pname, FogValues{{pname == GL_FOG_COLOR ? fogColorFromInt(param) : static_cast<float>(param)}});
+}
 
 void glFogfv(GLenum pname, const GLfloat* params) {
     if (!params) return;
     FogValues values;
-    for (int i = 0; i < fogValueCount(pname); ++i) values.v[i] = params[i];
+    for (int i = 0; i < fogValueCount(pname); ++i)
+        values.v[i] = params[i];
     submitFog(pname, values);
 }
 

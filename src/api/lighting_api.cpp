@@ -18,7 +18,9 @@ namespace {
 
 // Integer colours map [-2^31, 2^31 - 1] linearly to [-1, 1] (GL 1.5 section 2.14.2); other integer
 // parameters (positions, exponents, cutoffs) convert directly.
-float colorFromInt(GLint value) { return static_cast<float>((2.0 * value + 1.0) / 4294967295.0); }
+float colorFromInt(GLint value) {
+    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
+}
 
 bool isColorParameter(GLenum pname) {
     return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_EMISSION ||
@@ -31,14 +33,18 @@ int lightValueCount(GLenum pname) {
     case GL_AMBIENT:
     case GL_DIFFUSE:
     case GL_SPECULAR:
-    case GL_POSITION: return 4;
-    case GL_SPOT_DIRECTION: return 3;
+    case GL_POSITION:
+        return 4;
+    case GL_SPOT_DIRECTION:
+        return 3;
     case GL_SPOT_EXPONENT:
     case GL_SPOT_CUTOFF:
     case GL_CONSTANT_ATTENUATION:
     case GL_LINEAR_ATTENUATION:
-    case GL_QUADRATIC_ATTENUATION: return 1;
-    default: return 0;
+    case GL_QUADRATIC_ATTENUATION:
+        return 1;
+    default:
+        return 0;
     }
 }
 
@@ -48,21 +54,28 @@ int materialValueCount(GLenum pname) {
     case GL_DIFFUSE:
     case GL_SPECULAR:
     case GL_EMISSION:
-    case GL_AMBIENT_AND_DIFFUSE: return 4;
-    case GL_COLOR_INDEXES: return 3;
-    case GL_SHININESS: return 1;
-    default: return 0;
+    case GL_AMBIENT_AND_DIFFUSE:
+        return 4;
+    case GL_COLOR_INDEXES:
+        return 3;
+    case GL_SHININESS:
+        return 1;
+    default:
+        return 0;
     }
 }
 
 int lightModelValueCount(GLenum pname) {
     switch (pname) {
-    case GL_LIGHT_MODEL_AMBIENT: return 4;
+    case GL_LIGHT_MODEL_AMBIENT:
+        return 4;
     case GL_LIGHT_MODEL_LOCAL_VIEWER:
     case GL_LIGHT_MODEL_TWO_SIDE:
     case GL_LIGHT_MODEL_COLOR_CONTROL:
-    case GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL: return 1;
-    default: return 0;
+    case GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL:
+        return 1;
+    default:
+        return 0;
     }
 }
 
@@ -72,7 +85,8 @@ struct Values {
 
 Values fromFloats(const GLfloat* params, int count) {
     Values values;
-    for (int i = 0; i < count; ++i) values.v[i] = params[i];
+    for (int i = 0; i < count; ++i)
+        values.v[i] = params[i];
     return values;
 }
 
@@ -83,21 +97,32 @@ Values fromInts(GLenum pname, const GLint* params, int count) {
     return values;
 }
 
-Vec4 vec4Of(const Values& values) { return {values.v[0], values.v[1], values.v[2], values.v[3]}; }
+Vec4 vec4Of(const Values& values) {
+    return {values.v[0], values.v[1], values.v[2], values.v[3]};
+}
 
 // ---------------------------------------------------------------- glLight
 
 void setLight(Context& ctx, GLenum lightName, GLenum pname, const Values& values) {
     if (rejectInsideBeginEnd(ctx)) return;
     const unsigned index = lightName - GL_LIGHT0;
-    if (index >= static_cast<unsigned>(kMaxLights) || lightValueCount(pname) == 0) return setError(ctx, GL_INVALID_ENUM);
+    if (index >= static_cast<unsigned>(kMaxLights) || lightValueCount(pname) == 0)
+        return setError(ctx, GL_INVALID_ENUM);
     lighting::Light& light = ctx.lighting.lights[index];
     const float value = values.v[0];
     switch (pname) {
-    case GL_AMBIENT: light.ambient = vec4Of(values); break;
-    case GL_DIFFUSE: light.diffuse = vec4Of(values); break;
-    case GL_SPECULAR: light.specular = vec4Of(values); break;
-    case GL_POSITION: light.eyePosition = ctx.modelview.top().transform(vec4Of(values)); break;
+    case GL_AMBIENT:
+        light.ambient = vec4Of(values);
+        break;
+    case GL_DIFFUSE:
+        light.diffuse = vec4Of(values);
+        break;
+    case GL_SPECULAR:
+        light.specular = vec4Of(values);
+        break;
+    case GL_POSITION:
+        light.eyePosition = ctx.modelview.top().transform(vec4Of(values));
+        break;
     case GL_SPOT_DIRECTION: {
         // Directions transform by the modelview's upper 3x3 (w = 0).
         const Vec4 direction = ctx.modelview.top().transform({values.v[0], values.v[1], values.v[2], 0});
@@ -140,30 +165,50 @@ bool tracked(const LightingState& state, bool backFace, GLenum pname) {
     if (!state.colorMaterial || !(backFace ? tracking.back : tracking.front)) return false;
     using Property = ColorMaterialProperty;
     switch (tracking.property) {
-    case Property::Ambient: return pname == GL_AMBIENT;
-    case Property::Diffuse: return pname == GL_DIFFUSE;
-    case Property::Specular: return pname == GL_SPECULAR;
-    case Property::Emission: return pname == GL_EMISSION;
-    case Property::AmbientAndDiffuse: return pname == GL_AMBIENT || pname == GL_DIFFUSE;
+    case Property::Ambient:
+        return pname == GL_AMBIENT;
+    case Property::Diffuse:
+        return pname == GL_DIFFUSE;
+    case Property::Specular:
+        return pname == GL_SPECULAR;
+    case Property::Emission:
+        return pname == GL_EMISSION;
+    case Property::AmbientAndDiffuse:
+        return pname == GL_AMBIENT || pname == GL_DIFFUSE;
     }
     return false;
 }
 
 void assignMaterial(lighting::Material& material, GLenum pname, const Values& values) {
     switch (pname) {
-    case GL_AMBIENT: material.ambient = vec4Of(values); break;
-    case GL_DIFFUSE: material.diffuse = vec4Of(values); break;
-    case GL_SPECULAR: material.specular = vec4Of(values); break;
-    case GL_EMISSION: material.emission = vec4Of(values); break;
-    case GL_AMBIENT_AND_DIFFUSE: material.ambient = material.diffuse = vec4Of(values); break;
-    case GL_SHININESS: material.shininess = values.v[0]; break;
-    case GL_COLOR_INDEXES: std::memcpy(material.colorIndexes, values.v, sizeof material.colorIndexes); break;
+    case GL_AMBIENT:
+        material.ambient = vec4Of(values);
+        break;
+    case GL_DIFFUSE:
+        material.diffuse = vec4Of(values);
+        break;
+    case GL_SPECULAR:
+        material.specular = vec4Of(values);
+        break;
+    case GL_EMISSION:
+        material.emission = vec4Of(values);
+        break;
+    case GL_AMBIENT_AND_DIFFUSE:
+        material.ambient = material.diffuse = vec4Of(values);
+        break;
+    case GL_SHININESS:
+        material.shininess = values.v[0];
+        break;
+    case GL_COLOR_INDEXES:
+        std::memcpy(material.colorIndexes, values.v, sizeof material.colorIndexes);
+        break;
     }
 }
 
 void setMaterial(Context& ctx, GLenum face, GLenum pname, const Values& values) {
     // glMaterial is legal between glBegin and glEnd: it changes the material of the vertices after it.
-    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return setError(ctx, GL_INVALID_ENUM);
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
+        return setError(ctx, GL_INVALID_ENUM);
     if (materialValueCount(pname) == 0) return setError(ctx, GL_INVALID_ENUM);
     if (pname == GL_SHININESS && !(values.v[0] >= 0.0f && values.v[0] <= 128.0f))
         return setError(ctx, GL_INVALID_VALUE);
@@ -174,13 +219,16 @@ void setMaterial(Context& ctx, GLenum face, GLenum pname, const Values& values) 
         if (face == (side == 0 ? GL_BACK : GL_FRONT)) continue;
         if (pname == GL_AMBIENT_AND_DIFFUSE) {
             // Each half of GL_AMBIENT_AND_DIFFUSE is tracked, or not, on its own.
-            if (!tracked(ctx.lighting, side == 1, GL_AMBIENT)) assignMaterial(materials[side], GL_AMBIENT, values);
-            if (!tracked(ctx.lighting, side == 1, GL_DIFFUSE)) assignMaterial(materials[side], GL_DIFFUSE, values);
+            if (!tracked(ctx.lighting, side == 1, GL_AMBIENT))
+                assignMaterial(materials[side], GL_AMBIENT, values);
+            if (!tracked(ctx.lighting, side == 1, GL_DIFFUSE))
+                assignMaterial(materials[side], GL_DIFFUSE, values);
         } else if (!tracked(ctx.lighting, side == 1, pname)) {
             assignMaterial(materials[side], pname, values);
         }
     }
-    if (ctx.insideBeginEnd) ctx.batch.materialChanges.push_back({ctx.batch.size(), materials[0], materials[1]});
+    if (ctx.insideBeginEnd)
+        ctx.batch.materialChanges.push_back({ctx.batch.size(), materials[0], materials[1]});
     ctx.dirty |= kDirtyLighting;
 }
 
@@ -195,20 +243,33 @@ void setLightModel(Context& ctx, GLenum pname, const Values& values) {
     lighting::LightModel& model = ctx.lighting.model;
     const float value = values.v[0];
     switch (pname) {
-    case GL_LIGHT_MODEL_AMBIENT: model.ambient = vec4Of(values); break;
-    case GL_LIGHT_MODEL_LOCAL_VIEWER: model.localViewer = value != 0.0f; break;
-    case GL_LIGHT_MODEL_TWO_SIDE: model.twoSide = value != 0.0f; break;
+    case GL_LIGHT_MODEL_AMBIENT:
+        model.ambient = vec4Of(values);
+        break;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER:
+        model.localViewer = value != 0.0f;
+        break;
+    case GL_LIGHT_MODEL_TWO_SIDE:
+        model.twoSide = value != 0.0f;
+        break;
     case GL_LIGHT_MODEL_COLOR_CONTROL:
-        if (value == float(GL_SINGLE_COLOR)) model.separateSpecular = false;
-        else if (value == float(GL_SEPARATE_SPECULAR_COLOR)) model.separateSpecular = true;
-        else return setError(ctx, GL_INVALID_ENUM);
+        if (value == float(GL_SINGLE_COLOR))
+            model.separateSpecular = false;
+        else if (value == float(GL_SEPARATE_SPECULAR_COLOR))
+            model.separateSpecular = true;
+        else
+            return setError(ctx, GL_INVALID_ENUM);
         break;
     case GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL:
-        if (value == float(GL_HALF_VECTOR_SWGL)) model.specularModel = lighting::SpecularModel::HalfVector;
-        else if (value == float(GL_REFLECTION_VECTOR_SWGL)) model.specularModel = lighting::SpecularModel::ReflectionVector;
-        else return setError(ctx, GL_INVALID_ENUM);
+        if (value == float(GL_HALF_VECTOR_SWGL))
+            model.specularModel = lighting::SpecularModel::HalfVector;
+        else if (value == float(GL_REFLECTION_VECTOR_SWGL))
+            model.specularModel = lighting::SpecularModel::ReflectionVector;
+        else
+            return setError(ctx, GL_INVALID_ENUM);
         break;
-    default: return setError(ctx, GL_INVALID_ENUM);
+    default:
+        return setError(ctx, GL_INVALID_ENUM);
     }
     ctx.dirty |= kDirtyLighting;
 }
@@ -221,12 +282,18 @@ void submitLightModel(GLenum pname, const Values& values) {
 
 std::optional<ColorMaterialProperty> colorMaterialProperty(GLenum mode) {
     switch (mode) {
-    case GL_AMBIENT: return ColorMaterialProperty::Ambient;
-    case GL_DIFFUSE: return ColorMaterialProperty::Diffuse;
-    case GL_SPECULAR: return ColorMaterialProperty::Specular;
-    case GL_EMISSION: return ColorMaterialProperty::Emission;
-    case GL_AMBIENT_AND_DIFFUSE: return ColorMaterialProperty::AmbientAndDiffuse;
-    default: return std::nullopt;
+    case GL_AMBIENT:
+        return ColorMaterialProperty::Ambient;
+    case GL_DIFFUSE:
+        return ColorMaterialProperty::Diffuse;
+    case GL_SPECULAR:
+        return ColorMaterialProperty::Specular;
+    case GL_EMISSION:
+        return ColorMaterialProperty::Emission;
+    case GL_AMBIENT_AND_DIFFUSE:
+        return ColorMaterialProperty::AmbientAndDiffuse;
+    default:
+        return std::nullopt;
     }
 }
 
@@ -238,17 +305,38 @@ bool readLight(const Context& ctx, GLenum lightName, GLenum pname, Values& out) 
     const lighting::Light& light = ctx.lighting.lights[index];
     auto put = [&](const Vec4& v) { out = Values{{v.x, v.y, v.z, v.w}}; };
     switch (pname) {
-    case GL_AMBIENT: put(light.ambient); return true;
-    case GL_DIFFUSE: put(light.diffuse); return true;
-    case GL_SPECULAR: put(light.specular); return true;
-    case GL_POSITION: put(light.eyePosition); return true; // eye coordinates (GL 1.5 section 6.1.3)
-    case GL_SPOT_DIRECTION: put({light.eyeSpotDirection.x, light.eyeSpotDirection.y, light.eyeSpotDirection.z, 0}); return true;
-    case GL_SPOT_EXPONENT: out.v[0] = light.spotExponent; return true;
-    case GL_SPOT_CUTOFF: out.v[0] = light.spotCutoff; return true;
-    case GL_CONSTANT_ATTENUATION: out.v[0] = light.constantAttenuation; return true;
-    case GL_LINEAR_ATTENUATION: out.v[0] = light.linearAttenuation; return true;
-    case GL_QUADRATIC_ATTENUATION: out.v[0] = light.quadraticAttenuation; return true;
-    default: return false;
+    case GL_AMBIENT:
+        put(light.ambient);
+        return true;
+    case GL_DIFFUSE:
+        put(light.diffuse);
+        return true;
+    case GL_SPECULAR:
+        put(light.specular);
+        return true;
+    case GL_POSITION:
+        put(light.eyePosition);
+        return true; // eye coordinates (GL 1.5 section 6.1.3)
+    case GL_SPOT_DIRECTION:
+        put({light.eyeSpotDirection.x, light.eyeSpotDirection.y, light.eyeSpotDirection.z, 0});
+        return true;
+    case GL_SPOT_EXPONENT:
+        out.v[0] = light.spotExponent;
+        return true;
+    case GL_SPOT_CUTOFF:
+        out.v[0] = light.spotCutoff;
+        return true;
+    case GL_CONSTANT_ATTENUATION:
+        out.v[0] = light.constantAttenuation;
+        return true;
+    case GL_LINEAR_ATTENUATION:
+        out.v[0] = light.linearAttenuation;
+        return true;
+    case GL_QUADRATIC_ATTENUATION:
+        out.v[0] = light.quadraticAttenuation;
+        return true;
+    default:
+        return false;
     }
 }
 
@@ -257,13 +345,26 @@ bool readMaterial(const Context& ctx, GLenum face, GLenum pname, Values& out) {
     const lighting::Material& material = ctx.lighting.material[face == GL_BACK ? 1 : 0];
     auto put = [&](const Vec4& v) { out = Values{{v.x, v.y, v.z, v.w}}; };
     switch (pname) {
-    case GL_AMBIENT: put(material.ambient); return true;
-    case GL_DIFFUSE: put(material.diffuse); return true;
-    case GL_SPECULAR: put(material.specular); return true;
-    case GL_EMISSION: put(material.emission); return true;
-    case GL_SHININESS: out.v[0] = material.shininess; return true;
-    case GL_COLOR_INDEXES: std::memcpy(out.v, material.colorIndexes, sizeof material.colorIndexes); return true;
-    default: return false;
+    case GL_AMBIENT:
+        put(material.ambient);
+        return true;
+    case GL_DIFFUSE:
+        put(material.diffuse);
+        return true;
+    case GL_SPECULAR:
+        put(material.specular);
+        return true;
+    case GL_EMISSION:
+        put(material.emission);
+        return true;
+    case GL_SHININESS:
+        out.v[0] = material.shininess;
+        return true;
+    case GL_COLOR_INDEXES:
+        std::memcpy(out.v, material.colorIndexes, sizeof material.colorIndexes);
+        return true;
+    default:
+        return false;
     }
 }
 
@@ -273,16 +374,18 @@ GLint colorToInt(float value) {
     return static_cast<GLint>(std::clamp(std::round(scaled), -2147483648.0, 2147483647.0));
 }
 
-template <class Out, class Read>
-void query(GLenum pname, int count, Out* params, Read read) {
+template <class Out, class Read> void query(GLenum pname, int count, Out* params, Read read) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         Values values;
         if (!read(ctx, values)) return setError(ctx, GL_INVALID_ENUM);
         if (!params) return;
         for (int i = 0; i < count; ++i) {
-            if constexpr (std::is_same_v<Out, GLfloat>) params[i] = values.v[i];
-            else params[i] = isColorParameter(pname) ? colorToInt(values.v[i]) : static_cast<GLint>(std::lround(values.v[i]));
+            if constexpr (std::is_same_v<Out, GLfloat>)
+                params[i] = values.v[i];
+            else
+                params[i] = isColorParameter(pname) ? colorToInt(values.v[i])
+                                                    : static_cast<GLint>(std::lround(values.v[i]));
         }
     });
 }
@@ -291,8 +394,12 @@ void query(GLenum pname, int count, Out* params, Read read) {
 
 extern "C" {
 
-void glLightf(GLenum light, GLenum pname, GLfloat param) { submitLight(light, pname, fromFloats(&param, 1)); }
-void glLighti(GLenum light, GLenum pname, GLint param) { submitLight(light, pname, fromInts(pname, &param, 1)); }
+void glLightf(GLenum light, GLenum pname, GLfloat param) {
+    submitLight(light, pname, fromFloats(&param, 1));
+}
+void glLighti(GLenum light, GLenum pname, GLint param) {
+    submitLight(light, pname, fromInts(pname, &param, 1));
+}
 void glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
     if (params) submitLight(light, pname, fromFloats(params, lightValueCount(pname)));
 }
@@ -300,7 +407,9 @@ void glLightiv(GLenum light, GLenum pname, const GLint* params) {
     if (params) submitLight(light, pname, fromInts(pname, params, lightValueCount(pname)));
 }
 
-void glMaterialf(GLenum face, GLenum pname, GLfloat param) { submitMaterial(face, pname, fromFloats(&param, 1)); }
+void glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+    submitMaterial(face, pname, fromFloats(&param, 1));
+}
 void glMateriali(GLenum face, GLenum pname, GLint param) {
     submitMaterial(face, pname, fromInts(pname, &param, 1));
 }
@@ -311,8 +420,12 @@ void glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
     if (params) submitMaterial(face, pname, fromInts(pname, params, materialValueCount(pname)));
 }
 
-void glLightModelf(GLenum pname, GLfloat param) { submitLightModel(pname, fromFloats(&param, 1)); }
-void glLightModeli(GLenum pname, GLint param) { submitLightModel(pname, fromInts(pname, &param, 1)); }
+void glLightModelf(GLenum pname, GLfloat param) {
+    submitLightModel(pname, fromFloats(&param, 1));
+}
+void glLightModeli(GLenum pname, GLint param) {
+    submitLightModel(pname, fromInts(pname, &param, 1));
+}
 void glLightModelfv(GLenum pname, const GLfloat* params) {
     if (params) submitLightModel(pname, fromFloats(params, lightModelValueCount(pname)));
 }

@@ -2,7 +2,9 @@
 
 namespace swgl::context {
 
-Context::Context() { batch.clear(); }
+Context::Context() {
+    batch.clear();
+}
 
 // Light 0 is white by default; the others are black (GL 1.5 table 6.12).
 LightingState::LightingState() {
@@ -12,9 +14,12 @@ LightingState::LightingState() {
 
 MatrixStack& Context::currentMatrixStack() {
     switch (transform.matrixMode) {
-    case GL_PROJECTION: return projection;
-    case GL_TEXTURE: return textureMatrix;
-    default: return modelview;
+    case GL_PROJECTION:
+        return projection;
+    case GL_TEXTURE:
+        return textureMatrix;
+    default:
+        return modelview;
     }
 }
 

@@ -62,7 +62,7 @@ struct Context {
     HintState hints;
     PixelStoreState pixelStore;
     ClientArrayState arrays;
-    RasterPosState rasterPos;    // helper "pixels": glRasterPos, glWindowPos
+    RasterPosState rasterPos;         // helper "pixels": glRasterPos, glWindowPos
     PixelTransferState pixelTransfer; // glPixelTransfer, glPixelZoom
 
     MatrixStack modelview{kMaxModelviewStackDepth};

@@ -1,8 +1,8 @@
 #include "context/context.h"
 
-#include <GL/glext.h>
 #include "context/derive_fragment.h"
 #include "context/derive_texture.h"
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,18 +21,24 @@ raster::CompareFunc toCompareFunc(GLenum func) {
 
 geometry::PolygonMode toPolygonMode(GLenum mode) {
     switch (mode) {
-    case GL_POINT: return geometry::PolygonMode::Point;
-    case GL_LINE: return geometry::PolygonMode::Line;
-    default: return geometry::PolygonMode::Fill;
+    case GL_POINT:
+        return geometry::PolygonMode::Point;
+    case GL_LINE:
+        return geometry::PolygonMode::Line;
+    default:
+        return geometry::PolygonMode::Fill;
     }
 }
 
 geometry::CullMode toCullMode(const PolygonState& polygon) {
     if (!polygon.cullFace) return geometry::CullMode::None;
     switch (polygon.cullFaceMode) {
-    case GL_FRONT: return geometry::CullMode::Front;
-    case GL_FRONT_AND_BACK: return geometry::CullMode::FrontAndBack;
-    default: return geometry::CullMode::Back;
+    case GL_FRONT:
+        return geometry::CullMode::Front;
+    case GL_FRONT_AND_BACK:
+        return geometry::CullMode::FrontAndBack;
+    default:
+        return geometry::CullMode::Back;
     }
 }
 
@@ -72,8 +78,8 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
     lighting.enabled = state.lighting;
     lighting.perPixel = state.shadeModel == GL_PHONG_WIN;
     if (!lighting.enabled) return;
-    lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model, state.colorMaterial,
-                                                  state.colorMaterialTracking);
+    lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model,
+                                                  state.colorMaterial, state.colorMaterialTracking);
     lighting.material[0] = state.material[0];
     lighting.material[1] = state.material[1];
     Mat4 inverseModelview = Mat4::identity();
@@ -136,8 +142,10 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
     shading.enabled = ctx.fog.enabled || separateSpecular || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
-    pipeline.clipVaryingCount = (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
-    pipeline.raster.numVaryings = rasterVaryingCount(perPixel, separateSpecular, ctx.fog.enabled, shading.texture.enabled);
+    pipeline.clipVaryingCount =
+        (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
+    pipeline.raster.numVaryings =
+        rasterVaryingCount(perPixel, separateSpecular, ctx.fog.enabled, shading.texture.enabled);
 }
 
 } // namespace

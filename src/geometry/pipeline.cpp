@@ -15,7 +15,9 @@ namespace {
 constexpr int kMaxClippedVertices = kMaxClippedTriangleVertices;
 
 // Clamp to [0, 1] with NaN going to 0, so no NaN reaches a pixel.
-float clamp01(float value) { return value > 0.0f ? std::min(value, 1.0f) : 0.0f; }
+float clamp01(float value) {
+    return value > 0.0f ? std::min(value, 1.0f) : 0.0f;
+}
 
 void storeColor(float* varyings, const Vec4& color) {
     varyings[0] = clamp01(color.x);
@@ -33,7 +35,8 @@ void storeVec3(float* varyings, const Vec3& value) {
 // The eye-space normal as lighting uses it (GL 1.5 section 2.11.3): inverse-transpose transform, then
 // GL_NORMALIZE or else GL_RESCALE_NORMAL.
 Vec3 eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
-    const Vec4 transformed = lighting.normalMatrix.transform({objectNormal.x, objectNormal.y, objectNormal.z, 0});
+    const Vec4 transformed =
+        lighting.normalMatrix.transform({objectNormal.x, objectNormal.y, objectNormal.z, 0});
     Vec3 normal{transformed.x, transformed.y, transformed.z};
     if (lighting.normalize) return normalize(normal);
     if (lighting.rescaleNormal) return normal * lighting.rescaleFactor;
@@ -43,11 +46,13 @@ Vec3 eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
 // Walks a batch's glMaterial changes in vertex order.
 class MaterialCursor {
   public:
-    MaterialCursor(const VertexBatch& batch, const VertexLighting& lighting) : batch_(batch), lighting_(lighting) {}
+    MaterialCursor(const VertexBatch& batch, const VertexLighting& lighting)
+        : batch_(batch), lighting_(lighting) {}
     const lighting::Material& material(int vertex, int face) {
         const auto& changes = batch_.materialChanges;
         if (changes.empty()) return lighting_.material[face];
-        while (next_ < changes.size() && changes[next_].firstVertex <= vertex) ++next_;
+        while (next_ < changes.size() && changes[next_].firstVertex <= vertex)
+            ++next_;
         const MaterialChange& change = changes[next_ - 1];
         return face == 0 ? change.front : change.back;
     }
@@ -58,8 +63,9 @@ class MaterialCursor {
     size_t next_ = 0;
 };
 
-void lightVertex(const VertexLighting& lighting, const lighting::Material& front, const lighting::Material& back,
-                 const Vec3& eyePos, const Vec3& eyeNormal, const Vec4& vertexColor, float* varyings) {
+void lightVertex(const VertexLighting& lighting, const lighting::Material& front,
+                 const lighting::Material& back, const Vec3& eyePos, const Vec3& eyeNormal,
+                 const Vec4& vertexColor, float* varyings) {
     const lighting::PreparedLighting& prepared = lighting.prepared;
     const lighting::LitColor lit = lighting::evaluateLighting(
         prepared, lighting::effectiveMaterial(prepared, front, false, vertexColor), eyePos, eyeNormal);
@@ -73,11 +79,13 @@ void lightVertex(const VertexLighting& lighting, const lighting::Material& front
 }
 
 // Per-vertex work: object space to clip space, clip codes, lighting, varyings.
-void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end, TransformedBatch& out) {
+void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end,
+                    TransformedBatch& out) {
     const VertexLighting& lighting = state.lighting;
     const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
-    const bool needEyePos = lighting.enabled || state.fog ||
-                            (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
+    const bool needEyePos =
+        lighting.enabled || state.fog ||
+        (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
     MaterialCursor materials(batch, lighting);
     for (int i = begin; i < end; ++i) {
         ClipVertex& vertex = out.vertices[i];
@@ -98,8 +106,9 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
             storeVec3(varyings + kEyePositionVarying, eyePos);
             storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
         }
-        const Vec4 texCoord =
-            state.textureMatrixIsIdentity ? batch.texCoord[i] : state.textureMatrix.transform(batch.texCoord[i]);
+        const Vec4 texCoord = state.textureMatrixIsIdentity
+                                  ? batch.texCoord[i]
+                                  : state.textureMatrix.transform(batch.texCoord[i]);
         varyings[kTexCoordVarying + 0] = texCoord.x;
         varyings[kTexCoordVarying + 1] = texCoord.y;
         varyings[kTexCoordVarying + 2] = texCoord.z;
@@ -107,7 +116,8 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH.
         if (state.fog) varyings[kFogDistanceVarying] = std::fabs(vertex.eyePos.z);
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
-        if (out.clipCodes[i] == 0) out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);
+        if (out.clipCodes[i] == 0)
+            out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);
     }
 }
 
@@ -144,7 +154,8 @@ class PrimitiveSink {
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        raster::RasterVertex window = toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
+        raster::RasterVertex window =
+            toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
         flushTriangles();
         raster::drawPoint(state_.raster, state_.framebuffer, window);
     }
@@ -157,7 +168,8 @@ class PrimitiveSink {
         // loops (a loop's closing segment continues the pattern).
         if (type_ == PrimitiveType::Lines) stippleCounter_ = 0;
         if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
-        drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount), toWindow(b, state_.viewport, state_.clipVaryingCount),
+        drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount),
+                       toWindow(b, state_.viewport, state_.clipVaryingCount),
                        provokingVertex(line.provoking));
     }
 
@@ -178,7 +190,8 @@ class PrimitiveSink {
         int count = 3;
         const ClipVertex* polygon = corners;
         if (codeOr) {
-            count = clipPolygon(corners, 3, state_.clipPlanes, state_.clipVaryingCount, clipped, kMaxClippedVertices);
+            count = clipPolygon(corners, 3, state_.clipPlanes, state_.clipVaryingCount, clipped,
+                                kMaxClippedVertices);
             polygon = clipped;
         }
         if (count < 3) return;
@@ -227,16 +240,20 @@ class PrimitiveSink {
         if (!enabled) return;
         const raster::RasterState& raster = state_.raster;
         raster::applyDepthOffset(
-            raster::polygonOffsetOf(raster.offsetFactor, raster.offsetUnits, window[0], window[1], window[2]), window,
-            count);
+            raster::polygonOffsetOf(raster.offsetFactor, raster.offsetUnits, window[0], window[1], window[2]),
+            window, count);
     }
 
     bool isCulled(bool frontFacing) const {
         switch (state_.cullMode) {
-        case CullMode::None: return false;
-        case CullMode::Front: return frontFacing;
-        case CullMode::Back: return !frontFacing;
-        case CullMode::FrontAndBack: return true;
+        case CullMode::None:
+            return false;
+        case CullMode::Front:
+            return frontFacing;
+        case CullMode::Back:
+            return !frontFacing;
+        case CullMode::FrontAndBack:
+            return true;
         }
         return false;
     }
@@ -256,9 +273,11 @@ class PrimitiveSink {
         std::copy_n(vertex.varyings + kBackSecondaryVarying, 4, vertex.varyings + kSecondaryColorVarying);
     }
 
-    void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped, raster::RasterVertex provoking) {
+    void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped,
+                            raster::RasterVertex provoking) {
         raster::RasterVertex window[kMaxClippedVertices];
-        for (int i = 0; i < count; ++i) window[i] = toWindow(polygon[i], state_.viewport, state_.clipVaryingCount);
+        for (int i = 0; i < count; ++i)
+            window[i] = toWindow(polygon[i], state_.viewport, state_.clipVaryingCount);
 
         // Polygon mode and culling need one facing for the whole polygon: the sign of its total area.
         int64_t polygonArea = 0;
@@ -269,7 +288,8 @@ class PrimitiveSink {
         bool front = isFrontFacing(polygonArea);
         if (isCulled(front)) return;
         if (!front) {
-            for (int i = 0; i < count; ++i) selectBackFace(window[i]);
+            for (int i = 0; i < count; ++i)
+                selectBackFace(window[i]);
             selectBackFace(provoking);
         }
         PolygonMode mode = front ? state_.frontMode : state_.backMode;
@@ -299,7 +319,8 @@ class PrimitiveSink {
             drawFilledTriangle(window[0], window[1], window[2], provoking);
             return;
         }
-        for (int i = 2; i < count; ++i) drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
+        for (int i = 2; i < count; ++i)
+            drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
     }
 
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
@@ -325,12 +346,14 @@ template <class Sink> class IndexedSink {
     IndexedSink(Sink& sink, const std::vector<uint32_t>& indices) : sink_(sink), indices_(indices) {}
     void point(int element) { sink_.point(vertexOf(element)); }
     void line(AssembledLine line) {
-        for (int& end : line.end) end = vertexOf(end);
+        for (int& end : line.end)
+            end = vertexOf(end);
         line.provoking = vertexOf(line.provoking);
         sink_.line(line);
     }
     void triangle(AssembledTriangle triangle) {
-        for (int& corner : triangle.corner) corner = vertexOf(corner);
+        for (int& corner : triangle.corner)
+            corner = vertexOf(corner);
         triangle.provoking = vertexOf(triangle.provoking);
         sink_.triangle(triangle);
     }
@@ -343,7 +366,8 @@ template <class Sink> class IndexedSink {
 
 } // namespace
 
-void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch) {
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+               DrawScratch& scratch) {
     transformBatch(batch, state, scratch);
     PrimitiveSink sink(scratch, state, type);
     if (batch.indices.empty()) {
@@ -351,7 +375,8 @@ void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState
     } else {
         std::vector<uint8_t>& edgeFlags = scratch.elementEdgeFlags;
         edgeFlags.resize(batch.indices.size());
-        for (size_t i = 0; i < batch.indices.size(); ++i) edgeFlags[i] = batch.edgeFlag[batch.indices[i]];
+        for (size_t i = 0; i < batch.indices.size(); ++i)
+            edgeFlags[i] = batch.edgeFlag[batch.indices[i]];
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
         assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
     }

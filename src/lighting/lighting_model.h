@@ -10,11 +10,11 @@ namespace swgl::lighting {
 
 struct PreparedLight {
     bool positional = false;
-    Vec3 position;     // eye space, divided by w (positional lights)
-    Vec3 direction;    // unit vector towards the light (directional lights)
-    Vec3 infiniteHalf; // normalize(direction + (0, 0, 1)): directional light, infinite viewer
-    bool spot = false; // cutoff != 180
-    Vec3 spotDirection;  // unit vector
+    Vec3 position;      // eye space, divided by w (positional lights)
+    Vec3 direction;     // unit vector towards the light (directional lights)
+    Vec3 infiniteHalf;  // normalize(direction + (0, 0, 1)): directional light, infinite viewer
+    bool spot = false;  // cutoff != 180
+    Vec3 spotDirection; // unit vector
     float spotCosCutoff = -1;
     float spotExponent = 0;
     bool attenuated = false; // positional with attenuation other than (1, 0, 0)

@@ -22,10 +22,10 @@ struct Material {
 
 struct Light {
     Vec4 ambient{0, 0, 0, 1};
-    Vec4 diffuse{0, 0, 0, 1};  // (1, 1, 1, 1) for light 0
-    Vec4 specular{0, 0, 0, 1}; // (1, 1, 1, 1) for light 0
-    Vec4 eyePosition{0, 0, 1, 0};     // transformed by the modelview current at glLight time
-    Vec3 eyeSpotDirection{0, 0, -1};  // transformed by the modelview's upper 3x3 at glLight time
+    Vec4 diffuse{0, 0, 0, 1};        // (1, 1, 1, 1) for light 0
+    Vec4 specular{0, 0, 0, 1};       // (1, 1, 1, 1) for light 0
+    Vec4 eyePosition{0, 0, 1, 0};    // transformed by the modelview current at glLight time
+    Vec3 eyeSpotDirection{0, 0, -1}; // transformed by the modelview's upper 3x3 at glLight time
     float spotExponent = 0;
     float spotCutoff = 180;
     float constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
@@ -55,10 +55,18 @@ struct ColorMaterial {
 // Replaces the tracked properties of `material` by `color` (GL 1.5 section 2.14.3).
 inline void applyColorMaterial(ColorMaterialProperty property, const Vec4& color, Material& material) {
     switch (property) {
-    case ColorMaterialProperty::Ambient: material.ambient = color; break;
-    case ColorMaterialProperty::Diffuse: material.diffuse = color; break;
-    case ColorMaterialProperty::Specular: material.specular = color; break;
-    case ColorMaterialProperty::Emission: material.emission = color; break;
+    case ColorMaterialProperty::Ambient:
+        material.ambient = color;
+        break;
+    case ColorMaterialProperty::Diffuse:
+        material.diffuse = color;
+        break;
+    case ColorMaterialProperty::Specular:
+        material.specular = color;
+        break;
+    case ColorMaterialProperty::Emission:
+        material.emission = color;
+        break;
     case ColorMaterialProperty::AmbientAndDiffuse:
         material.ambient = color;
         material.diffuse = color;

@@ -11,14 +11,15 @@ namespace swgl::lighting {
 // Everything the fragment function reads; lives in the geometry PipelineState during a draw.
 struct PerPixelLighting {
     PreparedLighting prepared;
-    Material material[2]; // front, back
-    int colorVarying = 0;        // the vertex colour, for colour material
-    int eyePositionVarying = 0;  // xyz
-    int eyeNormalVarying = 0;    // xyz
-    int backFaceVarying = 0;     // 1 on back-facing primitives with two-sided lighting
+    Material material[2];       // front, back
+    int colorVarying = 0;       // the vertex colour, for colour material
+    int eyePositionVarying = 0; // xyz
+    int eyeNormalVarying = 0;   // xyz
+    int backFaceVarying = 0;    // 1 on back-facing primitives with two-sided lighting
 };
 
 // A raster::PerPixelLightingFn; `lighting` points to a PerPixelLighting.
-void lightFragment(const void* lighting, const raster::FragmentInput& input, float primary[4], float secondary[4]);
+void lightFragment(const void* lighting, const raster::FragmentInput& input, float primary[4],
+                   float secondary[4]);
 
 } // namespace swgl::lighting

@@ -7,7 +7,8 @@
 namespace swgl::raster {
 
 WorkerPool::WorkerPool(int threadCount) {
-    for (int worker = 1; worker < threadCount; ++worker) threads_.emplace_back([this, worker] { workerLoop(worker); });
+    for (int worker = 1; worker < threadCount; ++worker)
+        threads_.emplace_back([this, worker] { workerLoop(worker); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -16,7 +17,8 @@ WorkerPool::~WorkerPool() {
         stopping_ = true;
     }
     wake_.notify_all();
-    for (std::thread& thread : threads_) thread.join();
+    for (std::thread& thread : threads_)
+        thread.join();
 }
 
 int WorkerPool::defaultThreadCount() {
@@ -84,7 +86,8 @@ void TriangleQueue::flush(WorkerPool* pool) {
     auto drawRows = [&](int worker) {
         const RowSubset rows{worker, workerCount, kBandHeight};
         for (const Item& item : items_)
-            drawTriangle(*item.state, item.fb, item.corners[0], item.corners[1], item.corners[2], item.provoking, rows);
+            drawTriangle(*item.state, item.fb, item.corners[0], item.corners[1], item.corners[2],
+                         item.provoking, rows);
     };
     if (parallel)
         pool->run(drawRows);

@@ -51,8 +51,8 @@ class WorkerPool {
 // unchanged until flush(), which the geometry stage calls before anything else touches the framebuffer.
 class TriangleQueue {
   public:
-    void add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0, const RasterVertex& v1,
-             const RasterVertex& v2, const RasterVertex& provoking);
+    void add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+             const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
     bool empty() const { return items_.empty(); }
     // Queued triangles past which add() callers should flush, to bound the queue's memory.
     bool full() const { return items_.size() >= kCapacity; }

@@ -41,7 +41,8 @@ std::string loadedPath(const std::string& soname) {
         [](dl_phdr_info* info, size_t, void* data) {
             auto* s = static_cast<Search*>(data);
             const std::string name = info->dlpi_name ? info->dlpi_name : "";
-            if (name.size() >= s->soname.size() && name.compare(name.size() - s->soname.size(), s->soname.size(), s->soname) == 0)
+            if (name.size() >= s->soname.size() &&
+                name.compare(name.size() - s->soname.size(), s->soname.size(), s->soname) == 0)
                 s->path = name;
             return 0;
         },

@@ -91,7 +91,7 @@ TEST(OSMesa, RowLengthSpacesTheRows) {
     glClear(GL_COLOR_BUFFER_BIT);
     glFinish();
     EXPECT_EQ(buffer[(kRowLength + 0) * 4 + 1], 255) << "row 1 starts ROW_LENGTH pixels in";
-    EXPECT_EQ(buffer[(kWidth) * 4], 0x77) << "pixels past the width in a row are left alone";
+    EXPECT_EQ(buffer[(kWidth)*4], 0x77) << "pixels past the width in a row are left alone";
 }
 
 TEST(OSMesa, FormatsPutChannelsInTheirOrder) {
@@ -168,7 +168,8 @@ TEST(OSMesa, DepthBitsFollowMesasChoice) {
         EXPECT_EQ(stencilBits, c.expectedStencil) << c.depthBits << "/" << c.stencilBits;
         GLint width, height, bytesPerValue = -1;
         void* depth;
-        const bool haveDepth = OSMesaGetDepthBuffer(context.handle(), &width, &height, &bytesPerValue, &depth);
+        const bool haveDepth =
+            OSMesaGetDepthBuffer(context.handle(), &width, &height, &bytesPerValue, &depth);
         EXPECT_EQ(haveDepth, c.expectedDepth > 0);
         EXPECT_EQ(bytesPerValue, c.bytesPerValue);
     }
@@ -213,7 +214,8 @@ TEST(OSMesa, ViewportIsSetOnlyByTheFirstMakeCurrent) {
 TEST(OSMesa, ProcAddressCoversGlAndOSMesa) {
     EXPECT_NE(OSMesaGetProcAddress("glBegin"), nullptr);
     EXPECT_NE(OSMesaGetProcAddress("OSMesaCreateContext"), nullptr);
-    EXPECT_EQ(OSMesaGetProcAddress("glNotAFunctionAtAll"), nullptr) << "Mesa returns a dynamic stub; we do not";
+    EXPECT_EQ(OSMesaGetProcAddress("glNotAFunctionAtAll"), nullptr)
+        << "Mesa returns a dynamic stub; we do not";
     EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
 }
 

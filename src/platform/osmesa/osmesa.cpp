@@ -83,7 +83,9 @@ void packDepthBuffer(OSMesaSurface& surface) {
 
 extern "C" {
 
-OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) { return createContext(format, 24, 8, 0); }
+OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) {
+    return createContext(format, 24, 8, 0);
+}
 
 OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits,
                                      OSMesaContext) {
@@ -97,14 +99,29 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
     for (const int* attrib = attribList; attrib && attrib[0] != 0; attrib += 2) {
         const int value = attrib[1];
         switch (attrib[0]) {
-        case OSMESA_FORMAT: format = static_cast<GLenum>(value); break;
-        case OSMESA_DEPTH_BITS: depthBits = value; break;
-        case OSMESA_STENCIL_BITS: stencilBits = value; break;
-        case OSMESA_ACCUM_BITS: accumBits = value; break;
-        case OSMESA_PROFILE: profile = value; break;
-        case OSMESA_CONTEXT_MAJOR_VERSION: major = value; break;
-        case OSMESA_CONTEXT_MINOR_VERSION: minor = value; break;
-        default: return nullptr; // Mesa also refuses unknown attributes
+        case OSMESA_FORMAT:
+            format = static_cast<GLenum>(value);
+            break;
+        case OSMESA_DEPTH_BITS:
+            depthBits = value;
+            break;
+        case OSMESA_STENCIL_BITS:
+            stencilBits = value;
+            break;
+        case OSMESA_ACCUM_BITS:
+            accumBits = value;
+            break;
+        case OSMESA_PROFILE:
+            profile = value;
+            break;
+        case OSMESA_CONTEXT_MAJOR_VERSION:
+            major = value;
+            break;
+        case OSMESA_CONTEXT_MINOR_VERSION:
+            minor = value;
+            break;
+        default:
+            return nullptr; // Mesa also refuses unknown attributes
         }
     }
     // A GL 1.x compatibility implementation: a core profile or a version above 1.5 cannot be given.
@@ -138,11 +155,17 @@ void OSMesaPixelStore(GLint pname, GLint value) {
     if (!surface) return;
     switch (pname) {
     case OSMESA_ROW_LENGTH:
-        if (value >= 0) surface->rowLength = value;
-        else swgl::context::recordError(GL_INVALID_VALUE);
+        if (value >= 0)
+            surface->rowLength = value;
+        else
+            swgl::context::recordError(GL_INVALID_VALUE);
         return;
-    case OSMESA_Y_UP: surface->yUp = value != 0; return;
-    default: swgl::context::recordError(GL_INVALID_ENUM); return;
+    case OSMESA_Y_UP:
+        surface->yUp = value != 0;
+        return;
+    default:
+        swgl::context::recordError(GL_INVALID_ENUM);
+        return;
     }
 }
 
@@ -150,15 +173,31 @@ void OSMesaGetIntegerv(GLint pname, GLint* value) {
     OSMesaSurface* surface = currentSurface();
     if (!value || !surface) return;
     switch (pname) {
-    case OSMESA_WIDTH: *value = surface->width; return;
-    case OSMESA_HEIGHT: *value = surface->height; return;
-    case OSMESA_FORMAT: *value = static_cast<GLint>(surface->format); return;
-    case OSMESA_TYPE: *value = static_cast<GLint>(surface->userType); return;
-    case OSMESA_ROW_LENGTH: *value = surface->rowLength; return;
-    case OSMESA_Y_UP: *value = surface->yUp ? 1 : 0; return;
+    case OSMESA_WIDTH:
+        *value = surface->width;
+        return;
+    case OSMESA_HEIGHT:
+        *value = surface->height;
+        return;
+    case OSMESA_FORMAT:
+        *value = static_cast<GLint>(surface->format);
+        return;
+    case OSMESA_TYPE:
+        *value = static_cast<GLint>(surface->userType);
+        return;
+    case OSMESA_ROW_LENGTH:
+        *value = surface->rowLength;
+        return;
+    case OSMESA_Y_UP:
+        *value = surface->yUp ? 1 : 0;
+        return;
     case OSMESA_MAX_WIDTH:
-    case OSMESA_MAX_HEIGHT: *value = 16384; return;
-    default: swgl::context::recordError(GL_INVALID_ENUM); return;
+    case OSMESA_MAX_HEIGHT:
+        *value = 16384;
+        return;
+    default:
+        swgl::context::recordError(GL_INVALID_ENUM);
+        return;
     }
 }
 

@@ -27,10 +27,14 @@ bool isSupportedFormat(GLenum format, GLenum type) {
     case OSMESA_RGBA:
     case OSMESA_BGRA:
     case OSMESA_ARGB:
-    case OSMESA_RGB: return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
-    case OSMESA_BGR: return type == GL_UNSIGNED_BYTE; // Mesa 22 refuses BGR; we accept it
-    case OSMESA_RGB_565: return type == GL_UNSIGNED_SHORT_5_6_5;
-    default: return false;
+    case OSMESA_RGB:
+        return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
+    case OSMESA_BGR:
+        return type == GL_UNSIGNED_BYTE; // Mesa 22 refuses BGR; we accept it
+    case OSMESA_RGB_565:
+        return type == GL_UNSIGNED_SHORT_5_6_5;
+    default:
+        return false;
     }
 }
 
@@ -68,7 +72,8 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
 
 void OSMesaSurface::flush(context::Context&) {
     if (!userBuffer || !framebuffer) return;
-    for (int y = 0; y < height; ++y) copyRowToUser(y);
+    for (int y = 0; y < height; ++y)
+        copyRowToUser(y);
 }
 
 void OSMesaSurface::copyRowToUser(int y) {
@@ -83,12 +88,15 @@ void OSMesaSurface::copyRowToUser(int y) {
     }
     // Channel order in the user's buffer, as indices into our RGBA.
     static constexpr int kRgba[4] = {0, 1, 2, 3}, kBgra[4] = {2, 1, 0, 3}, kArgb[4] = {3, 0, 1, 2};
-    const int* order = format == OSMESA_BGRA || format == OSMESA_BGR ? kBgra : format == OSMESA_ARGB ? kArgb : kRgba;
+    const int* order = format == OSMESA_BGRA || format == OSMESA_BGR ? kBgra
+                       : format == OSMESA_ARGB                       ? kArgb
+                                                                     : kRgba;
     const int channels = (format == OSMESA_RGB || format == OSMESA_BGR) ? 3 : 4;
     for (int x = 0; x < width; ++x) {
         const uint8_t* rgba = source + 4 * x;
         if (format == OSMESA_RGB_565) {
-            uint16_t packed = static_cast<uint16_t>(((rgba[0] >> 3) << 11) | ((rgba[1] >> 2) << 5) | (rgba[2] >> 3));
+            uint16_t packed =
+                static_cast<uint16_t>(((rgba[0] >> 3) << 11) | ((rgba[1] >> 2) << 5) | (rgba[2] >> 3));
             std::memcpy(row + 2 * x, &packed, 2);
             continue;
         }
