@@ -207,9 +207,10 @@ class PrimitiveSink {
     }
 
     void drawUnclippedFilledTriangle(const AssembledTriangle& triangle) {
+        // The per-vertex window coordinates stay put until drawBatch flushes the queue: share them.
         const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
         drawFilledTriangle(window[triangle.corner[0]], window[triangle.corner[1]], window[triangle.corner[2]],
-                           window[triangle.provoking]);
+                           window[triangle.provoking], true);
     }
 
     raster::RasterVertex provokingVertex(int index) const {
@@ -323,11 +324,16 @@ class PrimitiveSink {
             drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
     }
 
+    // `verticesStay`: the vertices live until the queue is flushed, so it may keep references.
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
-                            const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
+                            const raster::RasterVertex& c, const raster::RasterVertex& provoking,
+                            bool verticesStay = false) {
         int64_t area = raster::snappedTriangleArea(a, b, c);
         if (area == 0 || isCulled(isFrontFacing(area))) return;
-        triangles_.add(state_.raster, state_.framebuffer, a, b, c, provoking);
+        if (verticesStay)
+            triangles_.addShared(state_.raster, state_.framebuffer, a, b, c, provoking);
+        else
+            triangles_.add(state_.raster, state_.framebuffer, a, b, c, provoking);
         if (triangles_.full()) flushTriangles();
     }
 

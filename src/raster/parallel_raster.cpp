@@ -75,7 +75,17 @@ int64_t boundingBoxPixels(const RasterVertex& a, const RasterVertex& b, const Ra
 
 void TriangleQueue::add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
                         const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
-    items_.push_back({&state, fb, {v0, v1, v2}, provoking});
+    const size_t first = copies_.size();
+    copies_.push_back(v0);
+    copies_.push_back(v1);
+    copies_.push_back(v2);
+    copies_.push_back(provoking);
+    addShared(state, fb, copies_[first], copies_[first + 1], copies_[first + 2], copies_[first + 3]);
+}
+
+void TriangleQueue::addShared(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+                              const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
+    items_.push_back({&state, fb, {&v0, &v1, &v2}, &provoking});
     estimatedPixels_ += boundingBoxPixels(v0, v1, v2);
 }
 
@@ -86,14 +96,15 @@ void TriangleQueue::flush(WorkerPool* pool) {
     auto drawRows = [&](int worker) {
         const RowSubset rows{worker, workerCount, kBandHeight};
         for (const Item& item : items_)
-            drawTriangle(*item.state, item.fb, item.corners[0], item.corners[1], item.corners[2],
-                         item.provoking, rows);
+            drawTriangle(*item.state, item.fb, *item.corners[0], *item.corners[1], *item.corners[2],
+                         *item.provoking, rows);
     };
     if (parallel)
         pool->run(drawRows);
     else
         drawRows(0);
     items_.clear();
+    copies_.clear();
     estimatedPixels_ = 0;
 }
 

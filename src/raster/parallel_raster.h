@@ -8,6 +8,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -51,8 +52,12 @@ class WorkerPool {
 // unchanged until flush(), which the geometry stage calls before anything else touches the framebuffer.
 class TriangleQueue {
   public:
+    // Queues a copy of the vertices.
     void add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
              const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
+    // Queues references: the vertices must stay where they are, unchanged, until flush().
+    void addShared(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
     bool empty() const { return items_.empty(); }
     // Queued triangles past which add() callers should flush, to bound the queue's memory.
     bool full() const { return items_.size() >= kCapacity; }
@@ -67,10 +72,11 @@ class TriangleQueue {
     struct Item {
         const RasterState* state;
         FramebufferView fb;
-        RasterVertex corners[3];
-        RasterVertex provoking;
+        const RasterVertex* corners[3];
+        const RasterVertex* provoking;
     };
     std::vector<Item> items_;
+    std::deque<RasterVertex> copies_; // the vertices add() copied; a deque keeps their addresses
     int64_t estimatedPixels_ = 0;
 };
 
