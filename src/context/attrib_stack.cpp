@@ -79,15 +79,20 @@ void restoreLine(PointLineState& to, const PointLineState& from) {
     to.lineStipplePattern = from.lineStipplePattern;
 }
 
-// What each attribute bit restores. Bits with no state in swgl yet (GL_PIXEL_MODE_BIT,
-// GL_ACCUM_BUFFER_BIT, GL_EVAL_BIT, GL_POLYGON_STIPPLE_BIT) are accepted and restore nothing.
+// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT, GL_EVAL_BIT,
+// GL_POLYGON_STIPPLE_BIT) are accepted and restore nothing.
 struct GroupRestore {
     GLbitfield bit;
     void (*restore)(Context&, const ServerAttribs&);
 };
 
 const GroupRestore kGroupRestores[] = {
-    {GL_CURRENT_BIT, [](Context& c, const ServerAttribs& s) { c.current = s.current; }},
+    {GL_CURRENT_BIT,
+     [](Context& c, const ServerAttribs& s) {
+         c.current = s.current;
+         c.rasterPos = s.rasterPos;
+     }},
+    {GL_PIXEL_MODE_BIT, [](Context& c, const ServerAttribs& s) { c.pixelTransfer = s.pixelTransfer; }},
     {GL_POINT_BIT, [](Context& c, const ServerAttribs& s) { restorePoint(c.pointLine, s.pointLine); }},
     {GL_LINE_BIT, [](Context& c, const ServerAttribs& s) { restoreLine(c.pointLine, s.pointLine); }},
     {GL_POLYGON_BIT, [](Context& c, const ServerAttribs& s) { c.polygon = s.polygon; }},
@@ -112,19 +117,7 @@ bool AttribStack::push(Context& ctx, GLbitfield mask) {
     if (depth() >= kAttribStackLimit) return false;
     ServerAttribs& saved = server_.emplace_back();
     saved.mask = mask;
-    saved.current = ctx.current;
-    saved.viewport = ctx.viewport;
-    saved.transform = ctx.transform;
-    saved.depth = ctx.depth;
-    saved.colorBuffer = ctx.colorBuffer;
-    saved.stencil = ctx.stencil;
-    saved.scissor = ctx.scissor;
-    saved.polygon = ctx.polygon;
-    saved.lighting = ctx.lighting;
-    saved.fog = ctx.fog;
-    saved.texture = ctx.texture;
-    saved.pointLine = ctx.pointLine;
-    saved.hints = ctx.hints;
+    static_cast<AttribGroups&>(saved) = ctx; // every group; the mask picks what a pop restores
     saved.listBase = ctx.lists.listBase;
     saveEnables(ctx, saved.enables);
     return true;

@@ -24,21 +24,8 @@ constexpr int kClientAttribStackLimit = 16;
 constexpr int kEnableBitCapabilityCount = 36;
 
 // Everything one glPushAttrib saved; `mask` says what a pop restores.
-struct ServerAttribs {
+struct ServerAttribs : AttribGroups {
     GLbitfield mask = 0;
-    CurrentState current;
-    ViewportState viewport;
-    TransformState transform;
-    DepthState depth;
-    ColorBufferState colorBuffer;
-    StencilState stencil;
-    ScissorState scissor;
-    PolygonState polygon;
-    LightingState lighting;
-    FogState fog;
-    TextureState texture;
-    PointLineState pointLine;
-    HintState hints;
     GLuint listBase = 0;
     bool enables[kEnableBitCapabilityCount] = {};
 };

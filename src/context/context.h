@@ -43,27 +43,13 @@ class PlatformHooks {
     virtual void flush(Context& ctx) = 0;
 };
 
-struct Context {
+// The server state groups (state.h, glPushAttrib order) are the AttribGroups base; client state and
+// everything else follow.
+struct Context : AttribGroups {
     Context();
 
-    // --- state groups (glPushAttrib order) ---
-    CurrentState current;
-    ViewportState viewport;
-    TransformState transform;
-    DepthState depth;
-    ColorBufferState colorBuffer;
-    StencilState stencil;
-    ScissorState scissor;
-    PolygonState polygon;
-    LightingState lighting;
-    FogState fog;
-    TextureState texture;
-    PointLineState pointLine;
-    HintState hints;
     PixelStoreState pixelStore;
     ClientArrayState arrays;
-    RasterPosState rasterPos;         // helper "pixels": glRasterPos, glWindowPos
-    PixelTransferState pixelTransfer; // glPixelTransfer, glPixelZoom
 
     MatrixStack modelview{kMaxModelviewStackDepth};
     MatrixStack projection{kMaxProjectionStackDepth};

@@ -2,13 +2,12 @@
 // GL state, grouped the way glPushAttrib groups it (GL 1.5 section 6.1.14, table 6.6 onward).
 // Plain data: setters in src/api write it and mark dirty bits; validate() derives from it.
 
+#include "lighting/lighting_state.h"
 #include "math/mat4.h"
 #include "math/vec.h"
-#include "lighting/lighting_state.h"
 #include "raster/raster.h"
 
 #include <GL/gl.h>
-#include <GL/glext.h>
 #include <GL/glext.h>
 
 #include <array>
@@ -70,7 +69,7 @@ struct StencilState {
     int clearValue = 0;
     uint32_t writeMask = 0xFFu; // all stencil bits; Mesa 22 reports 255 by default (measured)
     GLenum func = GL_ALWAYS;
-    int ref = 0;                      // stored as given; clamped to [0, 2^bits - 1] when used
+    int ref = 0;                // stored as given; clamped to [0, 2^bits - 1] when used
     uint32_t valueMask = 0xFFu; // all stencil bits; Mesa 22 reports 255 by default (measured)
     GLenum fail = GL_KEEP, depthFail = GL_KEEP, depthPass = GL_KEEP;
 };
@@ -86,7 +85,7 @@ struct PolygonState {
     GLenum frontFace = GL_CCW;
     GLenum frontMode = GL_FILL;
     GLenum backMode = GL_FILL;
-    bool smooth = false;  // GL_POLYGON_SMOOTH, accepted and reported only
+    bool smooth = false; // GL_POLYGON_SMOOTH, accepted and reported only
     bool offsetFill = false, offsetLine = false, offsetPoint = false;
     float offsetFactor = 0, offsetUnits = 0;
 };
@@ -170,6 +169,26 @@ struct PixelTransferState {
     int indexShift = 0, indexOffset = 0;
     bool mapColor = false, mapStencil = false; // accepted and reported; glPixelMap is not implemented
     float zoomX = 1, zoomY = 1;
+};
+
+// The server state groups glPushAttrib saves, as one struct: the Context is one, and so is each entry
+// of the attribute stack (attrib_stack.h), so a push copies them all at once.
+struct AttribGroups {
+    CurrentState current;
+    RasterPosState rasterPos; // with current: GL_CURRENT_BIT
+    ViewportState viewport;
+    TransformState transform;
+    DepthState depth;
+    ColorBufferState colorBuffer;
+    StencilState stencil;
+    ScissorState scissor;
+    PolygonState polygon;
+    LightingState lighting;
+    FogState fog;
+    TextureState texture;
+    PointLineState pointLine;
+    HintState hints;
+    PixelTransferState pixelTransfer; // GL_PIXEL_MODE_BIT
 };
 
 } // namespace swgl::context

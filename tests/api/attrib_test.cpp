@@ -176,6 +176,27 @@ TEST_F(AttribTest, EnableBitRestoresFlagsOfOtherGroups) {
     EXPECT_EQ(getInteger(GL_DEPTH_FUNC), GL_GREATER); // not an enable: stays
 }
 
+// GL_CURRENT_BIT covers the current raster position; GL_PIXEL_MODE_BIT the pixel zoom and transfer.
+TEST_F(AttribTest, RasterPositionAndPixelModeRoundTrip) {
+    glWindowPos2i(3, 4);
+    glPixelZoom(2.0f, 3.0f);
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPushAttrib(GL_CURRENT_BIT | GL_PIXEL_MODE_BIT);
+    glWindowPos2i(9, 10);
+    glPixelZoom(1.0f, 1.0f);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glPopAttrib();
+    GLfloat position[4], zoomX, redScale;
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, position);
+    glGetFloatv(GL_ZOOM_X, &zoomX);
+    glGetFloatv(GL_RED_SCALE, &redScale);
+    EXPECT_EQ(position[0], 3.0f);
+    EXPECT_EQ(position[1], 4.0f);
+    EXPECT_EQ(zoomX, 2.0f);
+    EXPECT_EQ(redScale, 0.5f);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST_F(AttribTest, StackDepthLimitsAndErrors) {
     EXPECT_EQ(getInteger(GL_MAX_ATTRIB_STACK_DEPTH), 16);
     EXPECT_EQ(getInteger(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH), 16);
