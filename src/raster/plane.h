@@ -8,7 +8,9 @@
 namespace swgl::raster {
 
 struct Plane {
-    float a0 = 0, dadx = 0, dady = 0;
+    // No initialisers on purpose: a triangle's setup holds a plane for every possible varying, writes
+    // only those it uses and reads only those; zeroing all of them per triangle cost ~4 % of a frame.
+    float a0, dadx, dady;
     float at(int px, int py) const { return a0 + dadx * float(px) + dady * float(py); }
 };
 
