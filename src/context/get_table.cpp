@@ -123,6 +123,11 @@ const GetRow kRows[] = {
     {GL_LIGHT_MODEL_COLOR_CONTROL, kE, 1, [](Context& c, double* v) {
          v[0] = c.lighting.model.separateSpecular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR;
      }},
+    // GL_SWGL_reflection_specular: which specular model lights use.
+    {GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL, kE, 1, [](Context& c, double* v) {
+         v[0] = c.lighting.model.specularModel == lighting::SpecularModel::ReflectionVector ? GL_REFLECTION_VECTOR_SWGL
+                                                                                           : GL_HALF_VECTOR_SWGL;
+     }},
     {GL_FOG_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.fog.mode; }},
     {GL_FOG_DENSITY, kF, 1, [](Context& c, double* v) { v[0] = c.fog.density; }},
     {GL_FOG_START, kF, 1, [](Context& c, double* v) { v[0] = c.fog.start; }},
@@ -207,6 +212,7 @@ const GetRow kRows[] = {
     {GL_LINE_SMOOTH_HINT, kE, 1, [](Context& c, double* v) { v[0] = c.hints.lineSmooth; }},
     {GL_POLYGON_SMOOTH_HINT, kE, 1, [](Context& c, double* v) { v[0] = c.hints.polygonSmooth; }},
     {GL_FOG_HINT, kE, 1, [](Context& c, double* v) { v[0] = c.hints.fog; }},
+    {GL_PHONG_HINT_WIN, kE, 1, [](Context& c, double* v) { v[0] = c.hints.phong; }},
     // --- display lists (table 6.31) ---
     {GL_LIST_BASE, kI, 1, [](Context& c, double* v) { v[0] = c.lists.listBase; }},
     {GL_LIST_INDEX, kI, 1, [](Context& c, double* v) { v[0] = c.lists.compilingName(); }},

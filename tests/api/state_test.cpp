@@ -413,5 +413,24 @@ TEST_F(StateTest, NullParamsDoNotCrash) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// Our extensions' state is queryable like the rest (GL_WIN_phong_shading, GL_SWGL_reflection_specular).
+TEST_F(StateTest, ExtensionStateRoundTrips) {
+    GLint value = 0;
+    glGetIntegerv(GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL, &value);
+    EXPECT_EQ(value, GLint(GL_HALF_VECTOR_SWGL));
+    glLightModeli(GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL, GL_REFLECTION_VECTOR_SWGL);
+    glGetIntegerv(GL_LIGHT_MODEL_SPECULAR_MODEL_SWGL, &value);
+    EXPECT_EQ(value, GLint(GL_REFLECTION_VECTOR_SWGL));
+    glGetIntegerv(GL_PHONG_HINT_WIN, &value);
+    EXPECT_EQ(value, GLint(GL_DONT_CARE));
+    glHint(GL_PHONG_HINT_WIN, GL_NICEST);
+    glGetIntegerv(GL_PHONG_HINT_WIN, &value);
+    EXPECT_EQ(value, GLint(GL_NICEST));
+    glShadeModel(GL_PHONG_WIN);
+    glGetIntegerv(GL_SHADE_MODEL, &value);
+    EXPECT_EQ(value, GLint(GL_PHONG_WIN));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 } // namespace
 } // namespace swgl::test
