@@ -1,6 +1,7 @@
 #include "raster/fragment_ops.h"
 
 #include "raster/blend.h"
+#include "raster/compare.h"
 #include "raster/fixed_point.h"
 #include "raster/stencil.h"
 
@@ -25,27 +26,6 @@ PixelBounds scissorBounds(const RasterState& state, const FramebufferView& fb) {
 namespace {
 
 // One comparison for the depth, stencil and alpha tests: "fragment value FUNC stored value".
-template <class T> bool compareValues(CompareFunc func, T fragmentValue, T storedValue) {
-    switch (func) {
-    case CompareFunc::Never:
-        return false;
-    case CompareFunc::Less:
-        return fragmentValue < storedValue;
-    case CompareFunc::Equal:
-        return fragmentValue == storedValue;
-    case CompareFunc::LessEqual:
-        return fragmentValue <= storedValue;
-    case CompareFunc::Greater:
-        return fragmentValue > storedValue;
-    case CompareFunc::NotEqual:
-        return fragmentValue != storedValue;
-    case CompareFunc::GreaterEqual:
-        return fragmentValue >= storedValue;
-    case CompareFunc::Always:
-        return true;
-    }
-    return false;
-}
 
 size_t pixelIndex(const FramebufferView& fb, const Fragment& fragment) {
     return size_t(fragment.y) * size_t(fb.width) + size_t(fragment.x);
@@ -83,7 +63,8 @@ bool stencilAndDepthPass(const RasterState& state, const FramebufferView& fb, co
     return depthPasses;
 }
 
-void writeColor(const RasterState& state, const FramebufferView& fb, const Fragment& fragment, const float* rgba) {
+void writeColor(const RasterState& state, const FramebufferView& fb, const Fragment& fragment,
+                const float* rgba) {
     if (fb.color == nullptr) return;
     uint8_t* pixel = fb.color + pixelIndex(fb, fragment) * 4;
     uint8_t color[4];
@@ -107,7 +88,8 @@ bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth
 }
 
 bool earlyDepthTest(const RasterState& state, const FramebufferView& fb) {
-    return state.depthTest && fb.depth != nullptr && !state.alphaTest && !(state.stencil.enabled && fb.stencil);
+    return state.depthTest && fb.depth != nullptr && !state.alphaTest &&
+           !(state.stencil.enabled && fb.stencil);
 }
 
 bool depthTestPasses(const RasterState& state, const FramebufferView& fb, int x, int y, uint32_t depth24) {

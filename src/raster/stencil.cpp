@@ -1,29 +1,13 @@
 #include "raster/stencil.h"
 
+#include "raster/compare.h"
+
 namespace swgl::raster {
 
 bool stencilTestPasses(const StencilState& stencil, uint8_t stored) {
     const unsigned ref = stencil.ref & stencil.valueMask;
     const unsigned value = stored & stencil.valueMask;
-    switch (stencil.func) {
-    case CompareFunc::Never:
-        return false;
-    case CompareFunc::Less:
-        return ref < value;
-    case CompareFunc::Equal:
-        return ref == value;
-    case CompareFunc::LessEqual:
-        return ref <= value;
-    case CompareFunc::Greater:
-        return ref > value;
-    case CompareFunc::NotEqual:
-        return ref != value;
-    case CompareFunc::GreaterEqual:
-        return ref >= value;
-    case CompareFunc::Always:
-        return true;
-    }
-    return false;
+    return compareValues(stencil.func, ref, value);
 }
 
 namespace {
