@@ -19,4 +19,9 @@ const ProcEntry* findProc(const char* name) {
     return (found != last && std::strcmp(found->name, name) == 0) ? found : nullptr;
 }
 
+void (*implementedProc(const char* name))() {
+    const ProcEntry* entry = findProc(name);
+    return entry && isImplemented(*entry) ? entry->address : nullptr;
+}
+
 } // namespace swgl::api

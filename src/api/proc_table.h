@@ -14,6 +14,10 @@ struct ProcEntry {
 // True when a hand-written definition overrides the generated stub.
 bool isImplemented(const ProcEntry& entry);
 
+// The implementation of GL command `name`, or nullptr when it is unknown or only a stub: what
+// glXGetProcAddress and eglGetProcAddress hand out.
+void (*implementedProc(const char* name))();
+
 // The entry called `name`, or nullptr. Binary search: the table is sorted by name (strcmp order).
 const ProcEntry* findProc(const char* name);
 

@@ -64,8 +64,7 @@ Address eglFunction(const char* name) {
 }
 
 Address glFunction(const char* name) {
-    const swgl::api::ProcEntry* entry = swgl::api::findProc(name);
-    return entry && swgl::api::isImplemented(*entry) ? entry->address : nullptr;
+    return reinterpret_cast<Address>(swgl::api::implementedProc(name));
 }
 
 } // namespace

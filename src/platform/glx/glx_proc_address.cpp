@@ -85,8 +85,7 @@ __GLXextFuncPtr glxFunction(const char* name) {
 }
 
 __GLXextFuncPtr glFunction(const char* name) {
-    const swgl::api::ProcEntry* entry = swgl::api::findProc(name);
-    return entry && swgl::api::isImplemented(*entry) ? entry->address : nullptr;
+    return reinterpret_cast<__GLXextFuncPtr>(swgl::api::implementedProc(name));
 }
 
 } // namespace
