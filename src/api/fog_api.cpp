@@ -1,5 +1,6 @@
 // Fog (GL 1.5 section 3.10): glFogf, glFogi, glFogfv, glFogiv.
 
+#include "context/attribute_conversion.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -73,11 +74,6 @@ void setFog(Context& ctx, GLenum pname, const FogValues& values) {
     ctx.dirty |= kDirtyFog;
 }
 
-// Integer fog colours map to [-1, 1] like other integer colours (GL 1.5 section 2.14.2).
-float fogColorFromInt(GLint value) {
-    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
-}
-
 // glFogf/glFogi with GL_FOG_COLOR set (param, 0, 0, 0) without an error, as in Mesa (measured).
 void submitFog(GLenum pname, const FogValues& values) {
     submit([=](Context& ctx) { setFog(ctx, pname, values); });
@@ -91,7 +87,7 @@ void glFogf(GLenum pname, GLfloat param) {
     submitFog(pname, FogValues{{param}});
 }
 void glFogi(GLenum pname, GLint param) {
-    submitFog(pname, FogValues{{pname == GL_FOG_COLOR ? fogColorFromInt(param) : static_cast<float>(param)}});
+    submitFog(pname, FogValues{{pname == GL_FOG_COLOR ? colorFromInt(param) : static_cast<float>(param)}});
 }
 
 void glFogfv(GLenum pname, const GLfloat* params) {
@@ -106,7 +102,7 @@ void glFogiv(GLenum pname, const GLint* params) {
     if (!params) return;
     FogValues values;
     for (int i = 0; i < fogValueCount(pname); ++i)
-        values.v[i] = pname == GL_FOG_COLOR ? fogColorFromInt(params[i]) : static_cast<float>(params[i]);
+        values.v[i] = pname == GL_FOG_COLOR ? colorFromInt(params[i]) : static_cast<float>(params[i]);
     submitFog(pname, values);
 }
 

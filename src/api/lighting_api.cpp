@@ -1,6 +1,7 @@
 // Lights, materials, the light model and colour material (GL 1.5 sections 2.14.2-2.14.3, 6.1.3):
 // glLight*, glMaterial*, glLightModel*, glColorMaterial, glGetLight*, glGetMaterial*.
 
+#include "context/attribute_conversion.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -16,12 +17,8 @@ using lighting::ColorMaterialProperty;
 
 namespace {
 
-// Integer colours map [-2^31, 2^31 - 1] linearly to [-1, 1] (GL 1.5 section 2.14.2); other integer
-// parameters (positions, exponents, cutoffs) convert directly.
-float colorFromInt(GLint value) {
-    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
-}
-
+// Integer colours convert with colorFromInt (attribute_conversion.h); other integer parameters
+// (positions, exponents, cutoffs) convert directly.
 bool isColorParameter(GLenum pname) {
     return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_EMISSION ||
            pname == GL_AMBIENT_AND_DIFFUSE || pname == GL_LIGHT_MODEL_AMBIENT;

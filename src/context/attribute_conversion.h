@@ -10,7 +10,9 @@
 
 namespace swgl::context {
 
-template <class T> float asFloat(T value) { return static_cast<float>(value); }
+template <class T> float asFloat(T value) {
+    return static_cast<float>(value);
+}
 
 template <class T> float normalized(T value) {
     if constexpr (std::is_floating_point_v<T>) {
@@ -21,6 +23,12 @@ template <class T> float normalized(T value) {
         using Unsigned = std::make_unsigned_t<T>;
         return static_cast<float>((2.0 * value + 1.0) / std::numeric_limits<Unsigned>::max());
     }
+}
+
+// Integer colour parameters of glLight, glMaterial, glLightModel and glFog map [-2^31, 2^31 - 1]
+// linearly to [-1, 1] (GL 1.5 section 2.14.2).
+inline float colorFromInt(GLint value) {
+    return static_cast<float>((2.0 * value + 1.0) / 4294967295.0);
 }
 
 } // namespace swgl::context
