@@ -19,6 +19,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   array_api.cpp
   attrib_api.cpp
   enable_api.cpp
+  evaluator_api.cpp
   fog_api.cpp
   get_api.cpp
   fragment_api.cpp

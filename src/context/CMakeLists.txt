@@ -7,6 +7,8 @@ add_library(swgl_context STATIC
   derive_fragment.cpp
   derive_texture.cpp
   display_list.cpp
+  evaluate.cpp
+  evaluators.cpp
   framebuffer.cpp
   get_table.cpp
   texture_objects.cpp

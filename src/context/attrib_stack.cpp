@@ -15,6 +15,7 @@ namespace {
 // also save (GL_DEPTH_TEST in GL_DEPTH_BUFFER_BIT, ...) come back with the same value either way.
 constexpr GLenum kEnableBitCapabilities[] = {
     GL_ALPHA_TEST,
+    GL_AUTO_NORMAL,
     GL_BLEND,
     GL_CLIP_PLANE0,
     GL_CLIP_PLANE1,
@@ -39,6 +40,24 @@ constexpr GLenum kEnableBitCapabilities[] = {
     GL_LINE_SMOOTH,
     GL_LINE_STIPPLE,
     GL_COLOR_LOGIC_OP,
+    GL_MAP1_COLOR_4,
+    GL_MAP1_INDEX,
+    GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3,
+    GL_MAP1_TEXTURE_COORD_4,
+    GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4,
+    GL_MAP2_INDEX,
+    GL_MAP2_NORMAL,
+    GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3,
+    GL_MAP2_TEXTURE_COORD_4,
+    GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4,
     GL_NORMALIZE,
     GL_RESCALE_NORMAL,
     GL_POINT_SMOOTH,
@@ -50,6 +69,10 @@ constexpr GLenum kEnableBitCapabilities[] = {
     GL_STENCIL_TEST,
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
 };
 static_assert(std::size(kEnableBitCapabilities) == kEnableBitCapabilityCount);
 
@@ -79,7 +102,7 @@ void restoreLine(PointLineState& to, const PointLineState& from) {
     to.lineStipplePattern = from.lineStipplePattern;
 }
 
-// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT, GL_EVAL_BIT,
+// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT,
 // GL_POLYGON_STIPPLE_BIT) are accepted and restore nothing.
 struct GroupRestore {
     GLbitfield bit;
@@ -107,6 +130,8 @@ const GroupRestore kGroupRestores[] = {
     {GL_LIST_BIT, [](Context& c, const ServerAttribs& s) { c.lists.listBase = s.listBase; }},
     {GL_TEXTURE_BIT, [](Context& c, const ServerAttribs& s) { c.texture = s.texture; }},
     {GL_SCISSOR_BIT, [](Context& c, const ServerAttribs& s) { c.scissor = s.scissor; }},
+    // The map enables, GL_AUTO_NORMAL and the grids; not the maps (table 6.28).
+    {GL_EVAL_BIT, [](Context& c, const ServerAttribs& s) { c.eval = s.eval; }},
     // Last, so that it wins over nothing: every group above saved the same flag values.
     {GL_ENABLE_BIT, [](Context& c, const ServerAttribs& s) { restoreEnables(c, s.enables); }},
 };

@@ -12,6 +12,9 @@ namespace {
 
 template <int Index> bool& clipPlane(Context& ctx) { return ctx.transform.clipPlaneEnabled[Index]; }
 template <int Index> bool& light(Context& ctx) { return ctx.lighting.lightEnabled[Index]; }
+template <int Target> bool& map1(Context& ctx) { return ctx.eval.map1Enabled[Target]; }
+template <int Target> bool& map2(Context& ctx) { return ctx.eval.map2Enabled[Target]; }
+template <int Index> bool& texGen(Context& ctx) { return ctx.texture.texGen[Index].enabled; }
 
 // Capabilities whose effect is built in a later stage (lighting, fog, texturing, blending, stencil)
 // are stored here already so their state round-trips through glIsEnabled and glGet.
@@ -38,6 +41,10 @@ const Capability kCapabilities[] = {
     {GL_FOG, [](Context& c) -> bool& { return c.fog.enabled; }, kDirtyFog},
     {GL_TEXTURE_1D, [](Context& c) -> bool& { return c.texture.texture1D; }, kDirtyRaster},
     {GL_TEXTURE_2D, [](Context& c) -> bool& { return c.texture.texture2D; }, kDirtyRaster},
+    {GL_TEXTURE_GEN_S, texGen<0>, kDirtyTexture},
+    {GL_TEXTURE_GEN_T, texGen<1>, kDirtyTexture},
+    {GL_TEXTURE_GEN_R, texGen<2>, kDirtyTexture},
+    {GL_TEXTURE_GEN_Q, texGen<3>, kDirtyTexture},
     {GL_CLIP_PLANE0, clipPlane<0>, kDirtyClipPlanes},
     {GL_CLIP_PLANE1, clipPlane<1>, kDirtyClipPlanes},
     {GL_CLIP_PLANE2, clipPlane<2>, kDirtyClipPlanes},
@@ -52,6 +59,26 @@ const Capability kCapabilities[] = {
     {GL_LIGHT5, light<5>, kDirtyLighting},
     {GL_LIGHT6, light<6>, kDirtyLighting},
     {GL_LIGHT7, light<7>, kDirtyLighting},
+    // Evaluators (evaluators.h): read when glEvalCoord and glEvalMesh run, so no derived state.
+    {GL_AUTO_NORMAL, [](Context& c) -> bool& { return c.eval.autoNormal; }, 0},
+    {GL_MAP1_COLOR_4, map1<kEvalColor4>, 0},
+    {GL_MAP1_INDEX, map1<kEvalIndex>, 0},
+    {GL_MAP1_NORMAL, map1<kEvalNormal>, 0},
+    {GL_MAP1_TEXTURE_COORD_1, map1<kEvalTexCoord1>, 0},
+    {GL_MAP1_TEXTURE_COORD_2, map1<kEvalTexCoord2>, 0},
+    {GL_MAP1_TEXTURE_COORD_3, map1<kEvalTexCoord3>, 0},
+    {GL_MAP1_TEXTURE_COORD_4, map1<kEvalTexCoord4>, 0},
+    {GL_MAP1_VERTEX_3, map1<kEvalVertex3>, 0},
+    {GL_MAP1_VERTEX_4, map1<kEvalVertex4>, 0},
+    {GL_MAP2_COLOR_4, map2<kEvalColor4>, 0},
+    {GL_MAP2_INDEX, map2<kEvalIndex>, 0},
+    {GL_MAP2_NORMAL, map2<kEvalNormal>, 0},
+    {GL_MAP2_TEXTURE_COORD_1, map2<kEvalTexCoord1>, 0},
+    {GL_MAP2_TEXTURE_COORD_2, map2<kEvalTexCoord2>, 0},
+    {GL_MAP2_TEXTURE_COORD_3, map2<kEvalTexCoord3>, 0},
+    {GL_MAP2_TEXTURE_COORD_4, map2<kEvalTexCoord4>, 0},
+    {GL_MAP2_VERTEX_3, map2<kEvalVertex3>, 0},
+    {GL_MAP2_VERTEX_4, map2<kEvalVertex4>, 0},
 };
 
 } // namespace

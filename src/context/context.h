@@ -59,6 +59,7 @@ struct Context : AttribGroups {
     DisplayListStore lists;
     AttribStack attribStack; // glPushAttrib / glPushClientAttrib (attrib_stack.h)
     TextureObjects textures;
+    EvaluatorMaps evalMaps; // glMap1 / glMap2; no attribute group saves them (evaluators.h)
 
     // --- glBegin/glEnd in progress ---
     bool insideBeginEnd = false;

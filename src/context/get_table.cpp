@@ -218,6 +218,15 @@ const GetRow kRows[] = {
     {GL_LIST_INDEX, kI, 1, [](Context& c, double* v) { v[0] = c.lists.compilingName(); }},
     {GL_LIST_MODE, kE, 1,
      [](Context& c, double* v) { v[0] = c.lists.compiling() ? c.lists.compileMode() : 0; }},
+    // --- evaluators (table 6.28; the maps themselves are read by glGetMap) ---
+    {GL_MAP1_GRID_DOMAIN, kF, 2, [](Context& c, double* v) { v[0] = c.eval.grid1U1, v[1] = c.eval.grid1U2; }},
+    {GL_MAP1_GRID_SEGMENTS, kI, 1, [](Context& c, double* v) { v[0] = c.eval.grid1Segments; }},
+    {GL_MAP2_GRID_DOMAIN, kF, 4,
+     [](Context& c, double* v) {
+         v[0] = c.eval.grid2U1, v[1] = c.eval.grid2U2, v[2] = c.eval.grid2V1, v[3] = c.eval.grid2V2;
+     }},
+    {GL_MAP2_GRID_SEGMENTS, kI, 2,
+     [](Context& c, double* v) { v[0] = c.eval.grid2USegments, v[1] = c.eval.grid2VSegments; }},
     // --- implementation limits (tables 6.27-6.29) ---
     {GL_MAX_LIGHTS, kI, 1, [](Context&, double* v) { v[0] = kMaxLights; }},
     {GL_MAX_CLIP_PLANES, kI, 1, [](Context&, double* v) { v[0] = kMaxClipPlanes; }},
@@ -227,6 +236,7 @@ const GetRow kRows[] = {
     {GL_MAX_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_LIST_NESTING, kI, 1, [](Context&, double* v) { v[0] = kMaxListNesting; }},
+    {GL_MAX_EVAL_ORDER, kI, 1, [](Context&, double* v) { v[0] = kMaxEvalOrder; }},
     {GL_MAX_VIEWPORT_DIMS, kI, 2, [](Context&, double* v) { v[0] = v[1] = kMaxViewportSize; }},
     {GL_MAX_TEXTURE_SIZE, kI, 1, [](Context&, double* v) { v[0] = kMaxTextureSize; }},
     {GL_MAX_TEXTURE_UNITS, kI, 1, [](Context&, double* v) { v[0] = kMaxTextureUnits; }},

@@ -2,6 +2,7 @@
 // GL state, grouped the way glPushAttrib groups it (GL 1.5 section 6.1.14, table 6.6 onward).
 // Plain data: setters in src/api write it and mark dirty bits; validate() derives from it.
 
+#include "context/evaluators.h"
 #include "lighting/lighting_state.h"
 #include "math/mat4.h"
 #include "math/vec.h"
@@ -189,6 +190,7 @@ struct AttribGroups {
     PointLineState pointLine;
     HintState hints;
     PixelTransferState pixelTransfer; // GL_PIXEL_MODE_BIT
+    EvalState eval;                   // GL_EVAL_BIT (evaluators.h)
 };
 
 } // namespace swgl::context

@@ -65,3 +65,8 @@ if(SWGL_GLU_LIBRARY)
   add_dependencies(glu_api_test swgl_libOpenGL)
   gtest_discover_tests(glu_api_test PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
 endif()
+
+# Evaluators: glMap, glGetMap, grids, GL_EVAL_BIT, display lists and evaluated vertices (GL 1.5 section 5.1).
+add_executable(evaluator_api_test evaluator_test.cpp)
+target_link_libraries(evaluator_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(evaluator_api_test)
