@@ -31,6 +31,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   query_api.cpp
   raster_pos_api.cpp
   raster_state_api.cpp
+  texgen_api.cpp
   texture_api.cpp
   texture_parameter_api.cpp
   vertex_api.cpp

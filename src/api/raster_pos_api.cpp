@@ -4,6 +4,7 @@
 
 #include "context/submit.h"
 #include "geometry/clip.h"
+#include "geometry/texgen.h"
 #include "geometry/viewport.h"
 #include "lighting/lighting_model.h"
 
@@ -42,6 +43,18 @@ Vec4 rasterColor(const Context& ctx, const Vec3& eyePos) {
     return clampColor(lighting::evaluateLighting(lighting.prepared, material, eyePos, eyeNormal).primary);
 }
 
+// Texture coordinate generation applies to the raster position as to a vertex (section 2.13), except
+// that Mesa 22 feeds the sphere, reflection and normal maps the object-space normal as is, neither
+// transformed nor normalised (measured: GL_NORMAL_MAP under a rotation gives the glNormal values).
+Vec4 rasterTexGen(const geometry::TexGenStage& vertexStage, const Vec4& objectPos, const Vec4& eyePos,
+                  const Vec3& objectNormal, const Vec4& current) {
+    geometry::TexGenStage stage = vertexStage;
+    stage.normalMatrix = Mat4::identity();
+    stage.normalize = false;
+    stage.rescaleNormal = false;
+    return geometry::generateTexCoord(stage, objectPos, eyePos, objectNormal, current);
+}
+
 // Section 2.13: an object position outside the view volume or a user clip plane makes the raster
 // position invalid and changes nothing else (Mesa 22 keeps the previous values, measured).
 void setRasterPos(Context& ctx, const Vec4& objectPos) {
@@ -64,9 +77,11 @@ void setRasterPos(Context& ctx, const Vec4& objectPos) {
     const Vec3 eyePos{vertex.eyePos.x, vertex.eyePos.y, vertex.eyePos.z};
     raster.distance = length(eyePos); // Mesa reports the Euclidean eye distance (measured)
     raster.color = rasterColor(ctx, eyePos);
-    raster.texCoord = pipeline.textureMatrixIsIdentity
-                          ? ctx.current.texCoord
-                          : pipeline.textureMatrix.transform(ctx.current.texCoord);
+    const Vec4 texCoord = pipeline.texGen.enabled ? rasterTexGen(pipeline.texGen, objectPos, vertex.eyePos,
+                                                                 ctx.current.normal, ctx.current.texCoord)
+                                                  : ctx.current.texCoord;
+    raster.texCoord =
+        pipeline.textureMatrixIsIdentity ? texCoord : pipeline.textureMatrix.transform(texCoord);
 }
 
 // GL 1.4: the window position is given directly; z maps through the depth range; always valid; the

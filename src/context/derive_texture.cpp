@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace swgl::context {
 
@@ -48,6 +49,21 @@ raster::TexEnvMode toEnvMode(GLenum mode) {
     }
 }
 
+geometry::TexGenMode toTexGenMode(GLenum mode) {
+    switch (mode) {
+    case GL_OBJECT_LINEAR:
+        return geometry::TexGenMode::ObjectLinear;
+    case GL_SPHERE_MAP:
+        return geometry::TexGenMode::SphereMap;
+    case GL_REFLECTION_MAP:
+        return geometry::TexGenMode::ReflectionMap;
+    case GL_NORMAL_MAP:
+        return geometry::TexGenMode::NormalMap;
+    default:
+        return geometry::TexGenMode::EyeLinear;
+    }
+}
+
 raster::TextureView viewOf(const TextureObject& texture) {
     const TextureImage& base = texture.levels[0];
     raster::TextureView view;
@@ -77,6 +93,29 @@ void deriveTextureStage(const Context& ctx, raster::FragmentShading& shading) {
     const float color[4] = {envColor.x, envColor.y, envColor.z, envColor.w};
     std::copy_n(color, 4, stage.envColor);
     shading.texCoordVarying = geometry::kTexCoordVarying;
+}
+
+void deriveTexGen(const Context& ctx, geometry::TexGenStage& stage) {
+    stage.coordMask = 0;
+    for (int coord = 0; coord < 4; ++coord) {
+        const TexGenCoordState& state = ctx.texture.texGen[coord];
+        if (state.enabled) stage.coordMask |= uint8_t(1u << coord);
+        stage.mode[coord] = toTexGenMode(state.mode);
+        stage.objectPlane[coord] = state.objectPlane;
+        stage.eyePlane[coord] = state.eyePlane;
+    }
+    geometry::summarizeTexGen(stage);
+    if (!stage.needsEyeNormal) return;
+    Mat4 inverseModelview = Mat4::identity();
+    ctx.modelview.top().inverse(&inverseModelview);
+    stage.normalMatrix = inverseModelview.transposed();
+    stage.normalize = ctx.transform.normalize;
+    stage.rescaleNormal = ctx.transform.rescaleNormal;
+    // GL 1.5 equation 2.1 over the inverse modelview's third row, as for lighting.
+    const float rowLengthSquared = inverseModelview.at(2, 0) * inverseModelview.at(2, 0) +
+                                   inverseModelview.at(2, 1) * inverseModelview.at(2, 1) +
+                                   inverseModelview.at(2, 2) * inverseModelview.at(2, 2);
+    stage.rescaleFactor = rowLengthSquared > 0.0f ? 1.0f / std::sqrt(rowLengthSquared) : 1.0f;
 }
 
 } // namespace swgl::context

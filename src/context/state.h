@@ -116,8 +116,21 @@ struct FogState {
     GLenum coordinateSource = GL_FRAGMENT_DEPTH;
 };
 
+// One coordinate's glTexGen state (table 6.18); S and T start with the object and eye planes
+// (1, 0, 0, 0) and (0, 1, 0, 0), R and Q with zero planes.
+struct TexGenCoordState {
+    bool enabled = false; // GL_TEXTURE_GEN_S .. GL_TEXTURE_GEN_Q
+    GLenum mode = GL_EYE_LINEAR;
+    Vec4 objectPlane;
+    Vec4 eyePlane; // stored multiplied by the inverse modelview current at glTexGen
+};
+
 struct TextureState {
     bool texture1D = false, texture2D = false;
+    TexGenCoordState texGen[4] = {{false, GL_EYE_LINEAR, {1, 0, 0, 0}, {1, 0, 0, 0}},
+                                  {false, GL_EYE_LINEAR, {0, 1, 0, 0}, {0, 1, 0, 0}},
+                                  {},
+                                  {}}; // S, T, R, Q
     GLuint binding2D = 0; // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
     GLenum envMode = GL_MODULATE;
     Vec4 envColor{0, 0, 0, 0}; // clamped to [0, 1] by glTexEnv

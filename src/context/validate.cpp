@@ -181,6 +181,7 @@ void validate(Context& ctx) {
         pipeline.textureMatrix = ctx.textureMatrix.top();
         pipeline.textureMatrixIsIdentity = pipeline.textureMatrix.isIdentity();
     }
+    if (ctx.dirty & (kDirtyTexture | kDirtyTransform | kDirtyLighting)) deriveTexGen(ctx, pipeline.texGen);
     // Texturing first: deriveShading ORs shading.texture.enabled into shading.enabled.
     if (ctx.dirty & (kDirtyTexture | kDirtyRaster)) deriveTextureStage(ctx, pipeline.raster.shading);
     if (ctx.dirty & (kDirtyLighting | kDirtyFog | kDirtyRaster | kDirtyTransform | kDirtyTexture))

@@ -1,6 +1,7 @@
 #include "geometry/pipeline.h"
 
 #include "geometry/primitive_assembly.h"
+#include "geometry/texgen.h"
 #include "raster/polygon_offset.h"
 
 #include <algorithm>
@@ -84,7 +85,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
     const VertexLighting& lighting = state.lighting;
     const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
     const bool needEyePos =
-        lighting.enabled || state.fog ||
+        lighting.enabled || state.fog || state.texGen.needsEyePos ||
         (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
     MaterialCursor materials(batch, lighting);
     for (int i = begin; i < end; ++i) {
@@ -106,9 +107,12 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
             storeVec3(varyings + kEyePositionVarying, eyePos);
             storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
         }
-        const Vec4 texCoord = state.textureMatrixIsIdentity
-                                  ? batch.texCoord[i]
-                                  : state.textureMatrix.transform(batch.texCoord[i]);
+        const Vec4 sourceTexCoord =
+            state.texGen.enabled ? generateTexCoord(state.texGen, batch.objectPos[i], vertex.eyePos,
+                                                    batch.normal[i], batch.texCoord[i])
+                                 : batch.texCoord[i];
+        const Vec4 texCoord = state.textureMatrixIsIdentity ? sourceTexCoord
+                                                            : state.textureMatrix.transform(sourceTexCoord);
         varyings[kTexCoordVarying + 0] = texCoord.x;
         varyings[kTexCoordVarying + 1] = texCoord.y;
         varyings[kTexCoordVarying + 2] = texCoord.z;

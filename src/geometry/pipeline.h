@@ -4,6 +4,7 @@
 // rasterizer. See README.md in this folder.
 
 #include "geometry/clip.h"
+#include "geometry/texgen.h"
 #include "geometry/vertex_batch.h"
 #include "geometry/viewport.h"
 #include "lighting/lighting_model.h"
@@ -75,6 +76,7 @@ struct PipelineState {
     VertexLighting lighting;
     lighting::PerPixelLighting perPixelLighting; // read by raster through raster.shading.lighting
     bool fog = false;                            // compute kFogDistanceVarying
+    TexGenStage texGen;                          // texture coordinate generation, before the matrix
     bool textureMatrixIsIdentity = true;
     Mat4 textureMatrix = Mat4::identity();
     int clipVaryingCount = kRasterVaryingCount;  // varyings carried through clipping

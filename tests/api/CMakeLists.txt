@@ -70,3 +70,8 @@ endif()
 add_executable(evaluator_api_test evaluator_test.cpp)
 target_link_libraries(evaluator_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(evaluator_api_test)
+
+# Texture coordinate generation (GL 1.5 section 2.11.4) through the exported API.
+add_executable(texgen_api_test texgen_test.cpp)
+target_link_libraries(texgen_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(texgen_api_test)

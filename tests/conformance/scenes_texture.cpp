@@ -1,6 +1,8 @@
 // Texturing (GL 1.5 section 3.8): filters and wrap modes on magnified quads, every texture function on
-// every base format, the texture matrix, unpack modes with glTexSubImage2D, and a perspective plane.
+// every base format, the texture matrix, unpack modes with glTexSubImage2D, a perspective plane, and
+// texture coordinate generation (section 2.11.4: sphere map, object- and eye-linear planes).
 // Vertex colours and texture coordinates are affine in position on quads (see README.md).
+#include "lit_geometry.h"
 #include "scene_helpers.h"
 
 #include <cstdint>
@@ -169,6 +171,87 @@ void unpackAndSubImage(const Canvas& canvas) {
     texturedRect(16, 12, 144, 108, 0, 0, 1, 1);
 }
 
+// A lit, rotated sphere with a sphere-mapped texture modulating its colour: the reflection vector
+// comes from the eye-space normal (the rotation must reach it) and the eye position.
+void texGenSphereMap(const Canvas& canvas) {
+    useLitPerspective(canvas);
+    clearAll(0.05f, 0.05f, 0.1f);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    setLight(GL_LIGHT0, GL_POSITION, -2, 3, 4, 0);
+    setMaterial(GL_FRONT, GL_DIFFUSE, 0.8f, 0.8f, 0.7f, 1);
+    setMaterial(GL_FRONT, GL_AMBIENT, 0.3f, 0.3f, 0.3f, 1);
+    uploadTexture(GL_RGB, GL_RGB, 3, 8, 51);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glTranslatef(0.2f, -0.1f, -6);
+    glRotatef(35, 1, 0.4f, 0);
+    drawSphere(1.8f, 24, 16);
+}
+
+// Diagonal stripes from object-linear S and T on a rotated quad in pixel coordinates: the planes act
+// on object coordinates, so the stripes turn with the quad. Texture coordinates are affine in object
+// position, as GL_QUADS needs.
+void texGenObjectLinear(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGBA, GL_RGBA, 4, 4, 61);
+    setSampler(GL_NEAREST, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    const float sPlane[4] = {0.0213f, 0.0071f, 0, 0.0137f};
+    const float tPlane[4] = {-0.0049f, 0.0187f, 0, 0.0311f};
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, sPlane);
+    glTexGenfv(GL_T, GL_OBJECT_PLANE, tPlane);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glTranslatef(80, 60, 0);
+    glRotatef(20, 0, 0, 1);
+    texturedRect(-55, -42, 55, 42, 0, 0, 0, 0); // the given coordinates are replaced
+}
+
+// Eye-linear S and T, planes given under one modelview and a perspective ground plane drawn under
+// another: the stripes stay fixed in eye space. Q is eye-linear too, so the division by q shows.
+void texGenEyeLinear(const Canvas& canvas) {
+    glViewport(0, 0, canvas.width, canvas.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -0.75, 0.75, 1, 40);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGB, GL_RGB, 3, 4, 71);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glRotatef(15, 0, 0, 1);
+    const float sPlane[4] = {0.9f, 0.2f, 0.05f, 0.3f};
+    const float tPlane[4] = {-0.1f, 0.7f, 0.3f, 0.1f};
+    const float qPlane[4] = {0.02f, 0.01f, -0.05f, 0.9f};
+    for (GLenum coord : {GL_S, GL_T, GL_Q})
+        glTexGeni(coord, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGenfv(GL_S, GL_EYE_PLANE, sPlane);
+    glTexGenfv(GL_T, GL_EYE_PLANE, tPlane);
+    glTexGenfv(GL_Q, GL_EYE_PLANE, qPlane);
+    for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_Q})
+        glEnable(cap);
+    glLoadIdentity();
+    glTranslatef(0.3f, 0, 0);
+    glRotatef(-10, 0, 1, 0);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][3] = {{-3, -1, -1.5f}, {3, -1, -1.5f}, {3, -1, -12}, {-3, -1, -12}};
+    for (int index : {0, 1, 2, 0, 2, 3})
+        glVertex3fv(corners[index]);
+    glEnd();
+}
+
 constexpr Scene kScenes[] = {
     {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
     {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
@@ -187,6 +270,9 @@ constexpr Scene kScenes[] = {
     {"texture_matrix", textureMatrix},
     {"texture_perspective_plane", perspectivePlane},
     {"texture_unpack_subimage", unpackAndSubImage},
+    {"texgen_sphere_map_lit", texGenSphereMap},
+    {"texgen_object_linear_stripes", texGenObjectLinear},
+    {"texgen_eye_linear_stripes", texGenEyeLinear},
 };
 
 } // namespace
