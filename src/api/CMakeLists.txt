@@ -12,6 +12,7 @@ set(SWGL_API_SUPPORT_SOURCES
   proc_table.cpp
   unimplemented.cpp
   pixel_image.cpp
+  pixel_map.cpp
 )
 
 # Hand-written entry points, one file per GL area.
@@ -27,6 +28,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   list_api.cpp
   matrix_api.cpp
   pixel_api.cpp
+  pixel_map_api.cpp
   pixel_rect_api.cpp
   query_api.cpp
   raster_pos_api.cpp

@@ -7,6 +7,7 @@
 // that float per type (see kTypes); stencil values are copied, masked to 7 bits for GL_BYTE.
 
 #include "api/pixel_formats.h"
+#include "api/pixel_map.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -81,10 +82,19 @@ void setPixelStore(GLenum pname, GLint value) {
 
 
 // A colour component on its way out: `asFloat` is what GL_FLOAT returns, `exact` feeds the integer types.
+// Mapped colours (GL_MAP_COLOR) are floats already: Mesa converts them to integers from the float
+// product, rounded half to even (measured: map value 0.3 reads as byte 76, 0.9 as 230).
 struct Component {
     float asFloat;
     double exact;
+    bool mapped = false;
 };
+
+// The component scaled to [0, maximum] and rounded, as an integer type stores it.
+double scaledComponent(Component c, double maximum) {
+    if (c.mapped) return std::nearbyint(c.asFloat * float(maximum));
+    return double(std::llround(c.exact * maximum));
+}
 
 float depthAsFloat(uint32_t depth24) {
     return static_cast<float>(depth24 / double(0xFFFFFF));
@@ -104,35 +114,35 @@ struct PixelType {
     int bytes;
     void (*color)(uint8_t*, Component);
     void (*depth)(uint8_t*, uint32_t depth24);
-    void (*stencil)(uint8_t*, uint8_t);
+    void (*stencil)(uint8_t*, uint32_t);
 };
 
 const PixelType kTypes[] = {
     {GL_UNSIGNED_BYTE, 1,
-     [](uint8_t* d, Component c) { put<uint8_t>(d, uint8_t(std::lround(c.exact * 255))); },
+     [](uint8_t* d, Component c) { put<uint8_t>(d, uint8_t(scaledComponent(c, 255))); },
      [](uint8_t* d, uint32_t z) { put<uint8_t>(d, uint8_t(depthAsFloat(z) * 255.0f)); },
-     [](uint8_t* d, uint8_t s) { put<uint8_t>(d, s); }},
-    {GL_BYTE, 1, [](uint8_t* d, Component c) { put<int8_t>(d, int8_t(std::lround(c.exact * 127))); },
+     [](uint8_t* d, uint32_t s) { put<uint8_t>(d, uint8_t(s)); }},
+    {GL_BYTE, 1, [](uint8_t* d, Component c) { put<int8_t>(d, int8_t(scaledComponent(c, 127))); },
      [](uint8_t* d, uint32_t z) { put<int8_t>(d, int8_t(halfBelow(int64_t(depthAsFloat(z) * 255.0f)))); },
-     [](uint8_t* d, uint8_t s) { put<int8_t>(d, int8_t(s & 0x7F)); }},
+     [](uint8_t* d, uint32_t s) { put<int8_t>(d, int8_t(s & 0x7F)); }},
     {GL_UNSIGNED_SHORT, 2,
-     [](uint8_t* d, Component c) { put<uint16_t>(d, uint16_t(std::lround(c.exact * 65535))); },
+     [](uint8_t* d, Component c) { put<uint16_t>(d, uint16_t(scaledComponent(c, 65535))); },
      [](uint8_t* d, uint32_t z) { put<uint16_t>(d, uint16_t(std::nearbyint(depthAsFloat(z) * 65535.0f))); },
-     [](uint8_t* d, uint8_t s) { put<uint16_t>(d, s); }},
-    {GL_SHORT, 2, [](uint8_t* d, Component c) { put<int16_t>(d, int16_t(std::lround(c.exact * 32767))); },
+     [](uint8_t* d, uint32_t s) { put<uint16_t>(d, uint16_t(s)); }},
+    {GL_SHORT, 2, [](uint8_t* d, Component c) { put<int16_t>(d, int16_t(scaledComponent(c, 32767))); },
      [](uint8_t* d, uint32_t z) { put<int16_t>(d, int16_t(halfBelow(int64_t(depthAsFloat(z) * 65535.0f)))); },
-     [](uint8_t* d, uint8_t s) { put<int16_t>(d, s); }},
+     [](uint8_t* d, uint32_t s) { put<int16_t>(d, int16_t(s)); }},
     {GL_UNSIGNED_INT, 4,
-     [](uint8_t* d, Component c) { put<uint32_t>(d, uint32_t(std::llround(c.exact * 4294967295.0))); },
+     [](uint8_t* d, Component c) { put<uint32_t>(d, uint32_t(scaledComponent(c, 4294967295.0))); },
      [](uint8_t* d, uint32_t z) { put<uint32_t>(d, (z << 8) | (z >> 16)); }, // 24 bits replicated to 32
-     [](uint8_t* d, uint8_t s) { put<uint32_t>(d, s); }},
+     [](uint8_t* d, uint32_t s) { put<uint32_t>(d, s); }},
     {GL_INT, 4,
-     [](uint8_t* d, Component c) { put<int32_t>(d, int32_t(std::llround(c.exact * 2147483647.0))); },
+     [](uint8_t* d, Component c) { put<int32_t>(d, int32_t(scaledComponent(c, 2147483647.0))); },
      [](uint8_t* d, uint32_t z) { put<int32_t>(d, int32_t(double(depthAsFloat(z)) * 2147483647.0)); },
-     [](uint8_t* d, uint8_t s) { put<int32_t>(d, s); }},
+     [](uint8_t* d, uint32_t s) { put<int32_t>(d, int32_t(s)); }},
     {GL_FLOAT, 4, [](uint8_t* d, Component c) { put<float>(d, c.asFloat); },
      [](uint8_t* d, uint32_t z) { put<float>(d, depthAsFloat(z)); },
-     [](uint8_t* d, uint8_t s) { put<float>(d, float(s)); }},
+     [](uint8_t* d, uint32_t s) { put<float>(d, float(int32_t(s))); }},
 };
 
 
@@ -143,39 +153,60 @@ struct ReadRequest {
     const PixelFormat* format;
     const PixelType* type; // one of these two is set
     const PackedType* packed;
+    const PixelMaps* colorMaps;   // GL_MAP_COLOR on: the RGBA to RGBA lookup (section 3.6.5)
+    const PixelMaps* stencilMaps; // GL_MAP_STENCIL on: the stencil index lookup
 };
 
-Component colorComponent(const uint8_t* rgba, Source source) {
-    auto channel = [](uint8_t c) { return Component{c * (1.0f / 255.0f), c / 255.0}; };
+// One framebuffer pixel's colour on its way out.
+struct PixelColor {
+    Component rgba[4];
+};
+
+PixelColor pixelColor(const uint8_t* bytes, const PixelMaps* colorMaps) {
+    PixelColor color;
+    if (!colorMaps) {
+        for (int c = 0; c < 4; ++c)
+            color.rgba[c] = {bytes[c] * (1.0f / 255.0f), bytes[c] / 255.0};
+        return color;
+    }
+    float mapped[4];
+    for (int c = 0; c < 4; ++c)
+        mapped[c] = bytes[c] / 255.0f;
+    mapColorForReadOrTexture(*colorMaps, mapped);
+    for (int c = 0; c < 4; ++c)
+        color.rgba[c] = {mapped[c], double(mapped[c]), true};
+    return color;
+}
+
+Component colorComponent(const PixelColor& color, Source source) {
     switch (source) {
     case Source::Red:
-        return channel(rgba[0]);
+        return color.rgba[0];
     case Source::Green:
-        return channel(rgba[1]);
+        return color.rgba[1];
     case Source::Blue:
-        return channel(rgba[2]);
+        return color.rgba[2];
     case Source::Alpha:
-        return channel(rgba[3]);
+        return color.rgba[3];
     default:
         break;
     }
     // GL 1.5 section 4.3.2: luminance is R + G + B, clamped to [0, 1].
-    const float sum =
-        std::min(1.0f, channel(rgba[0]).asFloat + channel(rgba[1]).asFloat + channel(rgba[2]).asFloat);
-    return {sum, sum};
+    const float sum = std::min(1.0f, color.rgba[0].asFloat + color.rgba[1].asFloat + color.rgba[2].asFloat);
+    return {sum, sum, color.rgba[0].mapped};
 }
 
 void swapElementBytes(uint8_t* element, int bytes) {
     std::reverse(element, element + bytes);
 }
 
-void writePackedPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* destination) {
+void writePackedPixel(const ReadRequest& request, const PixelColor& color, uint8_t* destination) {
     const PackedType& packed = *request.packed;
     uint32_t value = 0;
     for (int i = 0; i < packed.count; ++i) {
         const double maximum = double((1u << packed.bits[i]) - 1);
         const auto component =
-            uint32_t(std::lround(colorComponent(rgba, request.format->sources[i]).exact * maximum));
+            uint32_t(scaledComponent(colorComponent(color, request.format->sources[i]), maximum));
         value |= component << packed.shifts[i];
     }
     if (packed.bytes == 1)
@@ -186,13 +217,18 @@ void writePackedPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* 
         put<uint32_t>(destination, value);
 }
 
+uint32_t stencilValue(const ReadRequest& request, uint8_t stored) {
+    return request.stencilMaps ? uint32_t(mapStencilIndex(*request.stencilMaps, stored)) : stored;
+}
+
 void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y, uint8_t* destination,
                 bool swapBytes) {
     uint8_t rgba[4];
     std::memcpy(rgba, fb.colorRow(y) + 4 * x, 4);
     if (fb.alphaBits() == 0) rgba[3] = 255; // an RGB surface stores no alpha: it reads as 1
+    const PixelColor color = pixelColor(rgba, request.colorMaps);
     if (request.packed) {
-        writePackedPixel(request, rgba, destination);
+        writePackedPixel(request, color, destination);
         if (swapBytes) swapElementBytes(destination, request.packed->bytes);
         return;
     }
@@ -203,9 +239,9 @@ void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y,
         if (source == Source::Depth)
             type.depth(element, fb.depthRow(y)[x] & 0xFFFFFFu);
         else if (source == Source::Stencil)
-            type.stencil(element, fb.stencilRow(y)[x]);
+            type.stencil(element, stencilValue(request, fb.stencilRow(y)[x]));
         else
-            type.color(element, colorComponent(rgba, source));
+            type.color(element, colorComponent(color, source));
         if (swapBytes) swapElementBytes(element, type.bytes);
     }
 }
@@ -293,6 +329,8 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
         if (GLenum error = validateRead(ctx, width, height, format, type, request); error != GL_NO_ERROR)
             return setError(ctx, error);
         if (!pixels || !ctx.drawSurface) return;
+        if (ctx.pixelTransfer.mapColor) request.colorMaps = &ctx.pixelTransfer.maps;
+        if (ctx.pixelTransfer.mapStencil) request.stencilMaps = &ctx.pixelTransfer.maps;
         readRectangle(ctx, request, x, y, width, height, static_cast<uint8_t*>(pixels));
     });
 }

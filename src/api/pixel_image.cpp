@@ -158,7 +158,7 @@ PixelKind kindOfFormat(GLenum format) {
 }
 
 // Measured on Mesa 22: an unknown format or type and GL_BITMAP with a non-index format are
-// GL_INVALID_ENUM; a packed type whose component count differs from the format's is
+// GL_INVALID_ENUM; GL_BITMAP with an index format is accepted (one bit per index); a packed type whose component count differs from the format's is
 // GL_INVALID_OPERATION; GL_COLOR_INDEX with a component type is accepted.
 GLenum validateDrawFormat(GLenum format, GLenum type) {
     const PixelFormat* pixelFormat = findFormat(format);
@@ -168,7 +168,7 @@ GLenum validateDrawFormat(GLenum format, GLenum type) {
     if (!pixelFormat || !knownType) return GL_INVALID_ENUM;
     const PixelKind kind = kindOfFormat(format);
     if (type == GL_BITMAP)
-        return kind == PixelKind::Color || kind == PixelKind::Depth ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
+        return kind == PixelKind::Color || kind == PixelKind::Depth ? GL_INVALID_ENUM : GL_NO_ERROR;
     if (packed && (kind != PixelKind::Color || packed->count != pixelFormat->count))
         return GL_INVALID_OPERATION;
     return GL_NO_ERROR;
@@ -184,6 +184,11 @@ UnpackedImage unpackImage(const void* pixels, int width, int height, GLenum form
     const PixelFormat& pixelFormat = *findFormat(format);
     const PackedType* packed = findByName(kPackedTypes, type, &PackedType::type);
     const ComponentType* componentType = findByName(kComponentTypes, type, &ComponentType::type);
+    if (pixels && type == GL_BITMAP) {
+        const std::vector<uint8_t> bits = unpackBitmap(static_cast<const GLubyte*>(pixels), width, height, unpack);
+        image.indices.assign(bits.begin(), bits.end());
+        return image;
+    }
     if (!pixels || (!packed && !componentType)) return image;
     const UnpackLayout layout =
         packed ? unpackLayout(unpack, width, size_t(packed->bytes), 1)
@@ -243,6 +248,13 @@ std::vector<float> transferColors(const std::vector<float>& rgba,
     return out;
 }
 
+std::vector<float> loadedTexels(const std::vector<float>& rgba, const context::PixelTransferState& transfer) {
+    std::vector<float> out(rgba.size());
+    for (size_t i = 0; i < rgba.size(); ++i)
+        out[i] = scaleAndBias(rgba[i], transfer.colorScale[i % 4], transfer.colorBias[i % 4]);
+    return out;
+}
+
 // Applied twice as well (measured: depth scale 0.5, bias 0.1 on 0.5 gives 0.275).
 std::vector<uint32_t> transferDepths(const std::vector<float>& depths,
                                      const context::PixelTransferState& transfer) {
@@ -254,16 +266,19 @@ std::vector<uint32_t> transferDepths(const std::vector<float>& depths,
     return out;
 }
 
-// Section 3.6.5, "Arithmetic on indices": shifted left (or right for a negative shift), then offset;
-// the stencil buffer keeps the low 8 bits.
+int64_t shiftedIndex(int64_t index, const context::PixelTransferState& transfer) {
+    const int shift = std::clamp(transfer.indexShift, -31, 31);
+    const int64_t shifted = shift >= 0 ? index * (int64_t(1) << shift) : index >> -shift;
+    return shifted + transfer.indexOffset;
+}
+
+// The stencil buffer keeps the low 8 bits of the shifted index. Mesa 22's glDrawPixels does not apply
+// GL_MAP_STENCIL (measured: S_TO_S {4, 10, 20, 44} leaves indices 0..3 as they are), nor does this.
 std::vector<uint8_t> transferStencil(const std::vector<int64_t>& indices,
                                      const context::PixelTransferState& transfer) {
     std::vector<uint8_t> out(indices.size());
-    const int shift = std::clamp(transfer.indexShift, -31, 31);
-    for (size_t i = 0; i < indices.size(); ++i) {
-        const int64_t shifted = shift >= 0 ? indices[i] * (int64_t(1) << shift) : indices[i] >> -shift;
-        out[i] = uint8_t((shifted + transfer.indexOffset) & 0xFF);
-    }
+    for (size_t i = 0; i < indices.size(); ++i)
+        out[i] = uint8_t(shiftedIndex(indices[i], transfer) & 0xFF);
     return out;
 }
 

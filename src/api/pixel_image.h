@@ -42,8 +42,14 @@ std::vector<uint8_t> unpackBitmap(const GLubyte* bitmap, int width, int height,
 // and offset. Returns the RGBA floats / Z24 depths / 8-bit stencil values the fragments carry.
 std::vector<float> transferColors(const std::vector<float>& rgba,
                                   const context::PixelTransferState& transfer);
+// The colours as Mesa 22 keeps them in the texture it draws glDrawPixels from: scaled, biased and
+// clamped once (what mapDrawnColors, pixel_map.h, reads). Mesa picks the texture's format from the
+// source type (measured: float images are not rounded to 8 bits), so no rounding here.
+std::vector<float> loadedTexels(const std::vector<float>& rgba, const context::PixelTransferState& transfer);
 std::vector<uint32_t> transferDepths(const std::vector<float>& depths,
                                      const context::PixelTransferState& transfer);
+// Section 3.6.5, "Arithmetic on indices": shifted left (right for a negative shift), then offset.
+int64_t shiftedIndex(int64_t index, const context::PixelTransferState& transfer);
 std::vector<uint8_t> transferStencil(const std::vector<int64_t>& indices,
                                      const context::PixelTransferState& transfer);
 

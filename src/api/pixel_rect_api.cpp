@@ -8,6 +8,7 @@
 // floor(raster position - origin + 0.0001) (4.9999 -> 5, 4.5 -> 4).
 
 #include "api/pixel_image.h"
+#include "api/pixel_map.h"
 #include "context/submit.h"
 #include "raster/fixed_point.h"
 #include "raster/pixel_rect.h"
@@ -77,11 +78,28 @@ bool surfaceLacks(const Context& ctx, PixelKind kind) {
     return false;
 }
 
+// Scale, bias and, with GL_MAP_COLOR, the RGBA lookup as Mesa draws pixel rectangles (pixel_map.h).
+std::vector<float> transferredColors(const Context& ctx, const UnpackedImage& image) {
+    if (!ctx.pixelTransfer.mapColor) return api::transferColors(image.values, ctx.pixelTransfer);
+    return api::mapDrawnColors(ctx.pixelTransfer.maps, api::loadedTexels(image.values, ctx.pixelTransfer),
+                               image.width, image.height);
+}
+
+// An RGBA-mode framebuffer draws colour indices as the colours of the I_TO_R .. I_TO_A maps, after
+// index shift and offset (section 3.6.5, "color index lookup"); RGBA scale and bias do not apply.
+std::vector<float> indexColors(const Context& ctx, const UnpackedImage& image) {
+    std::vector<float> colors(image.indices.size() * 4);
+    for (size_t i = 0; i < image.indices.size(); ++i)
+        api::mapIndexToColor(ctx.pixelTransfer.maps, api::shiftedIndex(image.indices[i], ctx.pixelTransfer),
+                             &colors[i * 4]);
+    return colors;
+}
+
 // Colour images carry per-pixel colours at the raster depth; depth images per-pixel depths with the
 // raster colour; stencil images bypass the fragment operations.
 void drawImage(Context& ctx, const UnpackedImage& image) {
     if (surfaceLacks(ctx, image.kind)) return setError(ctx, GL_INVALID_OPERATION);
-    if (!ctx.rasterPos.valid || !ctx.drawSurface || image.kind == PixelKind::ColorIndex) return;
+    if (!ctx.rasterPos.valid || !ctx.drawSurface) return;
     const raster::RasterState state = pixelRasterState(ctx);
     const raster::PixelPlacement placement = placementAtRasterPos(ctx);
     if (image.kind == PixelKind::Stencil) {
@@ -94,12 +112,12 @@ void drawImage(Context& ctx, const UnpackedImage& image) {
         rectangleAtRasterPos(ctx.rasterPos, varyings, image.width, image.height);
     std::vector<float> colors;
     std::vector<uint32_t> depths;
-    if (image.kind == PixelKind::Color) {
-        colors = api::transferColors(image.values, ctx.pixelTransfer);
-        rectangle.rgba = colors.data();
-    } else {
+    if (image.kind == PixelKind::Depth) {
         depths = api::transferDepths(image.values, ctx.pixelTransfer);
         rectangle.depths = depths.data();
+    } else {
+        colors = image.kind == PixelKind::Color ? transferredColors(ctx, image) : indexColors(ctx, image);
+        rectangle.rgba = colors.data();
     }
     raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
 }
@@ -176,7 +194,7 @@ void copyPixels(Context& ctx, int x, int y, int width, int height, PixelKind kin
     std::vector<float> colors;
     std::vector<uint32_t> depths;
     if (kind == PixelKind::Color) {
-        colors = api::transferColors(region.image.values, ctx.pixelTransfer);
+        colors = transferredColors(ctx, region.image);
         rectangle.rgba = colors.data();
     } else {
         depths = api::transferDepths(region.image.values, ctx.pixelTransfer);

@@ -1,11 +1,15 @@
 // Texture objects, images, parameters and the texture environment of unit 0 (GL 1.5 sections
 // 3.8.1-3.8.13, 6.1.4). Only GL_TEXTURE_2D: 1D, 3D and cube map targets are GL_INVALID_ENUM here.
 // Deviations, kept simple on purpose: a border of 1 and non-power-of-two sizes are GL_INVALID_VALUE
-// (GL 1.5 without ARB_texture_non_power_of_two; Mesa accepts both), source type GL_UNSIGNED_BYTE only
-// (other types GL_INVALID_ENUM), every internal format stored at 8 bits per channel.
+// (GL 1.5 without ARB_texture_non_power_of_two; Mesa accepts both), colour sources of type
+// GL_UNSIGNED_BYTE only (other types GL_INVALID_ENUM; colour indices take any type and GL_BITMAP),
+// every internal format stored at 8 bits per channel.
 
+#include "api/pixel_image.h"
+#include "api/pixel_map.h"
 #include "context/submit.h"
 #include "context/texture_unpack.h"
+#include "raster/fixed_point.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -21,7 +25,14 @@ using namespace swgl::context;
 
 namespace {
 
-using Texels = std::shared_ptr<const std::vector<uint8_t>>;
+// The application's image as read at call time: RGBA8 colours, or colour indices (GL_COLOR_INDEX),
+// which become colours when the command runs, through the pixel maps then current.
+struct SourceImage {
+    std::vector<uint8_t> rgba;
+    std::vector<int64_t> indices;
+    bool colorIndex = false;
+};
+using Texels = std::shared_ptr<const SourceImage>;
 
 bool isPowerOfTwo(int value) {
     return value == 0 || (value & (value - 1)) == 0;
@@ -46,20 +57,69 @@ bool checkImageSize(Context& ctx, GLint level, GLsizei width, GLsizei height, GL
     return true;
 }
 
+// Colour indices come as GL_BITMAP or any component type; colours as GL_UNSIGNED_BYTE only.
+bool isReadableSource(GLenum format, GLenum type) {
+    if (format == GL_COLOR_INDEX)
+        return api::validateDrawFormat(format, type) == GL_NO_ERROR;
+    return findSourceFormat(format) && type == GL_UNSIGNED_BYTE;
+}
+
+SourceImage unpackIndices(GLsizei width, GLsizei height, GLenum type, const void* pixels,
+                          const PixelStoreModes& unpack) {
+    SourceImage image;
+    image.colorIndex = true;
+    image.indices = api::unpackImage(pixels, width, height, GL_COLOR_INDEX, type, unpack).indices;
+    return image;
+}
+
 // Unpacks the application's pixels at call time (GL 1.5 section 5.4: a display list keeps the image
 // as it was when compiled). nullptr when the format or type is not one we read, or no pixels given.
 Texels unpackAtCallTime(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
     Context* ctx = currentContext();
-    if (!ctx || !pixels || width <= 0 || height <= 0 || !findSourceFormat(format) || type != GL_UNSIGNED_BYTE)
-        return nullptr;
-    return std::make_shared<const std::vector<uint8_t>>(unpackToRgba(static_cast<const uint8_t*>(pixels),
-                                                                     width, height, *findSourceFormat(format),
-                                                                     ctx->pixelStore.unpack));
+    if (!ctx || !pixels || width <= 0 || height <= 0 || !isReadableSource(format, type)) return nullptr;
+    if (format == GL_COLOR_INDEX)
+        return std::make_shared<const SourceImage>(
+            unpackIndices(width, height, type, pixels, ctx->pixelStore.unpack));
+    SourceImage image;
+    image.rgba = unpackToRgba(static_cast<const uint8_t*>(pixels), width, height, *findSourceFormat(format),
+                              ctx->pixelStore.unpack);
+    return std::make_shared<const SourceImage>(std::move(image));
 }
 
 bool checkSourceFormat(Context& ctx, GLenum format, GLenum type) {
-    if (!findSourceFormat(format) || type != GL_UNSIGNED_BYTE) return setError(ctx, GL_INVALID_ENUM), false;
+    if (!isReadableSource(format, type)) return setError(ctx, GL_INVALID_ENUM), false;
     return true;
+}
+
+uint8_t toUnorm8(float value) {
+    return raster::floatToUnorm8(value);
+}
+
+// The pixel transfer of section 3.6.5 that textures take: colour indices become the colours of the
+// I_TO_* maps (after shift and offset), and with GL_MAP_COLOR colours go through the RGBA lookup.
+std::vector<uint8_t> transferredTexels(const Context& ctx, const SourceImage& source) {
+    const PixelTransferState& transfer = ctx.pixelTransfer;
+    if (source.colorIndex) {
+        std::vector<uint8_t> rgba(source.indices.size() * 4);
+        for (size_t i = 0; i < source.indices.size(); ++i) {
+            float color[4];
+            api::mapIndexToColor(transfer.maps, api::shiftedIndex(source.indices[i], transfer), color);
+            for (int c = 0; c < 4; ++c)
+                rgba[i * 4 + c] = toUnorm8(color[c]);
+        }
+        return rgba;
+    }
+    if (!transfer.mapColor) return source.rgba;
+    std::vector<uint8_t> rgba(source.rgba.size());
+    for (size_t i = 0; i + 3 < rgba.size(); i += 4) {
+        float color[4];
+        for (int c = 0; c < 4; ++c)
+            color[c] = source.rgba[i + c] / 255.0f;
+        api::mapColorForReadOrTexture(transfer.maps, color);
+        for (int c = 0; c < 4; ++c)
+            rgba[i + c] = toUnorm8(color[c]);
+    }
+    return rgba;
 }
 
 void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
@@ -74,7 +134,7 @@ void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, 
     image.internalFormat = static_cast<GLenum>(internalFormat);
     image.baseFormat = *base;
     image.texels.assign(static_cast<size_t>(width) * height * 4, 0);
-    if (rgba) storeTexels(image, 0, 0, width, height, rgba->data());
+    if (rgba) storeTexels(image, 0, 0, width, height, transferredTexels(ctx, *rgba).data());
     ctx.dirty |= kDirtyTexture;
 }
 
@@ -87,7 +147,7 @@ void texSubImage2D(Context& ctx, GLenum target, GLint level, GLint x, GLint y, G
                         height <= image.height - y;
     if (!inside) return setError(ctx, GL_INVALID_VALUE);
     if (!checkSourceFormat(ctx, format, type)) return;
-    if (rgba) storeTexels(image, x, y, width, height, rgba->data());
+    if (rgba) storeTexels(image, x, y, width, height, transferredTexels(ctx, *rgba).data());
     ctx.dirty |= kDirtyTexture;
 }
 

@@ -60,6 +60,11 @@ int stencilRefAsReported(const Context& ctx) {
     return std::clamp(ctx.stencil.ref, 0, maximum);
 }
 
+// GL_PIXEL_MAP_*_SIZE (table 6.20).
+double mapSize(const Context& ctx, GLenum map) {
+    return double(ctx.pixelTransfer.maps.of(map).size());
+}
+
 constexpr GetKind kB = GetKind::Boolean, kI = GetKind::Integer, kE = GetKind::Enum, kF = GetKind::Float,
                   kN = GetKind::Normalized, kM = GetKind::Matrix;
 
@@ -236,6 +241,7 @@ const GetRow kRows[] = {
     {GL_MAX_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_LIST_NESTING, kI, 1, [](Context&, double* v) { v[0] = kMaxListNesting; }},
+    {GL_MAX_PIXEL_MAP_TABLE, kI, 1, [](Context&, double* v) { v[0] = kMaxPixelMapTable; }},
     {GL_MAX_EVAL_ORDER, kI, 1, [](Context&, double* v) { v[0] = kMaxEvalOrder; }},
     {GL_MAX_VIEWPORT_DIMS, kI, 2, [](Context&, double* v) { v[0] = v[1] = kMaxViewportSize; }},
     {GL_MAX_TEXTURE_SIZE, kI, 1, [](Context&, double* v) { v[0] = kMaxTextureSize; }},
@@ -296,6 +302,16 @@ const GetRow kRows[] = {
      }},
     {GL_ZOOM_X, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.zoomX; }},
     {GL_ZOOM_Y, kF, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.zoomY; }},
+    {GL_PIXEL_MAP_I_TO_I_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_I_TO_I); }},
+    {GL_PIXEL_MAP_S_TO_S_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_S_TO_S); }},
+    {GL_PIXEL_MAP_I_TO_R_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_I_TO_R); }},
+    {GL_PIXEL_MAP_I_TO_G_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_I_TO_G); }},
+    {GL_PIXEL_MAP_I_TO_B_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_I_TO_B); }},
+    {GL_PIXEL_MAP_I_TO_A_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_I_TO_A); }},
+    {GL_PIXEL_MAP_R_TO_R_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_R_TO_R); }},
+    {GL_PIXEL_MAP_G_TO_G_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_G_TO_G); }},
+    {GL_PIXEL_MAP_B_TO_B_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_B_TO_B); }},
+    {GL_PIXEL_MAP_A_TO_A_SIZE, kI, 1, [](Context& c, double* v) { v[0] = mapSize(c, GL_PIXEL_MAP_A_TO_A); }},
     {GL_MAP_COLOR, kB, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.mapColor; }},
     {GL_MAP_STENCIL, kB, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.mapStencil; }},
     {GL_INDEX_SHIFT, kI, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.indexShift; }},

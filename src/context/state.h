@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace swgl::context {
 
@@ -175,13 +176,30 @@ struct RasterPosState {
     Vec4 texCoord{0, 0, 0, 1};  // transformed by the texture matrix
 };
 
-// glPixelTransfer and glPixelZoom (tables 6.18, 6.19); glPushAttrib's GL_PIXEL_MODE_BIT.
+// glPixelMap's ten tables (GL 1.5 section 3.6.3, table 6.20), indexed by map - GL_PIXEL_MAP_I_TO_I
+// (I_TO_I, S_TO_S, I_TO_R, I_TO_G, I_TO_B, I_TO_A, R_TO_R, G_TO_G, B_TO_B, A_TO_A). Each holds 1 to
+// kMaxPixelMapTable values; all start as the one value 0.
+constexpr int kPixelMapCount = 10;
+constexpr int kMaxPixelMapTable = 256; // GL_MAX_PIXEL_MAP_TABLE, as Mesa 22 reports it (measured)
+
+struct PixelMaps {
+    PixelMaps() {
+        for (std::vector<float>& table : tables)
+            table.assign(1, 0.0f);
+    }
+    std::vector<float>& of(GLenum map) { return tables[map - GL_PIXEL_MAP_I_TO_I]; }
+    const std::vector<float>& of(GLenum map) const { return tables[map - GL_PIXEL_MAP_I_TO_I]; }
+    std::array<std::vector<float>, kPixelMapCount> tables;
+};
+
+// glPixelTransfer, glPixelMap and glPixelZoom (tables 6.18-6.20); glPushAttrib's GL_PIXEL_MODE_BIT.
 struct PixelTransferState {
     float colorScale[4] = {1, 1, 1, 1}; // GL_RED_SCALE .. GL_ALPHA_SCALE
     float colorBias[4] = {0, 0, 0, 0};
     float depthScale = 1, depthBias = 0;
     int indexShift = 0, indexOffset = 0;
-    bool mapColor = false, mapStencil = false; // accepted and reported; glPixelMap is not implemented
+    bool mapColor = false, mapStencil = false; // GL_MAP_COLOR, GL_MAP_STENCIL: apply `maps`
+    PixelMaps maps;
     float zoomX = 1, zoomY = 1;
 };
 

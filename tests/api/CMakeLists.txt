@@ -71,6 +71,11 @@ add_executable(evaluator_api_test evaluator_test.cpp)
 target_link_libraries(evaluator_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(evaluator_api_test)
 
+# glPixelMap, glGetPixelMap and the pixel-transfer table lookups (GL 1.5 sections 3.6.3-3.6.5).
+add_executable(pixel_map_test pixel_map_test.cpp)
+target_link_libraries(pixel_map_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(pixel_map_test)
+
 # Texture coordinate generation (GL 1.5 section 2.11.4) through the exported API.
 add_executable(texgen_api_test texgen_test.cpp)
 target_link_libraries(texgen_api_test PRIVATE swgl GTest::gtest_main)

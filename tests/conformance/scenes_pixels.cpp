@@ -164,6 +164,63 @@ void drawPixelsDepthBlend(const Canvas& canvas) {
     glDrawPixels(30, 20, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
 }
 
+// glPixelMap through the paths that use it: glDrawPixels with GL_MAP_COLOR (Mesa's draw lookup),
+// glReadPixels with GL_MAP_COLOR drawn back unmapped, colour indices (ubyte and GL_BITMAP) through the
+// I_TO_* maps in glDrawPixels and a colour-index texture. Left out, as swgl does not match Mesa there:
+// glCopyPixels with GL_MAP_COLOR and GL_INDEX_OFFSET on colour indices.
+void pixelMaps(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.2f, 0.2f, 0.2f);
+    const auto rgba = gradientImage(24, 16, 4);
+    glRasterPos2i(4, 4);
+    glDrawPixels(24, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    const float ramp[5] = {0.1f, 0.9f, 0.3f, 0.7f, 0.5f}, fall[4] = {1.0f, 0.6f, 0.35f, 0.0f};
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 5, ramp);
+    glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 4, fall);
+    glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 4, fall);
+    glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 5, ramp);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    glRasterPos2i(32, 4);
+    glDrawPixels(24, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    std::vector<std::uint8_t> read(24 * 16 * 4);
+    glReadPixels(4, 4, 24, 16, GL_RGBA, GL_UNSIGNED_BYTE, read.data());
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glRasterPos2i(88, 4);
+    glDrawPixels(24, 16, GL_RGBA, GL_UNSIGNED_BYTE, read.data());
+
+    const float red[4] = {1, 0, 0.5f, 0.2f}, green[4] = {0, 1, 0.5f, 0.8f}, blue[4] = {0.3f, 0, 1, 0.6f};
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, red);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, green);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 4, blue);
+    std::vector<std::uint8_t> indices(20 * 12);
+    for (std::size_t i = 0; i < indices.size(); ++i)
+        indices[i] = std::uint8_t(i * 7 / 5);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(4, 40);
+    glDrawPixels(20, 12, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, indices.data());
+    glRasterPos2i(30, 40);
+    glPixelZoom(2, 2);
+    glDrawPixels(8, 8, GL_COLOR_INDEX, GL_BITMAP, kGlyphA);
+    glPixelZoom(1, 1);
+
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_COLOR_INDEX, GL_BITMAP, kGlyphB);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0), glVertex2f(60, 40);
+    glTexCoord2f(1, 0), glVertex2f(100, 40);
+    glTexCoord2f(1, 1), glVertex2f(100, 80);
+    glTexCoord2f(0, 1), glVertex2f(60, 80);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+    glDeleteTextures(1, &texture);
+}
+
 const Scene kScenes[] = {
     {"pixels_bitmap_text", bitmapText},
     {"pixels_draw_zoom", drawPixelsZoomed},
@@ -171,6 +228,7 @@ const Scene kScenes[] = {
     {"pixels_copy_region", copyPixelsRegion},
     {"pixels_rasterpos_clipped", rasterPosClipped},
     {"pixels_draw_depth_blend", drawPixelsDepthBlend},
+    {"pixels_maps", pixelMaps},
 };
 
 } // namespace
