@@ -14,6 +14,7 @@ std::vector<Scene> gatherScenes() {
         lightingScenes(),    lightingSpotScenes(), materialScenes(), fogScenes(),      textureScenes(),
         pixelScenes(),
         offsetScenes(),
+        evaluatorScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

@@ -36,5 +36,6 @@ std::span<const Scene> materialScenes();
 std::span<const Scene> fogScenes();
 std::span<const Scene> pixelScenes();
 std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
+std::span<const Scene> evaluatorScenes();
 
 } // namespace conformance
