@@ -1,9 +1,8 @@
 // Texture objects, images, parameters and the texture environment of unit 0 (GL 1.5 sections
 // 3.8.1-3.8.13, 6.1.4). Only GL_TEXTURE_2D: 1D, 3D and cube map targets are GL_INVALID_ENUM here.
 // Deviations, kept simple on purpose: a border of 1 and non-power-of-two sizes are GL_INVALID_VALUE
-// (GL 1.5 without ARB_texture_non_power_of_two; Mesa accepts both), colour sources of type
-// GL_UNSIGNED_BYTE only (other types GL_INVALID_ENUM; colour indices take any type and GL_BITMAP),
-// every internal format stored at 8 bits per channel.
+// (GL 1.5 without ARB_texture_non_power_of_two; Mesa accepts both), every internal format stored at
+// 8 bits per channel (sources of other types are rounded to it).
 
 #include "api/pixel_image.h"
 #include "api/pixel_map.h"
@@ -57,11 +56,27 @@ bool checkImageSize(Context& ctx, GLint level, GLsizei width, GLsizei height, GL
     return true;
 }
 
-// Colour indices come as GL_BITMAP or any component type; colours as GL_UNSIGNED_BYTE only.
+// Colour indices come as GL_BITMAP or any component type; colours as any component type or a packed
+// type of their component count, as glDrawPixels takes them (GL_INVALID_OPERATION for a packed type
+// of another count).
+GLenum sourceError(GLenum format, GLenum type) {
+    if (format != GL_COLOR_INDEX && !findSourceFormat(format)) return GL_INVALID_ENUM;
+    return api::validateDrawFormat(format, type);
+}
+
 bool isReadableSource(GLenum format, GLenum type) {
-    if (format == GL_COLOR_INDEX)
-        return api::validateDrawFormat(format, type) == GL_NO_ERROR;
-    return findSourceFormat(format) && type == GL_UNSIGNED_BYTE;
+    return sourceError(format, type) == GL_NO_ERROR;
+}
+
+// Colours of a type other than unsigned byte go through the glDrawPixels unpacker (RGBA floats, with
+// the same component placement as unpackToRgba) and are rounded to 8 bits, the texel precision.
+std::vector<uint8_t> unpackConvertedRgba(GLsizei width, GLsizei height, GLenum format, GLenum type,
+                                         const void* pixels, const PixelStoreModes& unpack) {
+    const std::vector<float> values = api::unpackImage(pixels, width, height, format, type, unpack).values;
+    std::vector<uint8_t> rgba(values.size());
+    for (size_t i = 0; i < values.size(); ++i)
+        rgba[i] = raster::floatToUnorm8(values[i]);
+    return rgba;
 }
 
 SourceImage unpackIndices(GLsizei width, GLsizei height, GLenum type, const void* pixels,
@@ -81,13 +96,17 @@ Texels unpackAtCallTime(GLsizei width, GLsizei height, GLenum format, GLenum typ
         return std::make_shared<const SourceImage>(
             unpackIndices(width, height, type, pixels, ctx->pixelStore.unpack));
     SourceImage image;
-    image.rgba = unpackToRgba(static_cast<const uint8_t*>(pixels), width, height, *findSourceFormat(format),
-                              ctx->pixelStore.unpack);
+    if (type != GL_UNSIGNED_BYTE)
+        image.rgba = unpackConvertedRgba(width, height, format, type, pixels, ctx->pixelStore.unpack);
+    else
+        image.rgba = unpackToRgba(static_cast<const uint8_t*>(pixels), width, height,
+                                  *findSourceFormat(format), ctx->pixelStore.unpack);
     return std::make_shared<const SourceImage>(std::move(image));
 }
 
 bool checkSourceFormat(Context& ctx, GLenum format, GLenum type) {
-    if (!isReadableSource(format, type)) return setError(ctx, GL_INVALID_ENUM), false;
+    if (const GLenum error = sourceError(format, type); error != GL_NO_ERROR)
+        return setError(ctx, error), false;
     return true;
 }
 

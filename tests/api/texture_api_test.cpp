@@ -162,3 +162,25 @@ TEST_F(TextureApi, DisplayListKeepsTheImageAsCompiled) {
 }
 
 } // namespace
+
+namespace {
+
+// Colour sources of other types than GL_UNSIGNED_BYTE are rounded to 8 bits (piglit's checkerboard
+// textures come as GL_FLOAT); a packed type of another component count is GL_INVALID_OPERATION.
+TEST_F(TextureApi, FloatAndShortSourcesAreRoundedToTexels) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    const float texels[4] = {0.25f, 1.0f, 0.0f, 1.0f};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_FLOAT, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(drawAndRead(3, 3), (std::vector<uint8_t>{64, 255, 0, 255}));
+    const GLushort luminance[1] = {0x8000};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_LUMINANCE, GL_UNSIGNED_SHORT, luminance);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(drawAndRead(3, 3), (std::vector<uint8_t>{128, 128, 128, 255}));
+    const GLushort packed[1] = {0};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, packed);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+}
+
+} // namespace
