@@ -19,6 +19,8 @@ set(SWGL_API_SUPPORT_SOURCES
 set(SWGL_API_ENTRY_POINT_SOURCES
   array_api.cpp
   attrib_api.cpp
+  buffer_api.cpp
+  color_buffer_select_api.cpp
   enable_api.cpp
   evaluator_api.cpp
   fog_api.cpp

@@ -6,6 +6,10 @@
 // issued, so a list replays the vertices even after the arrays change. Not compiling, a draw fills
 // ctx.batch straight from the arrays and flushes it as one primitive batch.
 //
+// With a buffer bound to GL_ARRAY_BUFFER, a pointer command records it with the array and the pointer
+// is an offset into it; with one bound to GL_ELEMENT_ARRAY_BUFFER, draws read their indices from it
+// (GL 1.5 section 2.9).
+//
 // As in Mesa, a draw leaves the current colour, normal, ... untouched (GL 1.5 leaves them undefined for
 // the enabled arrays); glArrayElement sets them, being defined as glColor, glNormal, ... then glVertex.
 
@@ -68,11 +72,13 @@ ArrayBinding& edgeFlagArray(Context& ctx) {
     return ctx.arrays.edgeFlag;
 }
 
-void storePointer(ArrayBinding& binding, GLint size, GLenum type, GLsizei stride, const void* pointer) {
+void storePointer(ArrayBinding& binding, GLint size, GLenum type, GLsizei stride, const void* pointer,
+                  const BufferBinding& buffer) {
     binding.size = size;
     binding.type = type;
     binding.stride = stride;
     binding.pointer = pointer;
+    binding.buffer = buffer;
 }
 
 // Checked in Mesa's order (stride, type, size); on an error nothing changes.
@@ -84,7 +90,7 @@ void setPointer(ArraySelector select, const PointerRule& rule, GLint size, GLenu
         if (std::find(rule.types.begin(), rule.types.end(), type) == rule.types.end())
             return setError(ctx, GL_INVALID_ENUM);
         if (size < rule.minSize || size > rule.maxSize) return setError(ctx, GL_INVALID_VALUE);
-        storePointer(select(ctx), size, type, stride, pointer);
+        storePointer(select(ctx), size, type, stride, pointer, ctx.arrays.arrayBuffer);
     });
 }
 
@@ -93,20 +99,22 @@ void setInterleaved(Context& ctx, const InterleavedLayout& layout, GLsizei strid
     const auto* base = static_cast<const unsigned char*>(pointer);
     const GLsizei effectiveStride = stride != 0 ? stride : layout.stride;
     ClientArrayState& arrays = ctx.arrays;
+    const BufferBinding& buffer = arrays.arrayBuffer;
     arrays.edgeFlag.enabled = false;
     arrays.index.enabled = false;
     arrays.texCoord.enabled = layout.texCoordSize != 0;
     if (arrays.texCoord.enabled)
-        storePointer(arrays.texCoord, layout.texCoordSize, GL_FLOAT, effectiveStride, base);
+        storePointer(arrays.texCoord, layout.texCoordSize, GL_FLOAT, effectiveStride, base, buffer);
     arrays.color.enabled = layout.colorSize != 0;
     if (arrays.color.enabled)
         storePointer(arrays.color, layout.colorSize, layout.colorType, effectiveStride,
-                     base + layout.colorOffset);
+                     base + layout.colorOffset, buffer);
     arrays.normal.enabled = layout.normal;
     if (arrays.normal.enabled)
-        storePointer(arrays.normal, 3, GL_FLOAT, effectiveStride, base + layout.normalOffset);
+        storePointer(arrays.normal, 3, GL_FLOAT, effectiveStride, base + layout.normalOffset, buffer);
     arrays.vertex.enabled = true;
-    storePointer(arrays.vertex, layout.vertexSize, GL_FLOAT, effectiveStride, base + layout.vertexOffset);
+    storePointer(arrays.vertex, layout.vertexSize, GL_FLOAT, effectiveStride, base + layout.vertexOffset,
+                 buffer);
 }
 
 struct PointerQuery {
@@ -207,11 +215,24 @@ template <class Fill> void drawNow(Context& ctx, GLenum mode, const Fill& fill) 
     flushBatch(ctx, mode);
 }
 
+bool isMapped(const BufferBinding& buffer) {
+    return buffer.object && buffer.object->mapped;
+}
+
+// GL 1.5 section 2.9.3: a draw must not read a buffer that is mapped.
+bool readsMappedBuffer(const ClientArrayState& arrays, bool indexed) {
+    for (const ArrayBinding* array :
+         {&arrays.vertex, &arrays.color, &arrays.normal, &arrays.texCoord, &arrays.edgeFlag, &arrays.index})
+        if (array->enabled && isMapped(array->buffer)) return true;
+    return indexed && isMapped(arrays.elementArrayBuffer);
+}
+
 // The shared frame of every draw. `error` is the result of the command's parameter checks: while
-// compiling it is recorded and raised when the list runs, as Mesa does.
-template <class Fill> void draw(GLenum mode, GLenum error, const Fill& fill) {
+// compiling it is recorded and raised when the list runs, as Mesa does. `indexed`: it reads indices.
+template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const Fill& fill) {
     Context* ctx = currentContext();
     if (!ctx) return;
+    if (error == GL_NO_ERROR && readsMappedBuffer(ctx->arrays, indexed)) error = GL_INVALID_OPERATION;
     try {
         if (ctx->lists.compiling()) {
             if (error != GL_NO_ERROR) return submit([error](Context& c) { setError(c, error); });
@@ -240,7 +261,7 @@ GLenum drawElementsError(GLenum mode, GLsizei count, GLenum type) {
 }
 
 void drawArrays(GLenum mode, GLint first, GLsizei count) {
-    draw(mode, drawArraysError(mode, count),
+    draw(mode, drawArraysError(mode, count), false,
          [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
              // A negative first names no elements; Mesa raises no error for it either.
              if (first >= 0)
@@ -248,9 +269,28 @@ void drawArrays(GLenum mode, GLint first, GLsizei count) {
          });
 }
 
+size_t indexBytes(GLenum type) {
+    return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+}
+
+// With a buffer bound to GL_ELEMENT_ARRAY_BUFFER, `indices` is a byte offset into it (section 2.9.2).
+// Indices that would run past the buffer's end draw nothing rather than read beyond it.
+const void* resolveIndices(const ClientArrayState& arrays, GLenum type, GLsizei count, const void* indices) {
+    const BufferBinding& buffer = arrays.elementArrayBuffer;
+    if (!buffer.object) return indices;
+    const auto offset = reinterpret_cast<uintptr_t>(indices);
+    const size_t bytes = indexBytes(type) * static_cast<size_t>(std::max(count, 0));
+    const std::vector<unsigned char>& data = buffer.object->data;
+    if (offset > data.size() || bytes > data.size() - offset) return nullptr;
+    return data.data() + offset;
+}
+
 void drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices, GLenum error) {
-    draw(mode, error, [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
-        if (indices) fetchIndexed(fetcher, current, type, indices, static_cast<size_t>(count), batch);
+    const Context* ctx = currentContext();
+    if (!ctx) return;
+    const void* resolved = resolveIndices(ctx->arrays, type, count, indices);
+    draw(mode, error, true, [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+        if (resolved) fetchIndexed(fetcher, current, type, resolved, static_cast<size_t>(count), batch);
     });
 }
 
@@ -264,7 +304,8 @@ GLenum multiDrawError(GLenum mode, const GLsizei* counts, GLsizei drawCount) {
 }
 
 void multiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawCount) {
-    if (GLenum error = multiDrawError(mode, count, drawCount)) return draw(mode, error, [](auto&...) {});
+    if (GLenum error = multiDrawError(mode, count, drawCount))
+        return draw(mode, error, false, [](auto&...) {});
     if (!first || !count) return;
     for (GLsizei i = 0; i < drawCount; ++i)
         drawArrays(mode, first[i], count[i]);
@@ -274,7 +315,7 @@ void multiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const voi
                        GLsizei drawCount) {
     GLenum error = multiDrawError(mode, count, drawCount);
     if (error == GL_NO_ERROR && !isIndexType(type)) error = GL_INVALID_ENUM;
-    if (error != GL_NO_ERROR) return draw(mode, error, [](auto&...) {});
+    if (error != GL_NO_ERROR) return draw(mode, error, true, [](auto&...) {});
     if (!count || !indices) return;
     for (GLsizei i = 0; i < drawCount; ++i)
         drawElements(mode, count[i], type, indices[i], GL_NO_ERROR);
@@ -305,6 +346,7 @@ void glEdgeFlagPointer(GLsizei stride, const void* pointer) {
         if (stride < 0) return setError(ctx, GL_INVALID_VALUE);
         ctx.arrays.edgeFlag.stride = stride;
         ctx.arrays.edgeFlag.pointer = pointer;
+        ctx.arrays.edgeFlag.buffer = ctx.arrays.arrayBuffer;
     });
 }
 

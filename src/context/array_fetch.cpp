@@ -49,13 +49,14 @@ const ComponentType* findComponentType(GLenum type) {
     return nullptr;
 }
 
-// A disabled array, or an enabled one without a pointer, reads nothing: the attribute keeps its current
-// value. Reading through a null pointer would crash, and GL 1.5 has no buffer object offsets here.
+// A disabled array, or an enabled one without data (a null client pointer, an offset past the end of
+// its buffer), reads nothing: the attribute keeps its current value instead of crashing.
 AttributeSource makeSource(const ArrayBinding& binding, bool normalize, Vec4 fill) {
     AttributeSource source;
     const ComponentType* type = findComponentType(binding.type);
-    if (!binding.enabled || !binding.pointer || !type) return source;
-    source.base = static_cast<const unsigned char*>(binding.pointer);
+    if (!binding.enabled || !type) return source;
+    source.base = resolveArrayPointer(binding.buffer, binding.pointer);
+    if (!source.base) return source;
     source.size = binding.size;
     source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : type->bytes * binding.size;
     source.fill = fill;
@@ -65,8 +66,9 @@ AttributeSource makeSource(const ArrayBinding& binding, bool normalize, Vec4 fil
 
 AttributeSource makeEdgeFlagSource(const ArrayBinding& binding) {
     AttributeSource source;
-    if (!binding.enabled || !binding.pointer) return source;
-    source.base = static_cast<const unsigned char*>(binding.pointer);
+    if (!binding.enabled) return source;
+    source.base = resolveArrayPointer(binding.buffer, binding.pointer);
+    if (!source.base) return source;
     source.size = 1;
     source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : sizeof(GLboolean);
     source.read = readEdgeFlag;

@@ -3,6 +3,7 @@
 // and the state derived for drawing. Entry points reach it through currentContext() (current.h).
 
 #include "context/attrib_stack.h"
+#include "context/buffer_objects.h"
 #include "context/client_arrays.h"
 #include "context/display_list.h"
 #include "context/framebuffer.h"
@@ -60,6 +61,8 @@ struct Context : AttribGroups {
     AttribStack attribStack; // glPushAttrib / glPushClientAttrib (attrib_stack.h)
     TextureObjects textures;
     EvaluatorMaps evalMaps; // glMap1 / glMap2; no attribute group saves them (evaluators.h)
+    // Buffer objects (GL 1.5 section 2.9); a shared_ptr so contexts that share objects can hold one table.
+    std::shared_ptr<BufferObjects> buffers = std::make_shared<BufferObjects>();
 
     // --- glBegin/glEnd in progress ---
     bool insideBeginEnd = false;
@@ -89,7 +92,9 @@ void setError(Context& ctx, GLenum error);
 void trackColorMaterial(Context& ctx);
 
 // The first binding of a context to a surface sets the viewport and scissor box to the surface's size
-// (GL 1.5 section 2.11.1); later bindings keep them, as Mesa does. For OSMesa, GLX and EGL alike.
+// (GL 1.5 section 2.11.1), and the draw and read buffers to GL_BACK or GL_FRONT by whether the surface
+// (already in drawSurface) is double-buffered; later bindings keep them, as Mesa does. For OSMesa, GLX
+// and EGL alike.
 void initializeViewportOnce(Context& ctx, int surfaceWidth, int surfaceHeight);
 
 // Brings ctx.pipeline up to date with the state (validate.cpp).

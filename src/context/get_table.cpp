@@ -104,6 +104,16 @@ const GetRow kRows[] = {
     {GL_TEXTURE_COORD_ARRAY_TYPE, kE, 1, [](Context& c, double* v) { readArray(c.arrays.texCoord, 1, v); }},
     {GL_TEXTURE_COORD_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.texCoord, 2, v); }},
     {GL_EDGE_FLAG_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.edgeFlag, 2, v); }},
+    // --- buffer object bindings (table 6.8) ---
+    {GL_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.arrayBuffer.name; }},
+    {GL_ELEMENT_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.elementArrayBuffer.name; }},
+    {GL_VERTEX_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.vertex.buffer.name; }},
+    {GL_NORMAL_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.normal.buffer.name; }},
+    {GL_COLOR_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.color.buffer.name; }},
+    {GL_INDEX_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.index.buffer.name; }},
+    {GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, kI, 1,
+     [](Context& c, double* v) { *v = c.arrays.texCoord.buffer.name; }},
+    {GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.edgeFlag.buffer.name; }},
     {GL_CLIENT_ACTIVE_TEXTURE, kE, 1, [](Context&, double* v) { v[0] = GL_TEXTURE0; }},
     {GL_ACTIVE_TEXTURE, kE, 1, [](Context&, double* v) { v[0] = GL_TEXTURE0; }},
     // --- transformation (table 6.8) ---
@@ -191,8 +201,8 @@ const GetRow kRows[] = {
     {GL_BLEND_COLOR, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.colorBuffer.blendColor[i]; }},
     {GL_LOGIC_OP_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.logicOp; }},
     {GL_TEXTURE_BINDING_2D, kI, 1, [](Context& c, double* v) { v[0] = c.texture.binding2D; }},
-    {GL_DRAW_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
-    {GL_READ_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
+    {GL_DRAW_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.drawBuffer; }},
+    {GL_READ_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.readBuffer; }},
     // --- pixel store (table 6.17) ---
     {GL_UNPACK_SWAP_BYTES, kB, 1, [](Context& c, double* v) { readStoreModes(c.pixelStore.unpack, 0, v); }},
     {GL_UNPACK_LSB_FIRST, kB, 1, [](Context& c, double* v) { readStoreModes(c.pixelStore.unpack, 1, v); }},
@@ -262,7 +272,8 @@ const GetRow kRows[] = {
     // --- framebuffer dependent values (table 6.30) ---
     {GL_RGBA_MODE, kB, 1, [](Context&, double* v) { v[0] = 1; }},
     {GL_INDEX_MODE, kB, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_DOUBLEBUFFER, kB, 1, [](Context&, double* v) { v[0] = 0; }},
+    {GL_DOUBLEBUFFER, kB, 1,
+     [](Context& c, double* v) { v[0] = c.drawSurface && c.drawSurface->doubleBuffered(); }},
     {GL_STEREO, kB, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_AUX_BUFFERS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_SAMPLE_BUFFERS, kI, 1, [](Context&, double* v) { v[0] = 0; }},

@@ -28,6 +28,11 @@ add_executable(arrays_api_test arrays_test.cpp)
 target_link_libraries(arrays_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(arrays_api_test)
 
+# Buffer objects (GL 1.5 section 2.9) and arrays read through them.
+add_executable(buffer_object_api_test buffer_object_test.cpp)
+target_link_libraries(buffer_object_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(buffer_object_api_test)
+
 # State queries, errors and glReadPixels through libswgl, one OSMesa context per test.
 find_package(Threads REQUIRED)
 foreach(get_test state_test errors_test readpixels_test)

@@ -89,12 +89,12 @@ add_test(NAME conformance.compare
 set_tests_properties(conformance.compare PROPERTIES
   FIXTURES_REQUIRED "${CONFORMANCE_ALL_FIXTURES}" FIXTURES_SETUP conformance_verdicts)
 
-# The same mesh drawn through immediate mode, arrays, elements and a display list must give the same
-# bytes: these paths share everything after vertex fetch.
+# The same mesh drawn through immediate mode, arrays, elements, a display list and buffer objects must
+# give the same bytes: these paths share everything after vertex fetch.
 set(CONFORMANCE_SAME_MESH
   --scene mesh_immediate --scene mesh_array_element --scene mesh_draw_arrays --scene mesh_elements_ubyte
   --scene mesh_elements_ushort --scene mesh_elements_uint --scene mesh_interleaved
-  --scene mesh_display_list)
+  --scene mesh_display_list --scene mesh_buffer_elements --scene mesh_buffer_interleaved)
 foreach(renderer llvmpipe swgl)
   add_test(NAME conformance.same_mesh_all_paths.${renderer}
     COMMAND conformance_compare identical --dir ${CONFORMANCE_IMAGES}/${renderer} ${CONFORMANCE_SAME_MESH})

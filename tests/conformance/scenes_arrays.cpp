@@ -1,10 +1,12 @@
 // One mesh drawn through every vertex path: immediate mode, glArrayElement, glDrawArrays,
-// glDrawElements with each index type, glInterleavedArrays and a display list. All must give the same
-// image (a CTest test compares them byte for byte), and each is also compared with Mesa.
+// glDrawElements with each index type, glInterleavedArrays, a display list and buffer objects. All
+// must give the same image (a CTest test compares them byte for byte), and each is also compared with
+// Mesa.
 #include "scene_helpers.h"
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace conformance {
@@ -137,6 +139,61 @@ void meshDisplayList(const Canvas& canvas) {
     glDeleteLists(list, 1);
 }
 
+// A buffer object bound to `target` holding `bytes` bytes of `data`; deleted by the caller.
+GLuint makeBuffer(GLenum target, const void* data, std::size_t bytes) {
+    GLuint name = 0;
+    glGenBuffers(1, &name);
+    glBindBuffer(target, name);
+    glBufferData(target, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+    return name;
+}
+
+// Separate arrays at offsets into one buffer object, GL_UNSIGNED_SHORT indices from another.
+void meshBufferElements(const Canvas& canvas) {
+    setUpView(canvas);
+    const Mesh& m = mesh();
+    const std::size_t colourBytes = m.colours.size() * sizeof(float);
+    const std::size_t positionBytes = m.positions.size() * sizeof(float);
+    const GLuint vertices = makeBuffer(GL_ARRAY_BUFFER, nullptr, colourBytes + positionBytes);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(colourBytes), m.colours.data());
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(colourBytes), GLsizeiptr(positionBytes), m.positions.data());
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glColorPointer(3, GL_FLOAT, 0, nullptr);
+    glVertexPointer(3, GL_FLOAT, 0, reinterpret_cast<const void*>(colourBytes));
+    glBindBuffer(GL_ARRAY_BUFFER, 0); // the arrays keep the buffer they were given with
+    const std::vector<std::uint16_t> indices(m.triangleIndices.begin(), m.triangleIndices.end());
+    const GLuint elements =
+        makeBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(std::uint16_t));
+    glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_SHORT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDeleteBuffers(1, &vertices);
+    glDeleteBuffers(1, &elements);
+}
+
+// glInterleavedArrays at an offset into a buffer filled through glMapBuffer; GL_UNSIGNED_INT indices
+// after a leading pad in the element buffer.
+void meshBufferInterleaved(const Canvas& canvas) {
+    setUpView(canvas);
+    const Mesh& m = mesh();
+    constexpr std::size_t kPad = 16;
+    const std::size_t interleavedBytes = m.interleaved.size() * sizeof(float);
+    const GLuint vertices = makeBuffer(GL_ARRAY_BUFFER, nullptr, kPad + interleavedBytes);
+    auto* mapped = static_cast<unsigned char*>(glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY));
+    if (mapped) std::memcpy(mapped + kPad, m.interleaved.data(), interleavedBytes);
+    glUnmapBuffer(GL_ARRAY_BUFFER);
+    glInterleavedArrays(GL_C3F_V3F, 0, reinterpret_cast<const void*>(kPad));
+    const std::size_t indexBytes = m.triangleIndices.size() * sizeof(std::uint32_t);
+    const GLuint elements = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, nullptr, kPad + indexBytes);
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, kPad, GLsizeiptr(indexBytes), m.triangleIndices.data());
+    glDrawElements(GL_TRIANGLES, GLsizei(m.triangleIndices.size()), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(kPad));
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDeleteBuffers(1, &vertices);
+    glDeleteBuffers(1, &elements);
+}
+
 constexpr Scene kScenes[] = {
     {"mesh_immediate", meshImmediate},
     {"mesh_array_element", meshArrayElement},
@@ -146,6 +203,8 @@ constexpr Scene kScenes[] = {
     {"mesh_elements_uint", meshElements<std::uint32_t, GL_UNSIGNED_INT>},
     {"mesh_interleaved", meshInterleaved},
     {"mesh_display_list", meshDisplayList},
+    {"mesh_buffer_elements", meshBufferElements},
+    {"mesh_buffer_interleaved", meshBufferInterleaved},
 };
 
 } // namespace
