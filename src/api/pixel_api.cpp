@@ -14,6 +14,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -155,6 +156,7 @@ struct ReadRequest {
     const PackedType* packed;
     const PixelMaps* colorMaps;   // GL_MAP_COLOR on: the RGBA to RGBA lookup (section 3.6.5)
     const PixelMaps* stencilMaps; // GL_MAP_STENCIL on: the stencil index lookup
+    bool luminanceIsRed;          // glGetTexImage: L = R (section 6.1.4), not R + G + B
 };
 
 // One framebuffer pixel's colour on its way out.
@@ -178,7 +180,7 @@ PixelColor pixelColor(const uint8_t* bytes, const PixelMaps* colorMaps) {
     return color;
 }
 
-Component colorComponent(const PixelColor& color, Source source) {
+Component colorComponent(const PixelColor& color, Source source, bool luminanceIsRed) {
     switch (source) {
     case Source::Red:
         return color.rgba[0];
@@ -191,6 +193,7 @@ Component colorComponent(const PixelColor& color, Source source) {
     default:
         break;
     }
+    if (luminanceIsRed) return color.rgba[0];
     // GL 1.5 section 4.3.2: luminance is R + G + B, clamped to [0, 1].
     const float sum = std::min(1.0f, color.rgba[0].asFloat + color.rgba[1].asFloat + color.rgba[2].asFloat);
     return {sum, sum, color.rgba[0].mapped};
@@ -206,7 +209,7 @@ void writePackedPixel(const ReadRequest& request, const PixelColor& color, uint8
     for (int i = 0; i < packed.count; ++i) {
         const double maximum = double((1u << packed.bits[i]) - 1);
         const auto component =
-            uint32_t(scaledComponent(colorComponent(color, request.format->sources[i]), maximum));
+            uint32_t(scaledComponent(colorComponent(color, request.format->sources[i], request.luminanceIsRed), maximum));
         value |= component << packed.shifts[i];
     }
     if (packed.bytes == 1)
@@ -221,17 +224,28 @@ uint32_t stencilValue(const ReadRequest& request, uint8_t stored) {
     return request.stencilMaps ? uint32_t(mapStencilIndex(*request.stencilMaps, stored)) : stored;
 }
 
-void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y, uint8_t* destination,
-                bool swapBytes) {
-    uint8_t rgba[4];
-    std::memcpy(rgba, fb.colorRow(y) + 4 * x, 4);
-    if (fb.alphaBits() == 0) rgba[3] = 255; // an RGB surface stores no alpha: it reads as 1
+// A pixel of colour formats only (packed or not), from RGBA8.
+void writeColorPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* destination, bool swapBytes) {
     const PixelColor color = pixelColor(rgba, request.colorMaps);
     if (request.packed) {
         writePackedPixel(request, color, destination);
         if (swapBytes) swapElementBytes(destination, request.packed->bytes);
         return;
     }
+    for (int i = 0; i < request.format->count; ++i) {
+        uint8_t* element = destination + i * request.type->bytes;
+        request.type->color(element, colorComponent(color, request.format->sources[i], request.luminanceIsRed));
+        if (swapBytes) swapElementBytes(element, request.type->bytes);
+    }
+}
+
+void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y, uint8_t* destination,
+                bool swapBytes) {
+    uint8_t rgba[4];
+    std::memcpy(rgba, fb.colorRow(y) + 4 * x, 4);
+    if (fb.alphaBits() == 0) rgba[3] = 255; // an RGB surface stores no alpha: it reads as 1
+    if (request.packed) return writeColorPixel(request, rgba, destination, swapBytes);
+    const PixelColor color = pixelColor(rgba, request.colorMaps);
     const PixelType& type = *request.type;
     for (int i = 0; i < request.format->count; ++i) {
         uint8_t* element = destination + i * type.bytes;
@@ -241,7 +255,7 @@ void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y,
         else if (source == Source::Stencil)
             type.stencil(element, stencilValue(request, fb.stencilRow(y)[x]));
         else
-            type.color(element, colorComponent(color, source));
+            type.color(element, colorComponent(color, source, request.luminanceIsRed));
         if (swapBytes) swapElementBytes(element, type.bytes);
     }
 }
@@ -280,6 +294,35 @@ void readRectangle(Context& ctx, const ReadRequest& request, int x, int y, int w
             const int fbX = x + i;
             if (fbX < 0 || fbX >= fb.width()) continue;
             writePixel(request, fb, fbX, fbY, row + i * layout.pixelBytes, modes.swapBytes);
+        }
+    }
+}
+
+// GL 1.5 table 6.1: glGetTexImage returns luminance and intensity as red, the other components
+// 0 (alpha 1) unless the base format has them; the stored texel has them expanded (texture_objects.h).
+std::array<uint8_t, 4> returnedTexel(swgl::raster::TextureBaseFormat base, const uint8_t* stored) {
+    using swgl::raster::TextureBaseFormat;
+    switch (base) {
+    case TextureBaseFormat::Luminance:
+    case TextureBaseFormat::Intensity:
+        return {stored[0], 0, 0, 255};
+    case TextureBaseFormat::LuminanceAlpha:
+        return {stored[0], 0, 0, stored[3]};
+    default:
+        return {stored[0], stored[1], stored[2], stored[3]};
+    }
+}
+
+// glGetTexImage: the RGBA8 texels of a texture image, packed as glReadPixels packs colours.
+void packTexels(const PixelStoreModes& modes, const ReadRequest& request, const TextureImage& image,
+                uint8_t* pixels) {
+    const PackLayout layout = packLayout(modes, request, image.width);
+    for (int j = 0; j < image.height; ++j) {
+        uint8_t* row = pixels + layout.firstByte + j * layout.rowBytes;
+        for (int i = 0; i < image.width; ++i) {
+            const uint8_t* stored = &image.texels[(size_t(j) * size_t(image.width) + size_t(i)) * 4];
+            const std::array<uint8_t, 4> texel = returnedTexel(image.baseFormat, stored);
+            writeColorPixel(request, texel.data(), row + i * layout.pixelBytes, modes.swapBytes);
         }
     }
 }
@@ -332,6 +375,26 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
         if (ctx.pixelTransfer.mapColor) request.colorMaps = &ctx.pixelTransfer.maps;
         if (ctx.pixelTransfer.mapStencil) request.stencilMaps = &ctx.pixelTransfer.maps;
         readRectangle(ctx, request, x, y, width, height, static_cast<uint8_t*>(pixels));
+    });
+}
+
+// GL 1.5 section 6.1.4: the image at `level` of the bound 2D texture, packed with the pack modes;
+// colour formats only (a colour texture has no depth or stencil: GL_INVALID_OPERATION). Not compiled.
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+    runNowVoid([=](Context& ctx) {
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE);
+        ReadRequest request{};
+        if (GLenum error = validateRead(ctx, 0, 0, format, type, request); error != GL_NO_ERROR)
+            return setError(ctx, error);
+        const Source first = request.format->sources[0];
+        if (first == Source::Depth || first == Source::Stencil) return setError(ctx, GL_INVALID_OPERATION);
+        const TextureObject* texture = ctx.textures.find(ctx.texture.binding2D);
+        if (!pixels || !texture || !texture->levels[level].defined()) return;
+        request.luminanceIsRed = true;
+        if (ctx.pixelTransfer.mapColor) request.colorMaps = &ctx.pixelTransfer.maps;
+        packTexels(ctx.pixelStore.pack, request, texture->levels[level], static_cast<uint8_t*>(pixels));
     });
 }
 

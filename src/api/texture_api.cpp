@@ -170,6 +170,55 @@ void texSubImage2D(Context& ctx, GLenum target, GLint level, GLint x, GLint y, G
     ctx.dirty |= kDirtyTexture;
 }
 
+// GL 1.5 section 3.8.2: the framebuffer rectangle as RGBA8 colours, row 0 first, as glCopyPixels
+// reads it (an RGB surface's alpha is 1); pixels outside the framebuffer read as 0.
+SourceImage readFramebuffer(const Context& ctx, int x, int y, int width, int height) {
+    SourceImage image;
+    image.rgba.assign(size_t(width) * size_t(height) * 4, 0);
+    const Framebuffer* fb = ctx.drawSurface;
+    if (!fb) return image;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const int fbX = x + i, fbY = y + j;
+            if (fbX < 0 || fbY < 0 || fbX >= fb->width() || fbY >= fb->height()) continue;
+            uint8_t* out = &image.rgba[(size_t(j) * size_t(width) + size_t(i)) * 4];
+            std::copy_n(fb->colorRow(fbY) + size_t(fbX) * 4, 4, out);
+            if (fb->alphaBits() == 0) out[3] = 255;
+        }
+    return image;
+}
+
+void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y,
+                    GLsizei width, GLsizei height, GLint border) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+    const raster::TextureBaseFormat* base = findBaseFormat(internalFormat);
+    if (!base) return setError(ctx, GL_INVALID_VALUE);
+    if (!checkImageSize(ctx, level, width, height, border)) return;
+    TextureImage& image = boundTexture(ctx).levels[level];
+    image.width = width;
+    image.height = height;
+    image.internalFormat = internalFormat;
+    image.baseFormat = *base;
+    image.texels.assign(size_t(width) * size_t(height) * 4, 0);
+    const SourceImage source = readFramebuffer(ctx, x, y, width, height);
+    if (width > 0 && height > 0) storeTexels(image, 0, 0, width, height, transferredTexels(ctx, source).data());
+    ctx.dirty |= kDirtyTexture;
+}
+
+void copyTexSubImage2D(Context& ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                       GLsizei width, GLsizei height) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+    TextureImage& image = boundTexture(ctx).levels[level];
+    if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
+    const bool inside = xoffset >= 0 && yoffset >= 0 && width >= 0 && height >= 0 &&
+                        width <= image.width - xoffset && height <= image.height - yoffset;
+    if (!inside) return setError(ctx, GL_INVALID_VALUE);
+    if (width == 0 || height == 0) return;
+    const SourceImage source = readFramebuffer(ctx, x, y, width, height);
+    storeTexels(image, xoffset, yoffset, width, height, transferredTexels(ctx, source).data());
+    ctx.dirty |= kDirtyTexture;
+}
+
 } // namespace
 
 extern "C" {
@@ -228,6 +277,17 @@ void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, G
     submit([=](Context& ctx) {
         texSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, rgba);
     });
+}
+
+// Compiled into display lists; the framebuffer is read when the command runs.
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
+                      GLsizei height, GLint border) {
+    submit([=](Context& ctx) { copyTexImage2D(ctx, target, level, internalFormat, x, y, width, height, border); });
+}
+
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                         GLsizei width, GLsizei height) {
+    submit([=](Context& ctx) { copyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height); });
 }
 
 } // extern "C"

@@ -85,3 +85,8 @@ gtest_discover_tests(pixel_map_test)
 add_executable(texgen_api_test texgen_test.cpp)
 target_link_libraries(texgen_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(texgen_api_test)
+
+# glCopyTexImage2D, glCopyTexSubImage2D and glGetTexImage (GL 1.5 sections 3.8.2, 6.1.4).
+add_executable(copy_texture_test copy_texture_test.cpp)
+target_link_libraries(copy_texture_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(copy_texture_test)
