@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace swgl::test {
 namespace {
@@ -128,6 +129,24 @@ TEST_F(PixelRectTest, WindowPosSetsWindowCoordinatesDirectly) {
     EXPECT_FLOAT_EQ(position[0], -5.0f);
     EXPECT_FLOAT_EQ(position[1], 100.0f);
     EXPECT_FLOAT_EQ(position[2], 0.4f);
+}
+
+// ARB_window_pos: listed, and its names are the GL 1.4 commands.
+TEST_F(PixelRectTest, ArbWindowPosNamesAreTheSameCommands) {
+    const auto* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+    EXPECT_NE(std::strstr(extensions, "GL_ARB_window_pos "), nullptr);
+    glDepthRange(0.2, 0.6);
+    glWindowPos3fARB(7, 9, 0.5f);
+    auto position = rasterPosition();
+    EXPECT_FLOAT_EQ(position[0], 7.0f);
+    EXPECT_FLOAT_EQ(position[1], 9.0f);
+    EXPECT_FLOAT_EQ(position[2], 0.4f);
+    const GLshort xy[2] = {3, 4};
+    glWindowPos2svARB(xy);
+    position = rasterPosition();
+    EXPECT_FLOAT_EQ(position[0], 3.0f);
+    EXPECT_FLOAT_EQ(position[1], 4.0f);
+    EXPECT_FLOAT_EQ(position[2], 0.2f);
 }
 
 TEST_F(PixelRectTest, BitmapDrawsSetBitsAndAdvances) {
