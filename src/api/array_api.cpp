@@ -403,4 +403,36 @@ void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const v
     multiDrawElements(mode, count, type, indices, drawcount);
 }
 
+// ---------------------------------------------------------------- EXT_vertex_array names
+// The GL 1.1 commands under the extension's names. The pointer commands' `count` (how many elements
+// the application has stored) is ignored, as Mesa 22 ignores it: draws read what they index.
+
+void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* pointer) {
+    glVertexPointer(size, type, stride, pointer);
+}
+void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* pointer) {
+    glNormalPointer(type, stride, pointer);
+}
+void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* pointer) {
+    glColorPointer(size, type, stride, pointer);
+}
+void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei, const void* pointer) {
+    glIndexPointer(type, stride, pointer);
+}
+void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei, const void* pointer) {
+    glTexCoordPointer(size, type, stride, pointer);
+}
+void glEdgeFlagPointerEXT(GLsizei stride, GLsizei, const GLboolean* pointer) {
+    glEdgeFlagPointer(stride, pointer);
+}
+void glGetPointervEXT(GLenum pname, void** params) {
+    glGetPointerv(pname, params);
+}
+void glArrayElementEXT(GLint i) {
+    glArrayElement(i);
+}
+void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) {
+    glDrawArrays(mode, first, count);
+}
+
 } // extern "C"

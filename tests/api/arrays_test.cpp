@@ -261,6 +261,47 @@ TEST_F(ArraysTest, GetPointervReturnsEachArraysPointer) {
     EXPECT_EQ(untouched, nullptr);
 }
 
+// EXT_vertex_array: listed, and its names are the GL 1.1 commands (the pointers' count is ignored).
+TEST_F(ArraysTest, ExtVertexArrayNamesAreTheSameCommands) {
+    const auto* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+    EXPECT_NE(std::strstr(extensions, "GL_EXT_vertex_array "), nullptr);
+    static const char data[64] = {};
+    glNormalPointerEXT(GL_FLOAT, 0, 4, data + 2);
+    glIndexPointerEXT(GL_INT, 0, 4, data + 4);
+    glTexCoordPointerEXT(2, GL_FLOAT, 0, 4, data + 5);
+    glEdgeFlagPointerEXT(0, 4, reinterpret_cast<const GLboolean*>(data + 6));
+    void* pointer = nullptr;
+    glGetPointervEXT(GL_EDGE_FLAG_ARRAY_POINTER, &pointer);
+    EXPECT_EQ(pointer, data + 6);
+    EXPECT_EQ(pointerOf(GL_NORMAL_ARRAY_POINTER), data + 2);
+    EXPECT_EQ(pointerOf(GL_INDEX_ARRAY_POINTER), data + 4);
+    EXPECT_EQ(pointerOf(GL_TEXTURE_COORD_ARRAY_POINTER), data + 5);
+    glVertexPointerEXT(5, GL_FLOAT, 0, 4, data); // errors as glVertexPointer's
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+
+    const std::vector<uint8_t> immediate = renderImmediate();
+    const std::vector<MeshVertex> vertices = unrolled(mesh_);
+    const std::vector<float> positions = gatherPositions(vertices), colors = gatherColors(vertices);
+    const auto count = static_cast<GLsizei>(vertices.size());
+    const std::vector<uint8_t> drawn = render([&] {
+        glVertexPointerEXT(3, GL_FLOAT, 0, count, positions.data());
+        glColorPointerEXT(4, GL_FLOAT, 0, count, colors.data());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glDrawArraysEXT(GL_TRIANGLES, 0, count);
+    });
+    EXPECT_EQ(differingBytes(drawn, immediate), 0);
+    const std::vector<uint8_t> elements = render([&] {
+        glBegin(GL_TRIANGLES);
+        for (GLint i = 0; i < count; ++i)
+            glArrayElementEXT(i);
+        glEnd();
+    });
+    EXPECT_EQ(differingBytes(elements, immediate), 0);
+    EXPECT_GT(coveredPixels(immediate), 300);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST_F(ArraysTest, PointerStateIsNotCompiledIntoLists) {
     static const float first[4] = {}, second[4] = {};
     glVertexPointer(2, GL_FLOAT, 0, first);
