@@ -3,4 +3,12 @@
 # One thread or several must give the same pixels (src/raster/parallel_raster.h).
 add_test(NAME stress.threads_identical
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:swgl_bench> -DLIB_DIR=${SWGL_LIB_DIR}
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.cmake)
+          -DVARIABLE=SWGL_THREADS "-DVALUES=1;3"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/renders_identical.cmake)
+
+# The SSE2 and the AVX2 span paths must give the same pixels (src/raster/simple_span.h). On a CPU
+# without AVX2 both renders take the SSE2 path and the test checks nothing more than determinism.
+add_test(NAME stress.simd_identical
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:swgl_bench> -DLIB_DIR=${SWGL_LIB_DIR}
+          -DVARIABLE=SWGL_SIMD "-DVALUES=sse2;auto"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/simd -P ${CMAKE_CURRENT_SOURCE_DIR}/renders_identical.cmake)
