@@ -38,6 +38,9 @@ void initializeViewportOnce(Context& ctx, int surfaceWidth, int surfaceHeight) {
     ctx.scissor.width = surfaceWidth;
     ctx.scissor.height = surfaceHeight;
     ctx.viewportInitialized = true;
+    // GL 1.5 sections 4.2.1, 4.3.2: GL_BACK when the surface is double-buffered, else GL_FRONT.
+    const bool doubleBuffered = ctx.drawSurface && ctx.drawSurface->doubleBuffered();
+    ctx.colorBuffer.drawBuffer = ctx.pixelTransfer.readBuffer = doubleBuffered ? GL_BACK : GL_FRONT;
     ctx.dirty |= kDirtyViewport | kDirtyRaster;
 }
 

@@ -92,7 +92,9 @@ void setError(Context& ctx, GLenum error);
 void trackColorMaterial(Context& ctx);
 
 // The first binding of a context to a surface sets the viewport and scissor box to the surface's size
-// (GL 1.5 section 2.11.1); later bindings keep them, as Mesa does. For OSMesa, GLX and EGL alike.
+// (GL 1.5 section 2.11.1), and the draw and read buffers to GL_BACK or GL_FRONT by whether the surface
+// (already in drawSurface) is double-buffered; later bindings keep them, as Mesa does. For OSMesa, GLX
+// and EGL alike.
 void initializeViewportOnce(Context& ctx, int surfaceWidth, int surfaceHeight);
 
 // Brings ctx.pipeline up to date with the state (validate.cpp).

@@ -201,8 +201,8 @@ const GetRow kRows[] = {
     {GL_BLEND_COLOR, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.colorBuffer.blendColor[i]; }},
     {GL_LOGIC_OP_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.logicOp; }},
     {GL_TEXTURE_BINDING_2D, kI, 1, [](Context& c, double* v) { v[0] = c.texture.binding2D; }},
-    {GL_DRAW_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
-    {GL_READ_BUFFER, kE, 1, [](Context&, double* v) { v[0] = GL_FRONT; }},
+    {GL_DRAW_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.drawBuffer; }},
+    {GL_READ_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.readBuffer; }},
     // --- pixel store (table 6.17) ---
     {GL_UNPACK_SWAP_BYTES, kB, 1, [](Context& c, double* v) { readStoreModes(c.pixelStore.unpack, 0, v); }},
     {GL_UNPACK_LSB_FIRST, kB, 1, [](Context& c, double* v) { readStoreModes(c.pixelStore.unpack, 1, v); }},
@@ -272,7 +272,8 @@ const GetRow kRows[] = {
     // --- framebuffer dependent values (table 6.30) ---
     {GL_RGBA_MODE, kB, 1, [](Context&, double* v) { v[0] = 1; }},
     {GL_INDEX_MODE, kB, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_DOUBLEBUFFER, kB, 1, [](Context&, double* v) { v[0] = 0; }},
+    {GL_DOUBLEBUFFER, kB, 1,
+     [](Context& c, double* v) { v[0] = c.drawSurface && c.drawSurface->doubleBuffered(); }},
     {GL_STEREO, kB, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_AUX_BUFFERS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
     {GL_SAMPLE_BUFFERS, kI, 1, [](Context&, double* v) { v[0] = 0; }},

@@ -64,6 +64,7 @@ struct ColorBufferState {
     GLenum blendEquationRGB = GL_FUNC_ADD, blendEquationAlpha = GL_FUNC_ADD;
     Vec4 blendColor{0, 0, 0, 0}; // stored unclamped, as GL 1.4 glGet reports it; clamped when used
     GLenum logicOp = GL_COPY;
+    GLenum drawBuffer = GL_FRONT; // set to GL_BACK at the first binding to a double-buffered surface
 };
 
 struct StencilState {
@@ -201,6 +202,7 @@ struct PixelTransferState {
     bool mapColor = false, mapStencil = false; // GL_MAP_COLOR, GL_MAP_STENCIL: apply `maps`
     PixelMaps maps;
     float zoomX = 1, zoomY = 1;
+    GLenum readBuffer = GL_FRONT; // GL_READ_BUFFER belongs to GL_PIXEL_MODE_BIT (table 6.19)
 };
 
 // The server state groups glPushAttrib saves, as one struct: the Context is one, and so is each entry

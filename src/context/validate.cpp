@@ -48,6 +48,7 @@ void deriveRasterState(const Context& ctx, raster::RasterState& raster) {
     raster.depthFunc = toCompareFunc(ctx.depth.func);
     raster.depthWrite = ctx.depth.writeMask;
     std::copy_n(ctx.colorBuffer.writeMask, 4, raster.colorWrite);
+    if (ctx.colorBuffer.drawBuffer == GL_NONE) std::fill_n(raster.colorWrite, 4, false); // no colour buffer
     raster.scissorTest = ctx.scissor.test;
     raster.scissor = {ctx.scissor.x, ctx.scissor.y, ctx.scissor.width, ctx.scissor.height};
     raster.flatShading = ctx.lighting.shadeModel == GL_FLAT;

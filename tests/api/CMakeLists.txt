@@ -90,3 +90,8 @@ gtest_discover_tests(texgen_api_test)
 add_executable(copy_texture_test copy_texture_test.cpp)
 target_link_libraries(copy_texture_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(copy_texture_test)
+
+# glDrawBuffer / glReadBuffer (GL 1.5 sections 4.2.1, 4.3.2) on OSMesa.
+add_executable(color_buffer_select_test color_buffer_select_test.cpp)
+target_link_libraries(color_buffer_select_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(color_buffer_select_test)

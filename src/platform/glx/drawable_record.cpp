@@ -29,6 +29,7 @@ void DrawableRecord::reallocate(int width, int height) {
     framebuffer_ =
         std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
     framebuffer_->setAlphaBits(config->alphaBits);
+    framebuffer_->setDoubleBuffered(config->doubleBuffer);
     for (context::Context* gl : boundContexts_) {
         gl->drawSurface = framebuffer_.get();
         gl->dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;

@@ -60,6 +60,7 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
         framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
     const bool hasAlpha = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
     framebuffer->setAlphaBits(hasAlpha ? 8 : 0);
+    framebuffer->setBackIsFront(true); // Mesa's OSMesa takes GL_BACK for its one buffer (measured)
     userBuffer = buffer;
     userType = type;
     width = newWidth;
