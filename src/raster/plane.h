@@ -5,6 +5,10 @@
 
 #include "raster/raster.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace swgl::raster {
 
 struct Plane {
@@ -42,6 +46,34 @@ inline Plane makePlane(const TriangleGradients& g, float a0, float a1, float a2)
     p.dady = (da20 * g.dx01 - g.dx20 * da01) * g.invArea;
     p.a0 = a0 - (p.dadx * g.x0Centre + p.dady * g.y0Centre);
     return p;
+}
+
+// Four planes at once, for attributes i = 0..3 with corner values a0[i], a1[i], a2[i]: each lane
+// computes what makePlane computes, in the same order (no fused multiply-add), so the planes are the
+// same bits; triangle setup spends a quarter of the instructions on the colours.
+inline void makeFourPlanes(const TriangleGradients& g, const float* a0, const float* a1, const float* a2,
+                           Plane* out) {
+#if defined(__SSE2__)
+    const __m128 corner0 = _mm_loadu_ps(a0);
+    const __m128 da01 = _mm_sub_ps(corner0, _mm_loadu_ps(a1));
+    const __m128 da20 = _mm_sub_ps(_mm_loadu_ps(a2), corner0);
+    const __m128 invArea = _mm_set1_ps(g.invArea);
+    const __m128 dadx = _mm_mul_ps(
+        _mm_sub_ps(_mm_mul_ps(da01, _mm_set1_ps(g.dy20)), _mm_mul_ps(_mm_set1_ps(g.dy01), da20)), invArea);
+    const __m128 dady = _mm_mul_ps(
+        _mm_sub_ps(_mm_mul_ps(da20, _mm_set1_ps(g.dx01)), _mm_mul_ps(_mm_set1_ps(g.dx20), da01)), invArea);
+    const __m128 atOrigin = _mm_sub_ps(corner0, _mm_add_ps(_mm_mul_ps(dadx, _mm_set1_ps(g.x0Centre)),
+                                                           _mm_mul_ps(dady, _mm_set1_ps(g.y0Centre))));
+    float origins[4], stepsX[4], stepsY[4];
+    _mm_storeu_ps(origins, atOrigin);
+    _mm_storeu_ps(stepsX, dadx);
+    _mm_storeu_ps(stepsY, dady);
+    for (int i = 0; i < 4; ++i)
+        out[i] = Plane{origins[i], stepsX[i], stepsY[i]};
+#else
+    for (int i = 0; i < 4; ++i)
+        out[i] = makePlane(g, a0[i], a1[i], a2[i]);
+#endif
 }
 
 } // namespace swgl::raster

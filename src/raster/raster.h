@@ -4,6 +4,7 @@
 
 #include "raster/fragment_shading.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace swgl::raster {
@@ -143,6 +144,23 @@ struct RowSubset {
     int workerCount = 1;
     int bandHeight = 16;
     bool contains(int y) const { return workerCount == 1 || (y / bandHeight) % workerCount == worker; }
+    // Calls rowFn(y) for each of this worker's rows in [y0, y1) (framebuffer rows, y0 >= 0), in order,
+    // a band at a time: one division per band rather than per row.
+    template <class RowFn> void forEachOwnedRow(int y0, int y1, RowFn&& rowFn) const {
+        if (workerCount == 1) {
+            for (int y = y0; y < y1; ++y)
+                rowFn(y);
+            return;
+        }
+        for (int y = y0; y < y1;) {
+            const int band = y / bandHeight;
+            const int bandEnd = std::min(y1, (band + 1) * bandHeight);
+            if (band % workerCount == worker)
+                for (; y < bandEnd; ++y)
+                    rowFn(y);
+            y = bandEnd;
+        }
+    }
     // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
     bool intersects(int y0, int y1) const {
         if (workerCount == 1) return y0 < y1;

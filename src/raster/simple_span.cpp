@@ -2,6 +2,9 @@
 
 #include "raster/fixed_point.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -57,6 +60,15 @@ __m128i packPixels(__m128i r, __m128i g, __m128i b, __m128i a) {
     return _mm_or_si128(rg, ba);
 }
 
+// The colour of four pixels, interpolated through 1/w.
+__m128i shadeColors(const SimpleSpan& span, __m128 x, float y) {
+    const __m128 w = _mm_div_ps(_mm_set1_ps(1.0f), evaluate(*span.invW, x, y));
+    __m128i channel[4];
+    for (int c = 0; c < 4; ++c)
+        channel[c] = toUnorm(_mm_mul_ps(evaluate(span.color[c], x, y), w), 255.0f);
+    return packPixels(channel[0], channel[1], channel[2], channel[3]);
+}
+
 } // namespace
 
 int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1) {
@@ -80,12 +92,8 @@ int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1) {
                 _mm_storeu_si128(stored, merged);
             }
         }
-        const __m128 w = _mm_div_ps(_mm_set1_ps(1.0f), evaluate(*span.invW, x, y));
-        __m128i channel[4];
-        for (int c = 0; c < 4; ++c)
-            channel[c] = toUnorm(_mm_mul_ps(evaluate(span.color[c], x, y), w), 255.0f);
         auto* pixels = reinterpret_cast<__m128i*>(span.colorRow + size_t(px) * 4);
-        const __m128i newPixels = packPixels(channel[0], channel[1], channel[2], channel[3]);
+        const __m128i newPixels = span.flat ? _mm_set1_epi32(int(span.flatColor)) : shadeColors(span, x, y);
         const __m128i oldPixels = _mm_loadu_si128(pixels);
         _mm_storeu_si128(
             pixels, _mm_or_si128(_mm_and_si128(covered, newPixels), _mm_andnot_si128(covered, oldPixels)));
@@ -100,5 +108,34 @@ int shadeSimpleSpanFourWide(const SimpleSpan&, int, int x0, int) {
 }
 
 #endif
+
+namespace {
+
+bool cpuHasAvx2() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+}
+
+bool useEightWide() {
+    const char* choice = std::getenv("SWGL_SIMD");
+    if (choice && std::strcmp(choice, "sse2") == 0) return false;
+    return cpuHasAvx2();
+}
+
+} // namespace
+
+bool hasEightWideRows() {
+    // Decided once per process: the CPU does not change, and the variable is read at start-up only.
+    static const bool eightWide = useEightWide();
+    return eightWide;
+}
+
+int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1) {
+    return hasEightWideRows() ? shadeSimpleSpanEightWide(span, py, x0, x1)
+                              : shadeSimpleSpanFourWide(span, py, x0, x1);
+}
 
 } // namespace swgl::raster

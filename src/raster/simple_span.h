@@ -1,7 +1,9 @@
 #pragma once
 // The common fragment path (depth test, plain colour write; see isSimpleFragmentPath in triangle.cpp)
-// four pixels at a time with SSE2. Every lane computes exactly what the scalar loop computes, in the
-// same order (plane evaluation, 1/w, clamp, *255, round to nearest even), so the pixels are identical.
+// several pixels at a time: eight with AVX2 (simple_span_avx2.cpp), four with SSE2. Every lane computes
+// exactly what the scalar loop computes, in the same order (plane evaluation, 1/w, clamp, *255, round
+// to nearest even), so the pixels are identical whichever path runs. SWGL_SIMD=sse2 in the
+// environment keeps a CPU with AVX2 on the SSE2 path (to compare them, in tests and benchmarks).
 
 #include "raster/plane.h"
 #include "raster/raster.h"
@@ -14,14 +16,35 @@ struct SimpleSpan {
     const Plane* depth;
     const Plane* invW;  // perspective-correct colour: the colour planes hold colour / w
     const Plane* color; // four planes: R, G, B, A
+    bool flat;          // every pixel gets flatColor; invW and color are not read
+    uint32_t flatColor; // RGBA8 as it lies in memory
     uint8_t* colorRow;
     uint32_t* depthRow; // null: no depth test
+    int rowWidth;       // pixels in a framebuffer row
     CompareFunc depthFunc;
     bool depthWrite;
 };
 
-// Shades whole groups of four pixels from x0 on; returns the first pixel it left for the scalar loop
-// (x0 when SSE2 is not available).
+// Shades pixels from x0 on, as many as the CPU's widest path can; returns the first pixel it left for
+// the scalar loop (x1 with AVX2, the end of the last whole group of four with SSE2, else x0).
+int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1);
+
+// The two paths themselves; each returns x0 when the build lacks its instruction set.
 int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1);
+int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1);
+
+// A small triangle's three edge functions (edge.h) on one row, relative to pixel x0 of its bounding
+// box, when every value over the box and eight pixels either side of it fits in 32 bits.
+struct EdgeRow {
+    int32_t atX0[3];
+    int32_t stepX[3];
+};
+
+// Whether this CPU runs shadeSimpleRowEightWide (AVX2, and SWGL_SIMD does not say sse2).
+bool hasEightWideRows();
+
+// Row py of a small triangle: the pixels of [x0, x1) that the edges cover, eight at a time, without
+// a span (no division). Returns false, doing nothing, when the build lacks AVX2.
+bool shadeSimpleRowEightWide(const SimpleSpan& span, int py, int x0, int x1, const EdgeRow& edges);
 
 } // namespace swgl::raster

@@ -12,6 +12,9 @@
 #include "raster/simple_span.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 
 namespace swgl::raster {
 
@@ -48,14 +51,27 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
     setup->perspective = state.perspectiveCorrect && !state.flatShading;
     if (setup->flat) return;
     if (setup->perspective) setup->invW = makePlane(g, v0.invW, v1.invW, v2.invW);
-    for (int i = 0; i < setup->varyingCount; ++i) {
-        if (setup->perspective) {
+    int i = 0;
+    if (setup->perspective) {
+        // The planes of varying / w, so that dividing by the interpolated 1/w is perspective-correct.
+        for (; i + 4 <= setup->varyingCount; i += 4) {
+            float corner0[4], corner1[4], corner2[4];
+            for (int lane = 0; lane < 4; ++lane) {
+                corner0[lane] = v0.varyings[i + lane] * v0.invW;
+                corner1[lane] = v1.varyings[i + lane] * v1.invW;
+                corner2[lane] = v2.varyings[i + lane] * v2.invW;
+            }
+            makeFourPlanes(g, corner0, corner1, corner2, &setup->varyings[i]);
+        }
+        for (; i < setup->varyingCount; ++i)
             setup->varyings[i] =
                 makePlane(g, v0.varyings[i] * v0.invW, v1.varyings[i] * v1.invW, v2.varyings[i] * v2.invW);
-        } else {
-            setup->varyings[i] = makePlane(g, v0.varyings[i], v1.varyings[i], v2.varyings[i]);
-        }
+        return;
     }
+    for (; i + 4 <= setup->varyingCount; i += 4)
+        makeFourPlanes(g, &v0.varyings[i], &v1.varyings[i], &v2.varyings[i], &setup->varyings[i]);
+    for (; i < setup->varyingCount; ++i)
+        setup->varyings[i] = makePlane(g, v0.varyings[i], v1.varyings[i], v2.varyings[i]);
 }
 
 // True when fragments need nothing but the depth test and a plain colour write: no per-fragment
@@ -68,49 +84,88 @@ bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
            !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled;
 }
 
-void shadeSimpleSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
-                     int x0, int x1) {
-    const size_t rowStart = size_t(py) * size_t(fb.width);
-    uint8_t* colorRow = fb.color + rowStart * 4;
-    uint32_t* depthRow = (state.depthTest && fb.depth) ? fb.depth + rowStart : nullptr;
+// The simple path's view of a triangle: planes, flat colour, and row 0 of the colour and depth
+// buffers (onRow moves to another row).
+SimpleSpan simpleSpanOf(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup) {
     const int colorIndex = state.colorVarying;
-    uint8_t flatColor[4];
-    if (setup.flat)
+    SimpleSpan span{&setup.depth,
+                    &setup.invW,
+                    &setup.varyings[colorIndex],
+                    setup.flat,
+                    0,
+                    fb.color,
+                    (state.depthTest && fb.depth) ? fb.depth : nullptr,
+                    fb.width,
+                    state.depthFunc,
+                    state.depthWrite};
+    if (setup.flat) {
+        uint8_t flatColor[4];
         for (int c = 0; c < 4; ++c)
             flatColor[c] = floatToUnorm8(setup.flatVaryings[colorIndex + c]);
-    // Smooth, perspective-correct spans (the usual case) go four pixels at a time; the rest and the
-    // remainder take the scalar loop below, which computes the same values.
-    if (!setup.flat && setup.perspective) {
-        const SimpleSpan span{&setup.depth,    &setup.invW, &setup.varyings[colorIndex],
-                              colorRow,        depthRow,    state.depthFunc,
-                              state.depthWrite};
-        x0 = shadeSimpleSpanFourWide(span, py, x0, x1);
+        std::memcpy(&span.flatColor, flatColor, 4);
     }
+    return span;
+}
+
+SimpleSpan onRow(const SimpleSpan& triangleSpan, const FramebufferView& fb, int py) {
+    SimpleSpan span = triangleSpan;
+    const size_t rowStart = size_t(py) * size_t(fb.width);
+    span.colorRow += rowStart * 4;
+    if (span.depthRow) span.depthRow += rowStart;
+    return span;
+}
+
+void shadeSimpleSpan(const RasterState& state, const TriangleSetup& setup, const SimpleSpan& span, int py,
+                     int x0, int x1) {
+    // Flat spans and smooth perspective-correct ones (the usual cases) go several pixels at a time;
+    // what is left takes the scalar loop below, which computes the same values.
+    if (setup.flat || setup.perspective) x0 = shadeSimpleSpanWide(span, py, x0, x1);
     for (int px = x0; px < x1; ++px) {
-        if (depthRow) {
+        if (span.depthRow) {
             const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
-            const uint32_t stored = depthRow[px];
+            const uint32_t stored = span.depthRow[px];
             if (!compareDepth(state.depthFunc, depth24, stored & kDepthMax)) continue;
-            if (state.depthWrite) depthRow[px] = (stored & ~kDepthMax) | depth24;
+            if (state.depthWrite) span.depthRow[px] = (stored & ~kDepthMax) | depth24;
         }
-        uint8_t* pixel = colorRow + size_t(px) * 4;
+        uint8_t* pixel = span.colorRow + size_t(px) * 4;
         if (setup.flat) {
-            for (int c = 0; c < 4; ++c)
-                pixel[c] = flatColor[c];
+            std::memcpy(pixel, &span.flatColor, 4);
             continue;
         }
         const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
         for (int c = 0; c < 4; ++c) {
-            const float value = setup.varyings[colorIndex + c].at(px, py);
+            const float value = span.color[c].at(px, py);
             pixel[c] = floatToUnorm8(setup.perspective ? value * w : value);
         }
     }
 }
 
+// The edges of a triangle as 32-bit values relative to its bounding box's lower-left pixel, when
+// every value over the box and eight pixels either side fits (small triangles, the common case):
+// then rows need no division (shadeSimpleRowEightWide).
+struct SmallTriangleEdges {
+    int32_t atOrigin[3], stepX[3], stepY[3];
+};
+
+bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds, SmallTriangleEdges* out) {
+    constexpr int64_t kLimit = INT32_MAX;
+    const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
+    if (width > 1024 || height > 1024) return false; // keeps the products below far from overflow
+    for (int e = 0; e < 3; ++e) {
+        const int64_t atOrigin = edges[e].c + edges[e].stepX * bounds.x0 + edges[e].stepY * bounds.y0;
+        const int64_t reach =
+            std::abs(atOrigin) + std::abs(edges[e].stepX) * width + std::abs(edges[e].stepY) * height;
+        if (reach > kLimit) return false;
+        out->atOrigin[e] = int32_t(atOrigin);
+        out->stepX[e] = int32_t(edges[e].stepX);
+        out->stepY[e] = int32_t(edges[e].stepY);
+    }
+    return true;
+}
+
 // The per-fragment inputs of pixel (px, py), through the full fragment pipeline.
 void shadeSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
                int x0, int x1) {
-    if (isSimpleFragmentPath(state, fb)) return shadeSimpleSpan(state, fb, setup, py, x0, x1);
     float interpolated[kMaxVaryings];
     Fragment fragment;
     fragment.y = py;
@@ -188,13 +243,31 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         setupAttributes(state, *corner[0], *corner[1], *corner[2], provoking, &setup);
     }
 
-    for (int py = bounds.y0; py < bounds.y1; ++py) {
-        if (!rows.contains(py)) continue;
+    const bool simple = isSimpleFragmentPath(state, fb);
+    const SimpleSpan triangleSpan = simple ? simpleSpanOf(state, fb, setup) : SimpleSpan{};
+    SmallTriangleEdges small;
+    if (simple && (setup.flat || setup.perspective) && hasEightWideRows() &&
+        toSmallTriangleEdges(edges, bounds, &small)) {
+        rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
+            EdgeRow edgeRow;
+            for (int e = 0; e < 3; ++e) {
+                edgeRow.atX0[e] = small.atOrigin[e] + small.stepY[e] * (py - bounds.y0);
+                edgeRow.stepX[e] = small.stepX[e];
+            }
+            shadeSimpleRowEightWide(onRow(triangleSpan, fb, py), py, bounds.x0, bounds.x1, edgeRow);
+        });
+        return;
+    }
+    rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
         int64_t x0 = bounds.x0, x1 = bounds.x1;
         for (const EdgeFunction& edge : edges)
             clipSpanToEdge(edge.atRow(py), edge.stepX, &x0, &x1);
-        if (x0 < x1) shadeSpan(state, fb, setup, py, int(x0), int(x1));
-    }
+        if (x0 >= x1) return;
+        if (simple)
+            shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, int(x0), int(x1));
+        else
+            shadeSpan(state, fb, setup, py, int(x0), int(x1));
+    });
 }
 
 } // namespace swgl::raster

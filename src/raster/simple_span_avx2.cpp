@@ -1,0 +1,200 @@
+// The simple span eight pixels at a time with AVX2. This file alone is compiled with -mavx2 (and
+// without FMA contraction), and only called when the CPU has AVX2 (simple_span.cpp dispatches). The
+// arithmetic is lane for lane the scalar loop's, so the pixels are the same bytes as the SSE2 and
+// scalar paths give. A last group narrower than eight pixels uses masked loads and stores, so no
+// pixel outside [x0, x1) is read or written.
+
+#include "raster/simple_span.h"
+
+#include "raster/fixed_point.h"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace swgl::raster {
+
+#if defined(__AVX2__)
+
+namespace {
+
+// (a0 + dadx * x) + dady * y, as Plane::at rounds it.
+__m256 evaluate(const Plane& plane, __m256 x, __m256 dadyTimesY) {
+    return _mm256_add_ps(
+        _mm256_add_ps(_mm256_set1_ps(plane.a0), _mm256_mul_ps(_mm256_set1_ps(plane.dadx), x)), dadyTimesY);
+}
+
+// clamp to [0, 1] with NaN -> 0 (max returns its second operand for NaN), scale, round to even.
+__m256i toUnorm(__m256 value, __m256 scale) {
+    const __m256 clamped = _mm256_min_ps(_mm256_max_ps(value, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    return _mm256_cvtps_epi32(_mm256_mul_ps(clamped, scale));
+}
+
+// Lanes where the depth test passes; depths are below 2^24, so signed 32-bit compares are exact.
+__m256i depthPasses(CompareFunc func, __m256i fragment, __m256i stored) {
+    const __m256i all = _mm256_set1_epi32(-1);
+    switch (func) {
+    case CompareFunc::Never:
+        return _mm256_setzero_si256();
+    case CompareFunc::Less:
+        return _mm256_cmpgt_epi32(stored, fragment);
+    case CompareFunc::Equal:
+        return _mm256_cmpeq_epi32(fragment, stored);
+    case CompareFunc::LessEqual:
+        return _mm256_andnot_si256(_mm256_cmpgt_epi32(fragment, stored), all);
+    case CompareFunc::Greater:
+        return _mm256_cmpgt_epi32(fragment, stored);
+    case CompareFunc::NotEqual:
+        return _mm256_andnot_si256(_mm256_cmpeq_epi32(fragment, stored), all);
+    case CompareFunc::GreaterEqual:
+        return _mm256_andnot_si256(_mm256_cmpgt_epi32(stored, fragment), all);
+    case CompareFunc::Always:
+        return all;
+    }
+    return all;
+}
+
+__m256i packPixels(const __m256i channel[4]) {
+    const __m256i rg = _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8));
+    const __m256i ba = _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24));
+    return _mm256_or_si256(rg, ba);
+}
+
+// Eight 32-bit words at `address`. With plainAccess (all eight lie in the framebuffer row) one plain
+// load; else only the lanes of `inSpan` are touched (the others read as 0). Masked loads and stores
+// are slow on some CPUs, so they are kept for the last pixels of a row.
+__m256i loadWords(const uint32_t* address, __m256i inSpan, bool plainAccess) {
+    if (plainAccess) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(address));
+    return _mm256_maskload_epi32(reinterpret_cast<const int*>(address), inSpan);
+}
+
+// Writes `values` where `write` is set and `old` elsewhere. A plain store rewrites the words of the row
+// beside the span with the values they had: the row belongs to this thread (parallel_raster.h), so no
+// one else can change them meanwhile. Without plainAccess nothing outside `inSpan` is stored.
+void storeMerged(uint32_t* address, __m256i values, __m256i old, __m256i write, __m256i inSpan,
+                 bool plainAccess) {
+    const __m256i merged = _mm256_blendv_epi8(old, values, write);
+    if (plainAccess)
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), merged);
+    else
+        _mm256_maskstore_epi32(reinterpret_cast<int*>(address), inSpan, merged);
+}
+
+// The colour write: a group that passed everywhere (the usual case when filling) needs no read.
+void storeColors(uint32_t* address, __m256i values, __m256i write, __m256i inSpan, bool plainAccess) {
+    if (plainAccess && _mm256_movemask_epi8(write) == -1) {
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), values);
+        return;
+    }
+    storeMerged(address, values, loadWords(address, inSpan, plainAccess), write, inSpan, plainAccess);
+}
+
+// The colour of eight pixels: interpolated through 1/w, or the flat colour.
+__m256i shadeColors(const SimpleSpan& span, __m256 x, __m256 invWDadyY, const __m256 colorDadyY[4]) {
+    if (span.flat) return _mm256_set1_epi32(int(span.flatColor));
+    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), evaluate(*span.invW, x, invWDadyY));
+    const __m256 scale = _mm256_set1_ps(255.0f);
+    __m256i channel[4];
+    for (int c = 0; c < 4; ++c)
+        channel[c] = toUnorm(_mm256_mul_ps(evaluate(span.color[c], x, colorDadyY[c]), w), scale);
+    return packPixels(channel);
+}
+
+// What is the same on the whole row: dady * y of each plane (Plane::at computes it as one product too).
+struct RowConstants {
+    __m256 depthDadyY, invWDadyY, colorDadyY[4];
+};
+
+RowConstants rowConstants(const SimpleSpan& span, int py) {
+    const float y = float(py);
+    RowConstants row;
+    row.depthDadyY = _mm256_set1_ps(span.depth->dady * y);
+    row.invWDadyY = span.flat ? _mm256_setzero_ps() : _mm256_set1_ps(span.invW->dady * y);
+    for (int c = 0; c < 4; ++c)
+        row.colorDadyY[c] = span.flat ? _mm256_setzero_ps() : _mm256_set1_ps(span.color[c].dady * y);
+    return row;
+}
+
+// Groups start at multiples of eight pixels: consecutive triangles on a row then load and store the
+// very words the previous one stored, which the CPU forwards from its store buffer; overlapping
+// unaligned groups would stall on every load.
+int groupStart(int x) {
+    return x & ~7;
+}
+
+// Pixels px .. px+7 of the row (px a multiple of 8), those in `covered` and in [x0, x1).
+void shadeGroup(const SimpleSpan& span, const RowConstants& row, int px, int x0, int x1, __m256i covered) {
+    const __m256i laneIndex = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
+    const __m256i depthMask = _mm256_set1_epi32(int(kDepthMax));
+    const bool plainAccess = px + 8 <= span.rowWidth;
+    const __m256i inSpan = _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(x0 - px), laneIndex),
+                                               _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - px), laneIndex));
+    const __m256 x = _mm256_add_ps(_mm256_set1_ps(float(px)), _mm256_set_ps(7, 6, 5, 4, 3, 2, 1, 0));
+    __m256i write = _mm256_and_si256(inSpan, covered);
+    if (span.depthRow) {
+        const __m256i depth24 =
+            toUnorm(evaluate(*span.depth, x, row.depthDadyY), _mm256_set1_ps(float(kDepthMax)));
+        const __m256i storedWords = loadWords(span.depthRow + px, inSpan, plainAccess);
+        write = _mm256_and_si256(
+            write, depthPasses(span.depthFunc, depth24, _mm256_and_si256(storedWords, depthMask)));
+        if (_mm256_testz_si256(write, write)) return;
+        if (span.depthWrite) {
+            const __m256i written = _mm256_or_si256(_mm256_andnot_si256(depthMask, storedWords), depth24);
+            storeMerged(span.depthRow + px, written, storedWords, write, inSpan, plainAccess);
+        }
+    } else if (_mm256_testz_si256(write, write)) {
+        return;
+    }
+    uint32_t* colors = reinterpret_cast<uint32_t*>(span.colorRow) + px;
+    storeColors(colors, shadeColors(span, x, row.invWDadyY, row.colorDadyY), write, inSpan, plainAccess);
+}
+
+} // namespace
+
+int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
+    const RowConstants row = rowConstants(span, py);
+    const __m256i everyLane = _mm256_set1_epi32(-1);
+    for (int px = groupStart(x0); px < x1; px += 8)
+        shadeGroup(span, row, px, x0, x1, everyLane);
+    return x1;
+}
+
+bool shadeSimpleRowEightWide(const SimpleSpan& span, int py, int x0, int x1, const EdgeRow& edges) {
+    const RowConstants row = rowConstants(span, py);
+    const int firstGroup = groupStart(x0);
+    // Lane i of the first group is pixel firstGroup + i, up to 7 pixels left of x0 (the caller's
+    // 32-bit bound allows for that).
+    const __m256i laneFromX0 =
+        _mm256_sub_epi32(_mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), _mm256_set1_epi32(x0 - firstGroup));
+    __m256i edgeValue[3], edgeGroupStep[3];
+    for (int e = 0; e < 3; ++e) {
+        const __m256i stepX = _mm256_set1_epi32(edges.stepX[e]);
+        edgeValue[e] =
+            _mm256_add_epi32(_mm256_set1_epi32(edges.atX0[e]), _mm256_mullo_epi32(stepX, laneFromX0));
+        edgeGroupStep[e] = _mm256_slli_epi32(stepX, 3);
+    }
+    for (int px = firstGroup; px < x1; px += 8) {
+        // Covered where no edge value is negative: the sign bit of their bitwise or.
+        const __m256i anyNegative =
+            _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
+        const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
+        if (!_mm256_testz_si256(covered, covered)) shadeGroup(span, row, px, x0, x1, covered);
+        for (int e = 0; e < 3; ++e)
+            edgeValue[e] = _mm256_add_epi32(edgeValue[e], edgeGroupStep[e]);
+    }
+    return true;
+}
+
+#else
+
+int shadeSimpleSpanEightWide(const SimpleSpan&, int, int x0, int) {
+    return x0;
+}
+
+bool shadeSimpleRowEightWide(const SimpleSpan&, int, int, int, const EdgeRow&) {
+    return false;
+}
+
+#endif
+
+} // namespace swgl::raster
