@@ -89,9 +89,14 @@ LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
     LightIncidence result{light.direction, 1.0f};
     if (light.positional) {
         const Vec3 offset = light.position - eyePos;
-        result.toLight = safeNormalize(offset);
+        const float lengthSquared = dot(offset, offset);
+        // In float's normal range (the usual case) the length serves both the direction and the
+        // attenuation; these are the very operations safeNormalize and lengthOf would do.
+        const bool usualRange = lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX;
+        const float usualDistance = usualRange ? std::sqrt(lengthSquared) : 0.0f;
+        result.toLight = usualRange ? offset * (1.0f / usualDistance) : safeNormalize(offset);
         if (light.attenuated) {
-            const float distance = lengthOf(offset);
+            const float distance = usualRange ? usualDistance : lengthOf(offset);
             const float denominator = light.constantAttenuation + light.linearAttenuation * distance +
                                       light.quadraticAttenuation * distance * distance;
             // All-zero attenuation at d = 0 would divide by zero; GL leaves it undefined, we keep it finite.
