@@ -203,15 +203,23 @@ UnpackedImage unpackImage(const void* pixels, int width, int height, GLenum form
     return image;
 }
 
+namespace {
+
 // Section 3.7: a bitmap row is rowLength (or width) bits, padded to the alignment in bytes; skipPixels
-// skips bits, skipRows whole rows.
+// skips bits, skipRows whole rows. Packing (section 4.3.2) lays bitmaps out the same way.
+size_t bitmapRowBytes(int width, const context::PixelStoreModes& modes) {
+    const size_t bitsPerRow = modes.rowLength > 0 ? size_t(modes.rowLength) : size_t(width);
+    const size_t alignment = size_t(std::max(modes.alignment, 1));
+    return ((bitsPerRow + 7) / 8 + alignment - 1) / alignment * alignment;
+}
+
+} // namespace
+
 std::vector<uint8_t> unpackBitmap(const GLubyte* bitmap, int width, int height,
                                   const context::PixelStoreModes& unpack) {
     std::vector<uint8_t> coverage(size_t(width) * size_t(height), 0);
     if (!bitmap) return coverage;
-    const size_t bitsPerRow = unpack.rowLength > 0 ? size_t(unpack.rowLength) : size_t(width);
-    const size_t alignment = size_t(std::max(unpack.alignment, 1));
-    const size_t rowBytes = ((bitsPerRow + 7) / 8 + alignment - 1) / alignment * alignment;
+    const size_t rowBytes = bitmapRowBytes(width, unpack);
     for (int row = 0; row < height; ++row) {
         const GLubyte* rowStart = bitmap + (size_t(unpack.skipRows) + size_t(row)) * rowBytes;
         for (int column = 0; column < width; ++column) {
@@ -221,6 +229,24 @@ std::vector<uint8_t> unpackBitmap(const GLubyte* bitmap, int width, int height,
         }
     }
     return coverage;
+}
+
+void packBitmap(const std::vector<uint8_t>& coverage, int width, int height,
+                const context::PixelStoreModes& pack, GLubyte* bitmap) {
+    if (width <= 0) return;
+    const size_t rowBytes = bitmapRowBytes(width, pack);
+    const size_t firstBit = size_t(std::max(pack.skipPixels, 0));
+    const size_t firstByte = firstBit / 8, endByte = (firstBit + size_t(width) + 7) / 8;
+    for (int row = 0; row < height; ++row) {
+        GLubyte* rowStart = bitmap + (size_t(pack.skipRows) + size_t(row)) * rowBytes;
+        std::fill(rowStart + firstByte, rowStart + endByte, GLubyte(0));
+        for (int column = 0; column < width; ++column) {
+            if (!coverage[size_t(row) * size_t(width) + size_t(column)]) continue;
+            const size_t bit = firstBit + size_t(column);
+            const int shift = pack.lsbFirst ? int(bit % 8) : 7 - int(bit % 8);
+            rowStart[bit / 8] |= GLubyte(1u << shift);
+        }
+    }
 }
 
 namespace {

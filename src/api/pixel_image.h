@@ -37,6 +37,12 @@ UnpackedImage unpackImage(const void* pixels, int width, int height, GLenum form
 std::vector<uint8_t> unpackBitmap(const GLubyte* bitmap, int width, int height,
                                   const context::PixelStoreModes& unpack);
 
+// The inverse for glGetPolygonStipple (section 4.3.2): writes `coverage` (one byte per pixel, nonzero
+// for a set bit) as a bitmap with the pack modes. The bytes a row touches are overwritten whole, bits
+// outside the image cleared, as Mesa 22 does.
+void packBitmap(const std::vector<uint8_t>& coverage, int width, int height,
+                const context::PixelStoreModes& pack, GLubyte* bitmap);
+
 // Section 3.6.5: colours are scaled, biased and clamped to [0, 1] (twice, as Mesa 22 does: see the
 // .cpp); depths likewise; indices shifted
 // and offset. Returns the RGBA floats / Z24 depths / 8-bit stencil values the fragments carry.

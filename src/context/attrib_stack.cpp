@@ -65,6 +65,7 @@ constexpr GLenum kEnableBitCapabilities[] = {
     GL_POLYGON_OFFSET_LINE,
     GL_POLYGON_OFFSET_POINT,
     GL_POLYGON_SMOOTH,
+    GL_POLYGON_STIPPLE,
     GL_SCISSOR_TEST,
     GL_STENCIL_TEST,
     GL_TEXTURE_1D,
@@ -102,8 +103,8 @@ void restoreLine(PointLineState& to, const PointLineState& from) {
     to.lineStipplePattern = from.lineStipplePattern;
 }
 
-// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT,
-// GL_POLYGON_STIPPLE_BIT) are accepted and restore nothing.
+// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT) are accepted
+// and restore nothing.
 struct GroupRestore {
     GLbitfield bit;
     void (*restore)(Context&, const ServerAttribs&);
@@ -119,6 +120,7 @@ const GroupRestore kGroupRestores[] = {
     {GL_POINT_BIT, [](Context& c, const ServerAttribs& s) { restorePoint(c.pointLine, s.pointLine); }},
     {GL_LINE_BIT, [](Context& c, const ServerAttribs& s) { restoreLine(c.pointLine, s.pointLine); }},
     {GL_POLYGON_BIT, [](Context& c, const ServerAttribs& s) { c.polygon = s.polygon; }},
+    {GL_POLYGON_STIPPLE_BIT, [](Context& c, const ServerAttribs& s) { c.polygonStipple = s.polygonStipple; }},
     {GL_LIGHTING_BIT, [](Context& c, const ServerAttribs& s) { c.lighting = s.lighting; }},
     {GL_FOG_BIT, [](Context& c, const ServerAttribs& s) { c.fog = s.fog; }},
     {GL_DEPTH_BUFFER_BIT, [](Context& c, const ServerAttribs& s) { c.depth = s.depth; }},

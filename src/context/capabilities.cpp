@@ -30,6 +30,7 @@ const Capability kCapabilities[] = {
     {GL_COLOR_LOGIC_OP, [](Context& c) -> bool& { return c.colorBuffer.colorLogicOp; }, kDirtyRaster},
     {GL_STENCIL_TEST, [](Context& c) -> bool& { return c.stencil.test; }, kDirtyRaster},
     {GL_POLYGON_SMOOTH, [](Context& c) -> bool& { return c.polygon.smooth; }, 0},
+    {GL_POLYGON_STIPPLE, [](Context& c) -> bool& { return c.polygon.stipple; }, kDirtyRaster},
     {GL_POLYGON_OFFSET_FILL, [](Context& c) -> bool& { return c.polygon.offsetFill; }, kDirtyRaster},
     {GL_POLYGON_OFFSET_LINE, [](Context& c) -> bool& { return c.polygon.offsetLine; }, kDirtyRaster},
     {GL_POLYGON_OFFSET_POINT, [](Context& c) -> bool& { return c.polygon.offsetPoint; }, kDirtyRaster},

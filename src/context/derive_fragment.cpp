@@ -128,6 +128,8 @@ void deriveFragmentState(const Context& ctx, raster::RasterState& raster) {
     raster.lineStipple = ctx.pointLine.lineStipple;
     raster.lineStippleFactor = ctx.pointLine.lineStippleFactor;
     raster.lineStipplePattern = ctx.pointLine.lineStipplePattern;
+    raster.polygonStipple = ctx.polygon.stipple;
+    raster.polygonStipplePattern = ctx.polygonStipple.pattern;
     raster.offsetFill = ctx.polygon.offsetFill;
     raster.offsetLine = ctx.polygon.offsetLine;
     raster.offsetPoint = ctx.polygon.offsetPoint;

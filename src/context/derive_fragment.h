@@ -1,6 +1,6 @@
 #pragma once
-// validate()'s part for rasterization and per-fragment state: points, lines, polygon offset, alpha,
-// stencil, blending and the logic op, from the GL state into raster::RasterState.
+// validate()'s part for rasterization and per-fragment state: points, lines, polygon stipple and offset,
+// alpha, stencil, blending and the logic op, from the GL state into raster::RasterState.
 
 #include "raster/raster.h"
 

@@ -88,9 +88,16 @@ struct PolygonState {
     GLenum frontFace = GL_CCW;
     GLenum frontMode = GL_FILL;
     GLenum backMode = GL_FILL;
-    bool smooth = false; // GL_POLYGON_SMOOTH, accepted and reported only
+    bool smooth = false;  // GL_POLYGON_SMOOTH, accepted and reported only
+    bool stipple = false; // GL_POLYGON_STIPPLE; the pattern is PolygonStippleState
     bool offsetFill = false, offsetLine = false, offsetPoint = false;
     float offsetFactor = 0, offsetUnits = 0;
+};
+
+// glPolygonStipple's pattern (GL 1.5 section 3.5.2; layout in raster.h), saved by GL_POLYGON_STIPPLE_BIT.
+// Initially all ones.
+struct PolygonStippleState {
+    raster::PolygonStipplePattern pattern = raster::kSolidPolygonStipple;
 };
 
 constexpr int kMaxLights = lighting::kMaxLights;
@@ -217,6 +224,7 @@ struct AttribGroups {
     StencilState stencil;
     ScissorState scissor;
     PolygonState polygon;
+    PolygonStippleState polygonStipple;
     LightingState lighting;
     FogState fog;
     TextureState texture;

@@ -5,6 +5,7 @@
 #include "raster/fragment_shading.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 namespace swgl::raster {
@@ -87,6 +88,17 @@ struct StencilState {
     StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
 };
 
+// A 32x32 polygon stipple (GL 1.5 section 3.5.2): row r applies where window y mod 32 = r, and bit i
+// of a row where window x mod 32 = i.
+using PolygonStipplePattern = std::array<uint32_t, 32>;
+constexpr PolygonStipplePattern solidPolygonStipple() {
+    PolygonStipplePattern rows{};
+    for (uint32_t& row : rows)
+        row = ~0u;
+    return rows;
+}
+constexpr PolygonStipplePattern kSolidPolygonStipple = solidPolygonStipple();
+
 struct RasterState {
     bool depthTest = false;
     CompareFunc depthFunc = CompareFunc::Less;
@@ -109,6 +121,10 @@ struct RasterState {
     bool lineStipple = false;
     int lineStippleFactor = 1;
     uint16_t lineStipplePattern = 0xFFFF;
+    // Polygon stipple (3.5.2): filled triangles drop the fragments whose pattern bit is 0; lines, points
+    // and GL_LINE / GL_POINT polygons ignore it.
+    bool polygonStipple = false;
+    PolygonStipplePattern polygonStipplePattern = kSolidPolygonStipple;
     // Polygon offset (3.5.5): added to the depth of filled triangles when offsetFill is set;
     // offsetLine / offsetPoint are applied by the caller to the vertices of GL_LINE / GL_POINT
     // polygons (polygon_offset.h), as gallium's draw module does before unfilling.

@@ -81,7 +81,8 @@ bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
     const bool allChannels =
         state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
     return fb.color && allChannels && !state.shading.enabled && !state.alphaTest &&
-           !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled;
+           !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled &&
+           !state.polygonStipple;
 }
 
 // The simple path's view of a triangle: planes, flat colour, and row 0 of the colour and depth
@@ -173,7 +174,10 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
     // Hidden fragments skip interpolation and shading when the order of operations allows it.
     const bool earlyDepth = earlyDepthTest(state, fb);
     fragment.depthTestPassed = earlyDepth;
+    // Polygon stipple (GL 1.5 section 3.5.2) is part of rasterization: a 0 bit means no fragment.
+    const uint32_t stippleRow = state.polygonStipple ? state.polygonStipplePattern[py & 31] : ~0u;
     for (int px = x0; px < x1; ++px) {
+        if (!((stippleRow >> (px & 31)) & 1u)) continue;
         fragment.x = px;
         fragment.depth24 = depthToUnorm24(setup.depth.at(px, py));
         if (earlyDepth && !depthTestPasses(state, fb, px, py, fragment.depth24)) continue;

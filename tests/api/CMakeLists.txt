@@ -95,3 +95,8 @@ gtest_discover_tests(copy_texture_test)
 add_executable(color_buffer_select_test color_buffer_select_test.cpp)
 target_link_libraries(color_buffer_select_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(color_buffer_select_test)
+
+# glPolygonStipple / glGetPolygonStipple and the stipple's effect (GL 1.5 section 3.5.2).
+add_executable(polygon_stipple_test polygon_stipple_test.cpp)
+target_link_libraries(polygon_stipple_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(polygon_stipple_test)

@@ -1,5 +1,6 @@
-// Facing: culling, glFrontFace, polygon modes, edge flags; and flat versus smooth shading with the
-// provoking vertex of each primitive type.
+// Facing: culling, glFrontFace, polygon modes, edge flags; flat versus smooth shading with the
+// provoking vertex of each primitive type; polygon stipple.
+#include "lit_geometry.h"
 #include "scene_helpers.h"
 
 namespace conformance {
@@ -205,6 +206,69 @@ void smoothShading(const Canvas& canvas) {
     glEnd();
 }
 
+// A 32x32 stipple whose rows all differ (GL 1.5 section 3.5.2): diagonal bands of varying width, so
+// a pattern anchored at the wrong row or column, or read with the wrong bit order, shows at once.
+void setBandedStipple() {
+    GLubyte pattern[128];
+    for (int row = 0; row < 32; ++row)
+        for (int byte = 0; byte < 4; ++byte)
+            pattern[row * 4 + byte] = GLubyte(0xF0F0F0F0u >> ((row + byte * 3) % 8)) ^ GLubyte(row * 7);
+    glPolygonStipple(pattern);
+    glEnable(GL_POLYGON_STIPPLE);
+}
+
+// Stippled smooth and lit fills: a lit sphere (per-vertex lighting on triangle strips) over a
+// smooth-shaded triangle; the canvas height (120) is not a multiple of 32, so the pattern's rows must
+// count from the bottom of the window.
+void polygonStippleLitSmooth(const Canvas& canvas) {
+    clearAll(0.05f, 0.05f, 0.1f);
+    usePixelCoordinates(canvas);
+    setBandedStipple();
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0.2f, 0.1f);
+    glVertex2f(3, 3);
+    glColor3f(0.1f, 1, 0.3f);
+    glVertex2f(157, 14);
+    glColor3f(0.2f, 0.3f, 1);
+    glVertex2f(40, 117);
+    glEnd();
+    useLitPerspective(canvas);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const GLfloat position[4] = {-2, 3, 1, 0};
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    setMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE, 0.9f, 0.7f, 0.2f, 1);
+    setMaterial(GL_FRONT_AND_BACK, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+    glTranslatef(0.8f, 0, -6);
+    drawSphere(1.7f, 28, 20);
+}
+
+// A stippled quad in front of a solid one with the depth test on: the holes of the front quad must
+// leave the depth buffer alone, so the quad behind shows through exactly where the bits are 0. The
+// second stippled quad takes its pattern from a display list compiled with GL_UNPACK_LSB_FIRST.
+void polygonStippleDepth(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    glEnable(GL_DEPTH_TEST);
+    setBandedStipple();
+    glColor3f(1, 0.8f, 0.2f);
+    drawRect(10, 8, 110, 100, 0.5f);
+    const GLuint list = glGenLists(1);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glNewList(list, GL_COMPILE);
+    setBandedStipple();
+    glEndList();
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    glCallList(list);
+    glColor3f(0.2f, 0.9f, 1);
+    drawRect(70, 30, 150, 112, 0.2f);
+    glDisable(GL_POLYGON_STIPPLE);
+    glColor3f(0.6f, 0.1f, 0.7f);
+    drawRect(0, 0, 160, 120, -0.3f); // behind both (larger z is nearer)
+    glDeleteLists(list, 1);
+}
+
 constexpr Scene kScenes[] = {
     {"cull_back", culling<GL_BACK, GL_CCW>},
     {"cull_front", culling<GL_FRONT, GL_CCW>},
@@ -218,6 +282,8 @@ constexpr Scene kScenes[] = {
     {"flat_quads_polygon", flatQuadsPolygon},
     {"flat_lines", flatLines},
     {"smooth_shading", smoothShading},
+    {"polygon_stipple_lit_smooth", polygonStippleLitSmooth},
+    {"polygon_stipple_depth", polygonStippleDepth},
 };
 
 } // namespace
