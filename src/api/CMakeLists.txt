@@ -36,6 +36,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   query_api.cpp
   raster_pos_api.cpp
   raster_state_api.cpp
+  secondary_fog_coord_api.cpp
   texgen_api.cpp
   texture_api.cpp
   texture_parameter_api.cpp

@@ -1,5 +1,6 @@
-// Vertex arrays (GL 1.5 section 2.8): the gl*Pointer commands, glInterleavedArrays,
-// glClientActiveTexture, glGetPointerv, glArrayElement and the array draws.
+// Vertex arrays (GL 1.5 section 2.8): the gl*Pointer commands (with GL 1.4's secondary colour and fog
+// coordinate arrays), glInterleavedArrays, glClientActiveTexture, glGetPointerv, glArrayElement and
+// the array draws.
 //
 // Array state is client state: the pointer commands run at once even while a list is compiled
 // (section 5.4). glArrayElement and the draws are compiled with the array data read when they are
@@ -45,12 +46,16 @@ constexpr GLenum kColorTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGN
                                   GL_INT,  GL_UNSIGNED_INT,  GL_FLOAT, GL_DOUBLE};
 constexpr GLenum kIndexTypes[] = {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
 constexpr GLenum kTexCoordTypes[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kFogCoordTypes[] = {GL_FLOAT, GL_DOUBLE};
 
 constexpr PointerRule kVertexRule{kVertexTypes, 2, 4};
 constexpr PointerRule kNormalRule{kNormalTypes, 3, 3};
 constexpr PointerRule kColorRule{kColorTypes, 3, 4};
 constexpr PointerRule kIndexRule{kIndexTypes, 1, 1};
 constexpr PointerRule kTexCoordRule{kTexCoordTypes, 1, 4};
+// GL 1.5 allows only size 3; Mesa 22 also takes 4 (measured), whose alpha the colour sum ignores.
+constexpr PointerRule kSecondaryColorRule{kColorTypes, 3, 4};
+constexpr PointerRule kFogCoordRule{kFogCoordTypes, 1, 1};
 
 ArrayBinding& vertexArray(Context& ctx) {
     return ctx.arrays.vertex;
@@ -70,6 +75,12 @@ ArrayBinding& texCoordArray(Context& ctx) {
 }
 ArrayBinding& edgeFlagArray(Context& ctx) {
     return ctx.arrays.edgeFlag;
+}
+ArrayBinding& secondaryColorArray(Context& ctx) {
+    return ctx.arrays.secondaryColor;
+}
+ArrayBinding& fogCoordArray(Context& ctx) {
+    return ctx.arrays.fogCoord;
 }
 
 void storePointer(ArrayBinding& binding, GLint size, GLenum type, GLsizei stride, const void* pointer,
@@ -94,7 +105,8 @@ void setPointer(ArraySelector select, const PointerRule& rule, GLint size, GLenu
     });
 }
 
-// glInterleavedArrays' effect, step by step as section 2.8 lists it.
+// glInterleavedArrays' effect, step by step as section 2.8 lists it. The secondary colour and fog
+// coordinate arrays keep their state, as in Mesa 22 (measured).
 void setInterleaved(Context& ctx, const InterleavedLayout& layout, GLsizei stride, const void* pointer) {
     const auto* base = static_cast<const unsigned char*>(pointer);
     const GLsizei effectiveStride = stride != 0 ? stride : layout.stride;
@@ -129,6 +141,8 @@ const PointerQuery kPointerQueries[] = {
     {GL_INDEX_ARRAY_POINTER, indexArray},
     {GL_TEXTURE_COORD_ARRAY_POINTER, texCoordArray},
     {GL_EDGE_FLAG_ARRAY_POINTER, edgeFlagArray},
+    {GL_SECONDARY_COLOR_ARRAY_POINTER, secondaryColorArray},
+    {GL_FOG_COORDINATE_ARRAY_POINTER, fogCoordArray},
 };
 
 void getPointer(Context& ctx, GLenum pname, void** params) {
@@ -153,10 +167,13 @@ void applyArrayElement(Context& ctx, const ArrayElementValues& values) {
     if (values.edgeFlag) current.edgeFlag = *values.edgeFlag;
     if (values.texCoord) current.texCoord = *values.texCoord;
     if (values.color) current.color = *values.color;
+    if (values.secondaryColor) current.secondaryColor = *values.secondaryColor;
+    if (values.fogCoord) current.fogCoord = *values.fogCoord;
     if (values.normal) current.normal = *values.normal;
     // As glVertex: outside glBegin/glEnd a vertex has no effect and raises no error.
     if (values.position && ctx.insideBeginEnd)
-        ctx.batch.append(*values.position, current.color, current.normal, current.texCoord, current.edgeFlag);
+        ctx.batch.append(*values.position, current.color, current.secondaryColor, current.fogCoord,
+                         current.normal, current.texCoord, current.edgeFlag);
 }
 
 void arrayElement(GLint index) {
@@ -191,6 +208,8 @@ void playRecordedDraw(Context& ctx, const RecordedDraw& draw) {
     ctx.batch = draw.batch;
     // Attributes whose array was disabled at compile time take the values current when the list runs.
     if (!draw.sourced.color) fillWith(ctx.batch.color, ctx.current.color);
+    if (!draw.sourced.secondaryColor) fillWith(ctx.batch.secondaryColor, ctx.current.secondaryColor);
+    if (!draw.sourced.fogCoord) fillWith(ctx.batch.fogCoord, ctx.current.fogCoord);
     if (!draw.sourced.normal) fillWith(ctx.batch.normal, ctx.current.normal);
     if (!draw.sourced.texCoord) fillWith(ctx.batch.texCoord, ctx.current.texCoord);
     if (!draw.sourced.edgeFlag) fillWith(ctx.batch.edgeFlag, uint8_t(ctx.current.edgeFlag ? 1 : 0));
@@ -221,8 +240,8 @@ bool isMapped(const BufferBinding& buffer) {
 
 // GL 1.5 section 2.9.3: a draw must not read a buffer that is mapped.
 bool readsMappedBuffer(const ClientArrayState& arrays, bool indexed) {
-    for (const ArrayBinding* array :
-         {&arrays.vertex, &arrays.color, &arrays.normal, &arrays.texCoord, &arrays.edgeFlag, &arrays.index})
+    for (const ArrayBinding* array : {&arrays.vertex, &arrays.color, &arrays.secondaryColor, &arrays.fogCoord,
+                                      &arrays.normal, &arrays.texCoord, &arrays.edgeFlag, &arrays.index})
         if (array->enabled && isMapped(array->buffer)) return true;
     return indexed && isMapped(arrays.elementArrayBuffer);
 }
@@ -339,6 +358,18 @@ void glIndexPointer(GLenum type, GLsizei stride, const void* pointer) {
 }
 void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
     setPointer(texCoordArray, kTexCoordRule, size, type, stride, pointer);
+}
+void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(secondaryColorArray, kSecondaryColorRule, size, type, stride, pointer);
+}
+void glFogCoordPointer(GLenum type, GLsizei stride, const void* pointer) {
+    setPointer(fogCoordArray, kFogCoordRule, 1, type, stride, pointer);
+}
+void glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void* pointer) {
+    glSecondaryColorPointer(size, type, stride, pointer);
+}
+void glFogCoordPointerEXT(GLenum type, GLsizei stride, const void* pointer) {
+    glFogCoordPointer(type, stride, pointer);
 }
 void glEdgeFlagPointer(GLsizei stride, const void* pointer) {
     runNowVoid([=](Context& ctx) {

@@ -19,7 +19,8 @@ void vertex(float x, float y, float z, float w) {
         // A vertex outside glBegin/glEnd has no defined effect; GL raises no error for it.
         if (!ctx.insideBeginEnd) return;
         const CurrentState& current = ctx.current;
-        ctx.batch.append({x, y, z, w}, current.color, current.normal, current.texCoord, current.edgeFlag);
+        ctx.batch.append({x, y, z, w}, current.color, current.secondaryColor, current.fogCoord,
+                         current.normal, current.texCoord, current.edgeFlag);
     });
 }
 
@@ -76,7 +77,8 @@ void rect(float x1, float y1, float x2, float y2) {
         ctx.batch.clear();
         const Vec4 corners[4] = {{x1, y1, 0, 1}, {x2, y1, 0, 1}, {x2, y2, 0, 1}, {x1, y2, 0, 1}};
         for (const Vec4& corner : corners)
-            ctx.batch.append(corner, current.color, current.normal, current.texCoord, current.edgeFlag);
+            ctx.batch.append(corner, current.color, current.secondaryColor, current.fogCoord, current.normal,
+                             current.texCoord, current.edgeFlag);
         flushBatch(ctx, GL_POLYGON);
     });
 }

@@ -123,18 +123,22 @@ size_t componentBytes(GLenum type) {
 ArrayFetcher::ArrayFetcher(const ClientArrayState& arrays)
     : position_(makeSource(arrays.vertex, false, {0, 0, 0, 1})),
       color_(makeSource(arrays.color, true, {0, 0, 0, 1})),
+      secondaryColor_(makeSource(arrays.secondaryColor, true, {0, 0, 0, 1})),
+      fogCoord_(makeSource(arrays.fogCoord, false, {0, 0, 0, 1})),
       normal_(makeSource(arrays.normal, true, {0, 0, 0, 0})),
       texCoord_(makeSource(arrays.texCoord, false, {0, 0, 0, 1})),
       edgeFlag_(makeEdgeFlagSource(arrays.edgeFlag)) {}
 
 ArraySourcedAttributes ArrayFetcher::sourced() const {
-    return {static_cast<bool>(color_), static_cast<bool>(normal_), static_cast<bool>(texCoord_),
-            static_cast<bool>(edgeFlag_)};
+    return {static_cast<bool>(color_),  static_cast<bool>(secondaryColor_), static_cast<bool>(fogCoord_),
+            static_cast<bool>(normal_), static_cast<bool>(texCoord_),       static_cast<bool>(edgeFlag_)};
 }
 
 ArrayElementValues ArrayFetcher::element(size_t index) const {
     ArrayElementValues values;
     if (color_) values.color = color_.at(index);
+    if (secondaryColor_) values.secondaryColor = secondaryColor_.at(index);
+    if (fogCoord_) values.fogCoord = fogCoord_.at(index).x;
     if (normal_) values.normal = xyz(normal_.at(index));
     if (texCoord_) values.texCoord = texCoord_.at(index);
     if (edgeFlag_) values.edgeFlag = edgeFlag_.at(index).x != 0.0f;
@@ -145,6 +149,8 @@ ArrayElementValues ArrayFetcher::element(size_t index) const {
 void ArrayFetcher::appendVertex(size_t index, const CurrentState& current,
                                 geometry::VertexBatch& batch) const {
     batch.append(position_.at(index), color_ ? color_.at(index) : current.color,
+                 secondaryColor_ ? secondaryColor_.at(index) : current.secondaryColor,
+                 fogCoord_ ? fogCoord_.at(index).x : current.fogCoord,
                  normal_ ? xyz(normal_.at(index)) : current.normal,
                  texCoord_ ? texCoord_.at(index) : current.texCoord,
                  edgeFlag_ ? edgeFlag_.at(index).x != 0.0f : current.edgeFlag);

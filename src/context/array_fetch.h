@@ -38,6 +38,8 @@ struct AttributeSource {
 // The attributes one glArrayElement specifies: only those whose array is enabled.
 struct ArrayElementValues {
     std::optional<Vec4> color;
+    std::optional<Vec4> secondaryColor;
+    std::optional<float> fogCoord;
     std::optional<Vec3> normal;
     std::optional<Vec4> texCoord;
     std::optional<bool> edgeFlag;
@@ -46,7 +48,8 @@ struct ArrayElementValues {
 
 // Which attributes of a batch came from arrays; the others take the current values when drawn.
 struct ArraySourcedAttributes {
-    bool color = false, normal = false, texCoord = false, edgeFlag = false;
+    bool color = false, secondaryColor = false, fogCoord = false, normal = false, texCoord = false,
+         edgeFlag = false;
 };
 
 class ArrayFetcher {
@@ -62,7 +65,7 @@ class ArrayFetcher {
     void appendVertex(size_t index, const CurrentState& current, geometry::VertexBatch& batch) const;
 
   private:
-    AttributeSource position_, color_, normal_, texCoord_, edgeFlag_;
+    AttributeSource position_, color_, secondaryColor_, fogCoord_, normal_, texCoord_, edgeFlag_;
 };
 
 // glDrawArrays' vertices: elements first .. first + count - 1.

@@ -24,6 +24,7 @@ constexpr GLenum kEnableBitCapabilities[] = {
     GL_CLIP_PLANE4,
     GL_CLIP_PLANE5,
     GL_COLOR_MATERIAL,
+    GL_COLOR_SUM,
     GL_CULL_FACE,
     GL_DEPTH_TEST,
     GL_DITHER,

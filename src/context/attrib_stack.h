@@ -21,7 +21,7 @@ constexpr int kAttribStackLimit = 16;
 constexpr int kClientAttribStackLimit = 16;
 
 // The capabilities GL_ENABLE_BIT saves (GL 1.5 table 6.x "enable" column), with their values.
-constexpr int kEnableBitCapabilityCount = 60;
+constexpr int kEnableBitCapabilityCount = 61;
 
 // Everything one glPushAttrib saved; `mask` says what a pop restores.
 struct ServerAttribs : AttribGroups {

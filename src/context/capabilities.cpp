@@ -40,6 +40,7 @@ const Capability kCapabilities[] = {
     {GL_LIGHTING, [](Context& c) -> bool& { return c.lighting.lighting; }, kDirtyLighting},
     {GL_COLOR_MATERIAL, [](Context& c) -> bool& { return c.lighting.colorMaterial; }, kDirtyLighting},
     {GL_FOG, [](Context& c) -> bool& { return c.fog.enabled; }, kDirtyFog},
+    {GL_COLOR_SUM, [](Context& c) -> bool& { return c.fog.colorSum; }, kDirtyFog},
     {GL_TEXTURE_1D, [](Context& c) -> bool& { return c.texture.texture1D; }, kDirtyRaster},
     {GL_TEXTURE_2D, [](Context& c) -> bool& { return c.texture.texture2D; }, kDirtyRaster},
     {GL_TEXTURE_GEN_S, texGen<0>, kDirtyTexture},
@@ -98,6 +99,8 @@ bool* findClientArrayFlag(Context& ctx, GLenum array) {
     case GL_TEXTURE_COORD_ARRAY: return &ctx.arrays.texCoord.enabled;
     case GL_EDGE_FLAG_ARRAY: return &ctx.arrays.edgeFlag.enabled;
     case GL_INDEX_ARRAY: return &ctx.arrays.index.enabled;
+    case GL_SECONDARY_COLOR_ARRAY: return &ctx.arrays.secondaryColor.enabled;
+    case GL_FOG_COORDINATE_ARRAY: return &ctx.arrays.fogCoord.enabled;
     default: return nullptr;
     }
 }

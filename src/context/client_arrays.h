@@ -26,6 +26,8 @@ struct ClientArrayState {
     ArrayBinding texCoord{false, 4, GL_FLOAT, 0, nullptr, {}};
     ArrayBinding edgeFlag{false, 1, GL_BOOL, 0, nullptr, {}};
     ArrayBinding index{false, 1, GL_FLOAT, 0, nullptr, {}};
+    ArrayBinding secondaryColor{false, 3, GL_FLOAT, 0, nullptr, {}}; // GL 1.4
+    ArrayBinding fogCoord{false, 1, GL_FLOAT, 0, nullptr, {}};       // GL 1.4
     // glClientActiveTexture: the unit whose texture coordinate array the array commands address.
     GLenum clientActiveTexture = GL_TEXTURE0;
     // GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER (table 6.8: in the vertex-array attribute group).

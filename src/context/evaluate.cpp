@@ -138,7 +138,9 @@ GeneratedVertex fromCurrent(const Context& ctx) {
 }
 
 void appendVertex(Context& ctx, const Vec4& position, const GeneratedVertex& vertex) {
-    ctx.batch.append(position, vertex.color, vertex.normal, vertex.texCoord, ctx.current.edgeFlag);
+    // No map generates secondary colours or fog coordinates: evaluated vertices take the current ones.
+    ctx.batch.append(position, vertex.color, ctx.current.secondaryColor, ctx.current.fogCoord, vertex.normal,
+                     vertex.texCoord, ctx.current.edgeFlag);
 }
 
 float gridCoordinate(int i, int segments, float from, float to) {

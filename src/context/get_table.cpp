@@ -87,6 +87,12 @@ const GetRow kRows[] = {
          for (int i = 0; i < 4; ++i)
              v[i] = c.current.texCoord[i];
      }},
+    {GL_CURRENT_SECONDARY_COLOR, kN, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.current.secondaryColor[i];
+     }},
+    {GL_CURRENT_FOG_COORDINATE, kF, 1, [](Context& c, double* v) { v[0] = c.current.fogCoord; }},
     {GL_CURRENT_INDEX, kF, 1, [](Context&, double* v) { v[0] = 1.0; }},
     {GL_EDGE_FLAG, kB, 1, [](Context& c, double* v) { v[0] = c.current.edgeFlag; }},
     // --- vertex arrays (table 6.7) ---
@@ -104,6 +110,11 @@ const GetRow kRows[] = {
     {GL_TEXTURE_COORD_ARRAY_TYPE, kE, 1, [](Context& c, double* v) { readArray(c.arrays.texCoord, 1, v); }},
     {GL_TEXTURE_COORD_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.texCoord, 2, v); }},
     {GL_EDGE_FLAG_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.edgeFlag, 2, v); }},
+    {GL_SECONDARY_COLOR_ARRAY_SIZE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.secondaryColor, 0, v); }},
+    {GL_SECONDARY_COLOR_ARRAY_TYPE, kE, 1, [](Context& c, double* v) { readArray(c.arrays.secondaryColor, 1, v); }},
+    {GL_SECONDARY_COLOR_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.secondaryColor, 2, v); }},
+    {GL_FOG_COORDINATE_ARRAY_TYPE, kE, 1, [](Context& c, double* v) { readArray(c.arrays.fogCoord, 1, v); }},
+    {GL_FOG_COORDINATE_ARRAY_STRIDE, kI, 1, [](Context& c, double* v) { readArray(c.arrays.fogCoord, 2, v); }},
     // --- buffer object bindings (table 6.8) ---
     {GL_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.arrayBuffer.name; }},
     {GL_ELEMENT_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.elementArrayBuffer.name; }},
@@ -114,6 +125,9 @@ const GetRow kRows[] = {
     {GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, kI, 1,
      [](Context& c, double* v) { *v = c.arrays.texCoord.buffer.name; }},
     {GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.edgeFlag.buffer.name; }},
+    {GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, kI, 1,
+     [](Context& c, double* v) { *v = c.arrays.secondaryColor.buffer.name; }},
+    {GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING, kI, 1, [](Context& c, double* v) { *v = c.arrays.fogCoord.buffer.name; }},
     {GL_CLIENT_ACTIVE_TEXTURE, kE, 1, [](Context&, double* v) { v[0] = GL_TEXTURE0; }},
     {GL_ACTIVE_TEXTURE, kE, 1, [](Context&, double* v) { v[0] = GL_TEXTURE0; }},
     // --- transformation (table 6.8) ---

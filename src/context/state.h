@@ -24,9 +24,12 @@ constexpr int kMaxTextureStackDepth = 10;    // Mesa's MAX_TEXTURE_STACK_DEPTH
 constexpr int kMaxListNesting = 64;          // GL_MAX_LIST_NESTING, as Mesa
 constexpr int kMaxViewportSize = 16384;      // GL_MAX_VIEWPORT_DIMS, as Mesa's llvmpipe
 
-// The "current" values glColor, glNormal, glTexCoord and glEdgeFlag set (table 6.5).
+// The "current" values glColor, glSecondaryColor, glNormal, glTexCoord, glFogCoord and glEdgeFlag set
+// (table 6.5).
 struct CurrentState {
     Vec4 color{1, 1, 1, 1};
+    Vec4 secondaryColor{0, 0, 0, 1}; // glSecondaryColor sets RGB; alpha stays 1 (as Mesa reports it)
+    float fogCoord = 0;
     Vec3 normal{0, 0, 1};
     Vec4 texCoord{0, 0, 0, 1};
     bool edgeFlag = true;
@@ -123,6 +126,9 @@ struct FogState {
     Vec4 color{0, 0, 0, 0};
     float index = 0;
     GLenum coordinateSource = GL_FRAGMENT_DEPTH;
+    // GL_COLOR_SUM (GL 1.5 section 3.9): unlit fragments add the secondary colour. Saved by GL_FOG_BIT
+    // and GL_ENABLE_BIT as table 6.11 says (Mesa 22 restores it with neither, measured).
+    bool colorSum = false;
 };
 
 // One coordinate's glTexGen state (table 6.18); S and T start with the object and eye planes

@@ -122,10 +122,10 @@ raster::FogParams deriveFog(const FogState& fog) {
 
 // How many varyings (a prefix, see pipeline.h) the rasterizer interpolates: only what the enabled
 // per-fragment stages read, since interpolation is per pixel.
-int rasterVaryingCount(bool perPixel, bool separateSpecular, bool fog, bool texture) {
+int rasterVaryingCount(bool perPixel, bool colorSum, bool fog, bool texture) {
     if (perPixel) return geometry::kVaryingCount;
     if (fog) return geometry::kFogDistanceVarying + 1;
-    if (separateSpecular) return geometry::kSecondaryColorVarying + 4;
+    if (colorSum) return geometry::kSecondaryColorVarying + 4;
     if (texture) return geometry::kTexCoordVarying + 4;
     return geometry::kColorVarying + 4;
 }
@@ -135,20 +135,25 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     const geometry::VertexLighting& lighting = pipeline.lighting;
     raster::FragmentShading& shading = pipeline.raster.shading;
     pipeline.fog = ctx.fog.enabled;
+    pipeline.fogFromCoordinate = ctx.fog.coordinateSource == GL_FOG_COORDINATE;
     shading.fog = deriveFog(ctx.fog);
     shading.primaryVarying = geometry::kColorVarying;
     shading.fogDistanceVarying = geometry::kFogDistanceVarying;
     const bool separateSpecular = lighting.enabled && lighting.prepared.separateSpecular;
-    shading.secondaryVarying = separateSpecular ? geometry::kSecondaryColorVarying : -1;
+    // GL 1.5 section 3.9: lit, the secondary colour is the separate specular term whatever GL_COLOR_SUM
+    // says; unlit, the vertex's secondary colour is added only with GL_COLOR_SUM on (Mesa 22 the same).
+    pipeline.unlitSecondaryColor = !lighting.enabled && ctx.fog.colorSum;
+    const bool colorSum = separateSpecular || pipeline.unlitSecondaryColor;
+    shading.secondaryVarying = colorSum ? geometry::kSecondaryColorVarying : -1;
     const bool perPixel = lighting.enabled && lighting.perPixel;
     shading.lightFragment = perPixel ? lighting::lightFragment : nullptr;
     shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
-    shading.enabled = ctx.fog.enabled || separateSpecular || perPixel || shading.texture.enabled;
+    shading.enabled = ctx.fog.enabled || colorSum || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
     pipeline.clipVaryingCount =
         (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
     pipeline.raster.numVaryings =
-        rasterVaryingCount(perPixel, separateSpecular, ctx.fog.enabled, shading.texture.enabled);
+        rasterVaryingCount(perPixel, colorSum, ctx.fog.enabled, shading.texture.enabled);
 }
 
 } // namespace

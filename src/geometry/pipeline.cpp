@@ -102,6 +102,8 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         } else {
             // Unlit, or lit per pixel: the colour (the colour-material input) is interpolated as is.
             storeColor(varyings + kColorVarying, batch.color[i]);
+            if (state.unlitSecondaryColor)
+                storeColor(varyings + kSecondaryColorVarying, batch.secondaryColor[i]);
         }
         if (lighting.enabled && lighting.perPixel) {
             storeVec3(varyings + kEyePositionVarying, eyePos);
@@ -117,8 +119,11 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         varyings[kTexCoordVarying + 1] = texCoord.y;
         varyings[kTexCoordVarying + 2] = texCoord.z;
         varyings[kTexCoordVarying + 3] = texCoord.w;
-        // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH.
-        if (state.fog) varyings[kFogDistanceVarying] = std::fabs(vertex.eyePos.z);
+        // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
+        // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
+        if (state.fog)
+            varyings[kFogDistanceVarying] =
+                std::fabs(state.fogFromCoordinate ? batch.fogCoord[i] : vertex.eyePos.z);
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
         if (out.clipCodes[i] == 0)
             out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);

@@ -39,8 +39,8 @@ enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
 // back-face colours are only carried through clipping, until facing picks front or back.
 constexpr int kColorVarying = 0;            // RGBA primary colour (front), clamped to [0, 1]
 constexpr int kTexCoordVarying = 4;         // STRQ
-constexpr int kSecondaryColorVarying = 8;   // RGB(A) specular colour (front), separate specular only
-constexpr int kFogDistanceVarying = 12;     // |z_eye|, the distance fog is computed from
+constexpr int kSecondaryColorVarying = 8;   // RGB(A) specular colour (front), or unlit GL_COLOR_SUM's
+constexpr int kFogDistanceVarying = 12;     // |z_eye| or |fog coordinate|, the distance fog uses
 constexpr int kBackColorVarying = 13;       // two-sided lighting: the back face's primary colour
 constexpr int kBackSecondaryVarying = 17;   // ... and its secondary colour
 constexpr int kEyePositionVarying = 21;     // per-pixel lighting: eye-space position (xyz)
@@ -76,6 +76,8 @@ struct PipelineState {
     VertexLighting lighting;
     lighting::PerPixelLighting perPixelLighting; // read by raster through raster.shading.lighting
     bool fog = false;                            // compute kFogDistanceVarying
+    bool fogFromCoordinate = false;              // ... from the batch's fog coordinates, not z_eye
+    bool unlitSecondaryColor = false;            // unlit GL_COLOR_SUM: the batch's secondary colours
     TexGenStage texGen;                          // texture coordinate generation, before the matrix
     bool textureMatrixIsIdentity = true;
     Mat4 textureMatrix = Mat4::identity();

@@ -20,6 +20,8 @@ struct MaterialChange {
 struct VertexBatch {
     std::vector<Vec4> objectPos;
     std::vector<Vec4> color;
+    std::vector<Vec4> secondaryColor; // glSecondaryColor (GL 1.4); read only when GL_COLOR_SUM is on
+    std::vector<float> fogCoord;      // glFogCoord (GL 1.4); read only with GL_FOG_COORDINATE fog
     std::vector<Vec3> normal;
     std::vector<Vec4> texCoord;
     std::vector<uint8_t> edgeFlag;
@@ -34,6 +36,8 @@ struct VertexBatch {
     void clear() {
         objectPos.clear();
         color.clear();
+        secondaryColor.clear();
+        fogCoord.clear();
         normal.clear();
         texCoord.clear();
         edgeFlag.clear();
@@ -42,10 +46,13 @@ struct VertexBatch {
     }
     // How many vertices the primitives take, counting repeats.
     int elementCount() const { return indices.empty() ? size() : static_cast<int>(indices.size()); }
-    void append(const Vec4& position, const Vec4& vertexColor, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
+    void append(const Vec4& position, const Vec4& vertexColor, const Vec4& vertexSecondaryColor,
+                float vertexFogCoord, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
                 bool vertexEdgeFlag) {
         objectPos.push_back(position);
         color.push_back(vertexColor);
+        secondaryColor.push_back(vertexSecondaryColor);
+        fogCoord.push_back(vertexFogCoord);
         normal.push_back(vertexNormal);
         texCoord.push_back(vertexTexCoord);
         edgeFlag.push_back(vertexEdgeFlag ? 1 : 0);

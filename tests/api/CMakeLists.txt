@@ -100,3 +100,8 @@ gtest_discover_tests(color_buffer_select_test)
 add_executable(polygon_stipple_test polygon_stipple_test.cpp)
 target_link_libraries(polygon_stipple_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(polygon_stipple_test)
+
+# GL 1.4 secondary colour, GL_COLOR_SUM and fog coordinates (GL 1.5 sections 2.7, 2.8, 3.9, 3.10).
+add_executable(secondary_color_test secondary_color_test.cpp)
+target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(secondary_color_test)

@@ -15,6 +15,7 @@ std::vector<Scene> gatherScenes() {
         pixelScenes(),
         offsetScenes(),
         evaluatorScenes(),
+        secondaryScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

@@ -37,5 +37,6 @@ std::span<const Scene> fogScenes();
 std::span<const Scene> pixelScenes();
 std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
 std::span<const Scene> evaluatorScenes();
+std::span<const Scene> secondaryScenes(); // GL 1.4 secondary colour and fog coordinate
 
 } // namespace conformance
