@@ -1,8 +1,8 @@
 // glDrawBuffer and glReadBuffer (GL 1.5 sections 4.2.1, 4.3.2): which colour buffers drawing goes to
 // and reads come from. Both are compiled into display lists. A name GL knows but the surface lacks
 // (right, aux, or back on a single-buffered GLX drawable) is GL_INVALID_OPERATION; an unknown name
-// GL_INVALID_ENUM. swgl renders every accepted choice into the surface's one colour buffer (a
-// double-buffered drawable has no separate front buffer yet); GL_NONE as a draw buffer masks colour.
+// GL_INVALID_ENUM. Which colour buffers drawing and reading then use is context/draw_buffers.h's;
+// GL_NONE as a draw buffer masks colour.
 
 #include "context/submit.h"
 

@@ -8,6 +8,7 @@
 
 #include "api/pixel_formats.h"
 #include "api/pixel_map.h"
+#include "context/draw_buffers.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -239,10 +240,10 @@ void writeColorPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* d
     }
 }
 
-void writePixel(const ReadRequest& request, const Framebuffer& fb, int x, int y, uint8_t* destination,
-                bool swapBytes) {
+void writePixel(const ReadRequest& request, const Framebuffer& fb, ColorBuffer source, int x, int y,
+                uint8_t* destination, bool swapBytes) {
     uint8_t rgba[4];
-    std::memcpy(rgba, fb.colorRow(y) + 4 * x, 4);
+    std::memcpy(rgba, fb.colorRow(source, y) + 4 * x, 4);
     if (fb.alphaBits() == 0) rgba[3] = 255; // an RGB surface stores no alpha: it reads as 1
     if (request.packed) return writeColorPixel(request, rgba, destination, swapBytes);
     const PixelColor color = pixelColor(rgba, request.colorMaps);
@@ -284,6 +285,7 @@ PackLayout packLayout(const PixelStoreModes& modes, const ReadRequest& request, 
 void readRectangle(Context& ctx, const ReadRequest& request, int x, int y, int width, int height,
                    uint8_t* pixels) {
     const Framebuffer& fb = *ctx.drawSurface;
+    const ColorBuffer source = readColorBuffer(ctx);
     const PixelStoreModes& modes = ctx.pixelStore.pack;
     const PackLayout layout = packLayout(modes, request, width);
     for (int j = 0; j < height; ++j) {
@@ -293,7 +295,7 @@ void readRectangle(Context& ctx, const ReadRequest& request, int x, int y, int w
         for (int i = 0; i < width; ++i) {
             const int fbX = x + i;
             if (fbX < 0 || fbX >= fb.width()) continue;
-            writePixel(request, fb, fbX, fbY, row + i * layout.pixelBytes, modes.swapBytes);
+            writePixel(request, fb, source, fbX, fbY, row + i * layout.pixelBytes, modes.swapBytes);
         }
     }
 }

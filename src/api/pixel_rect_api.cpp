@@ -9,6 +9,7 @@
 
 #include "api/pixel_image.h"
 #include "api/pixel_map.h"
+#include "context/draw_buffers.h"
 #include "context/submit.h"
 #include "raster/fixed_point.h"
 #include "raster/pixel_rect.h"
@@ -119,7 +120,9 @@ void drawImage(Context& ctx, const UnpackedImage& image) {
         colors = image.kind == PixelKind::Color ? transferredColors(ctx, image) : indexColors(ctx, image);
         rectangle.rgba = colors.data();
     }
-    raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
+    drawIntoColorBuffers(ctx, state, [&] {
+        raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
+    });
 }
 
 // Section 3.7: drawn only at a valid raster position, which then moves by (xmove, ymove).
@@ -135,7 +138,9 @@ void drawBitmap(Context& ctx, int width, int height, float xorig, float yorig, f
         const RasterVaryings varyings(raster);
         raster::PixelRectangle rectangle = rectangleAtRasterPos(raster, varyings, width, height);
         rectangle.coverage = coverage.data();
-        raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
+        drawIntoColorBuffers(ctx, state, [&] {
+            raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
+        });
     }
     raster.windowPos.x += xmove;
     raster.windowPos.y += ymove;
@@ -148,20 +153,22 @@ struct CopiedRegion {
     std::vector<uint8_t> inside;
 };
 
-void readSourcePixel(const Framebuffer& fb, int x, int y, UnpackedImage& image, size_t pixel) {
+void readSourcePixel(const Framebuffer& fb, ColorBuffer source, int x, int y, UnpackedImage& image,
+                     size_t pixel) {
     if (image.kind == PixelKind::Depth) {
         image.values[pixel] = float((fb.depthRow(y)[x] & raster::kDepthMax) / double(raster::kDepthMax));
     } else if (image.kind == PixelKind::Stencil) {
         image.indices[pixel] = fb.stencilRow(y)[x];
     } else {
-        const uint8_t* rgba = fb.colorRow(y) + size_t(x) * 4;
+        const uint8_t* rgba = fb.colorRow(source, y) + size_t(x) * 4;
         for (int c = 0; c < 4; ++c)
             image.values[pixel * 4 + c] = rgba[c] / 255.0f;
         if (fb.alphaBits() == 0) image.values[pixel * 4 + 3] = 1.0f;
     }
 }
 
-CopiedRegion copyRegion(const Framebuffer& fb, int x, int y, int width, int height, PixelKind kind) {
+CopiedRegion copyRegion(const Framebuffer& fb, ColorBuffer source, int x, int y, int width, int height,
+                        PixelKind kind) {
     CopiedRegion region;
     UnpackedImage& image = region.image;
     image.kind = kind;
@@ -177,7 +184,7 @@ CopiedRegion copyRegion(const Framebuffer& fb, int x, int y, int width, int heig
             if (sx < 0 || sy < 0 || sx >= fb.width() || sy >= fb.height()) continue;
             const size_t pixel = size_t(j) * size_t(width) + size_t(i);
             region.inside[pixel] = 1;
-            readSourcePixel(fb, sx, sy, image, pixel);
+            readSourcePixel(fb, source, sx, sy, image, pixel);
         }
     return region;
 }
@@ -185,7 +192,7 @@ CopiedRegion copyRegion(const Framebuffer& fb, int x, int y, int width, int heig
 void copyPixels(Context& ctx, int x, int y, int width, int height, PixelKind kind) {
     if (surfaceLacks(ctx, kind)) return setError(ctx, GL_INVALID_OPERATION);
     if (!ctx.rasterPos.valid || !ctx.drawSurface || width == 0 || height == 0) return;
-    const CopiedRegion region = copyRegion(*ctx.drawSurface, x, y, width, height, kind);
+    const CopiedRegion region = copyRegion(*ctx.drawSurface, readColorBuffer(ctx), x, y, width, height, kind);
     if (kind == PixelKind::Stencil) return drawImage(ctx, region.image);
     const raster::RasterState state = pixelRasterState(ctx);
     const RasterVaryings varyings(ctx.rasterPos);
@@ -200,7 +207,10 @@ void copyPixels(Context& ctx, int x, int y, int width, int height, PixelKind kin
         depths = api::transferDepths(region.image.values, ctx.pixelTransfer);
         rectangle.depths = depths.data();
     }
-    raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placementAtRasterPos(ctx), rectangle);
+    const raster::PixelPlacement placement = placementAtRasterPos(ctx);
+    drawIntoColorBuffers(ctx, state, [&] {
+        raster::drawPixelRectangle(state, ctx.pipeline.framebuffer, placement, rectangle);
+    });
 }
 
 // ---------------------------------------------------------------- glPixelTransfer (table 3.2)

@@ -1,5 +1,6 @@
 // Per-fragment and polygon state setters and glClear (GL 1.5 sections 2.12, 3.3-3.5, 4.1-4.2).
 
+#include "context/draw_buffers.h"
 #include "context/submit.h"
 #include "raster/fixed_point.h"
 
@@ -22,17 +23,35 @@ bool isPolygonMode(GLenum mode) { return mode == GL_POINT || mode == GL_LINE || 
 float clamp01(double value) { return std::isnan(value) ? 0.0f : static_cast<float>(std::clamp(value, 0.0, 1.0)); }
 
 
-void clearBuffers(Context& ctx, GLbitfield mask) {
-    validate(ctx);
-    raster::FramebufferView view = ctx.pipeline.framebuffer;
+// Whether a colour clear sets every pixel of a colour buffer (no scissor cut, no channel masked).
+bool clearReplacesAll(const raster::RasterState& state, const raster::FramebufferView& view) {
+    if (!std::all_of(state.colorWrite, state.colorWrite + 4, [](bool write) { return write; })) return false;
+    const raster::ScissorRect& box = state.scissor;
+    return !state.scissorTest ||
+           (box.x <= 0 && box.y <= 0 && box.x + box.width >= view.width && box.y + box.height >= view.height);
+}
+
+// Each colour buffer of the draw buffer is cleared; depth and stencil, shared, once.
+void clearColorBuffers(Context& ctx) {
     const raster::RasterState& state = ctx.pipeline.raster;
-    if (mask & GL_COLOR_BUFFER_BIT) {
-        const Vec4& c = ctx.colorBuffer.clearColor;
-        // The same float-to-8-bit rounding as drawn fragments (round half to even in float, as llvmpipe).
-        const uint8_t rgba[4] = {raster::floatToUnorm8(c.x), raster::floatToUnorm8(c.y), raster::floatToUnorm8(c.z),
-                                 raster::floatToUnorm8(c.w)};
+    raster::FramebufferView view = ctx.pipeline.framebuffer;
+    const Vec4& c = ctx.colorBuffer.clearColor;
+    // The same float-to-8-bit rounding as drawn fragments (round half to even in float, as llvmpipe).
+    const uint8_t rgba[4] = {raster::floatToUnorm8(c.x), raster::floatToUnorm8(c.y), raster::floatToUnorm8(c.z),
+                             raster::floatToUnorm8(c.w)};
+    const DrawColorBuffers targets = drawColorBuffers(ctx);
+    const bool replacesAll = clearReplacesAll(state, view);
+    for (int i = 0; i < targets.count; ++i) {
+        view.color = ctx.drawSurface->writableColor(targets.buffers[i], replacesAll);
         raster::clearColor(state, view, rgba);
     }
+}
+
+void clearBuffers(Context& ctx, GLbitfield mask) {
+    validate(ctx);
+    const raster::FramebufferView& view = ctx.pipeline.framebuffer;
+    const raster::RasterState& state = ctx.pipeline.raster;
+    if (mask & GL_COLOR_BUFFER_BIT) clearColorBuffers(ctx);
     if ((mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask)
         raster::clearDepth(state, view, static_cast<uint32_t>(std::lround(ctx.depth.clearValue * 0xFFFFFF)));
     if ((mask & GL_STENCIL_BUFFER_BIT) && view.stencil)

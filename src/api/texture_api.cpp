@@ -6,6 +6,7 @@
 
 #include "api/pixel_image.h"
 #include "api/pixel_map.h"
+#include "context/draw_buffers.h"
 #include "context/submit.h"
 #include "context/texture_unpack.h"
 #include "raster/fixed_point.h"
@@ -177,12 +178,13 @@ SourceImage readFramebuffer(const Context& ctx, int x, int y, int width, int hei
     image.rgba.assign(size_t(width) * size_t(height) * 4, 0);
     const Framebuffer* fb = ctx.drawSurface;
     if (!fb) return image;
+    const ColorBuffer source = readColorBuffer(ctx);
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
             const int fbX = x + i, fbY = y + j;
             if (fbX < 0 || fbY < 0 || fbX >= fb->width() || fbY >= fb->height()) continue;
             uint8_t* out = &image.rgba[(size_t(j) * size_t(width) + size_t(i)) * 4];
-            std::copy_n(fb->colorRow(fbY) + size_t(fbX) * 4, 4, out);
+            std::copy_n(fb->colorRow(source, fbY) + size_t(fbX) * 4, 4, out);
             if (fb->alphaBits() == 0) out[3] = 255;
         }
     return image;

@@ -8,6 +8,7 @@ add_library(swgl_context STATIC
   derive_fragment.cpp
   derive_texture.cpp
   display_list.cpp
+  draw_buffers.cpp
   evaluate.cpp
   evaluators.cpp
   framebuffer.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // The drawing surface a context renders into: colour (RGBA8), 24-bit depth and 8-bit stencil, rows
-// bottom-up. The platform layer (OSMesa, later GLX) owns one per drawable and copies it out.
+// bottom-up. The platform layer (OSMesa, GLX, EGL) owns one per drawable and copies it out.
 
 #include "raster/raster.h"
 
@@ -9,6 +9,9 @@
 #include <vector>
 
 namespace swgl::context {
+
+// The colour buffers of a surface GL can name (GL 1.5 section 4.2.1); stereo and aux never exist.
+enum class ColorBuffer { Front, Back };
 
 class Framebuffer {
   public:
@@ -25,22 +28,58 @@ class Framebuffer {
     // The colour buffers glDrawBuffer and glReadBuffer may name (GL 1.5 sections 4.2.1, 4.3.2): a
     // double-buffered GLX/EGL drawable has a back buffer (GL_DOUBLEBUFFER true); OSMesa's one user
     // buffer answers to GL_FRONT and GL_BACK alike while reporting single buffering, as Mesa 22's
-    // does (measured). Rendering always goes to the one colour buffer below.
+    // does (measured).
     bool doubleBuffered() const { return doubleBuffered_; }
     void setDoubleBuffered(bool doubleBuffered) { doubleBuffered_ = doubleBuffered; }
     bool hasBackBuffer() const { return doubleBuffered_ || backIsFront_; }
     void setBackIsFront(bool backIsFront) { backIsFront_ = backIsFront; }
+
+    // Whether the front colour buffer is apart from the back (double-buffered windows, GLX pbuffers);
+    // otherwise one colour buffer answers to both names. Depth and stencil are always shared.
+    bool hasSeparateFront() const { return !front_.empty(); }
+    void setSeparateFront(bool separate);
+
+    // Depth and stencil; `color` is null: the colour target is chosen per draw (writableColor).
     raster::FramebufferView view();
 
-    const uint8_t* colorRow(int y) const { return color_.data() + static_cast<size_t>(y) * width_ * 4; }
+    const uint8_t* colorRow(ColorBuffer buffer, int y) const {
+        return colorOf(buffer).data() + static_cast<size_t>(y) * width_ * 4;
+    }
     const uint32_t* depthRow(int y) const { return depth_.data() + static_cast<size_t>(y) * width_; }
     const uint8_t* stencilRow(int y) const { return stencil_.data() + static_cast<size_t>(y) * width_; }
 
+    // The storage of `buffer`, about to be written. `replacesAll`: the write sets every pixel (a full
+    // glClear), so a back still mirroring the front need not be copied first.
+    uint8_t* writableColor(ColorBuffer buffer, bool replacesAll = false);
+
+    // glXSwapBuffers / eglSwapBuffers: the front gets the back's content and the back keeps it, as
+    // Mesa's back-to-front copy does. Nothing is copied here: the two storages trade places and the
+    // back mirrors the front until it is next written (then copied, unless wholly cleared).
+    void swapBuffers();
+
+    // Whether the front was drawn since the platform last showed it (glFlush shows front drawing).
+    bool frontChangedSinceShown() const { return frontChanged_; }
+    void markFrontShown() { frontChanged_ = false; }
+
+    // Depth and stencil as they are, to draw a batch a second time from the same start.
+    struct DepthStencilCopy {
+        std::vector<uint32_t> depth;
+        std::vector<uint8_t> stencil;
+    };
+    void saveDepthStencil(DepthStencilCopy& copy) const;
+    void restoreDepthStencil(const DepthStencilCopy& copy);
+
   private:
+    const std::vector<uint8_t>& colorOf(ColorBuffer buffer) const;
+    void stopMirroring(bool replacesAll);
+
     int width_, height_, depthBits_, stencilBits_;
     int alphaBits_ = 8;
     bool doubleBuffered_ = false, backIsFront_ = false;
-    std::vector<uint8_t> color_;
+    bool backMirrorsFront_ = false; // since a swap: back_ is stale, the back's content is front_'s
+    bool frontChanged_ = false;
+    std::vector<uint8_t> back_;  // the back buffer, or the only colour buffer
+    std::vector<uint8_t> front_; // empty unless the front is separate
     std::vector<uint32_t> depth_;
     std::vector<uint8_t> stencil_;
 };

@@ -2,6 +2,7 @@
 
 #include "context/derive_fragment.h"
 #include "context/derive_texture.h"
+#include "context/draw_buffers.h"
 #include <GL/glext.h>
 
 #include <algorithm>
@@ -206,7 +207,10 @@ void flushBatch(Context& ctx, GLenum mode) {
             ctx.workers = std::make_unique<raster::WorkerPool>(raster::WorkerPool::defaultThreadCount());
             ctx.scratch.workers = ctx.workers.get();
         }
-        geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline, ctx.scratch);
+        drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
+            geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline,
+                                ctx.scratch);
+        });
     }
     ctx.batch.clear();
 }

@@ -192,6 +192,40 @@ TEST_F(EglSmoke, WindowSurfaceShowsTriangleAfterSwap) {
     EXPECT_EQ(eglGetError(), EGL_BAD_CONTEXT);
 }
 
+// A back-buffered window has a front of its own: eglSwapBuffers copies back to front and keeps the
+// back; drawing into GL_FRONT shows on glFlush and leaves the back.
+TEST_F(EglSmoke, WindowSurfaceHasASeparateFrontBuffer) {
+    const EGLConfig config = chooseConfig(EGL_WINDOW_BIT, 24);
+    const Window window = makeWindow(config, 32, 32);
+    const EGLSurface surface = eglCreateWindowSurface(egl_, config, window, nullptr);
+    const EGLContext context = makeContext(config);
+    ASSERT_TRUE(eglMakeCurrent(egl_, surface, surface, context));
+    auto read = [](GLenum buffer) {
+        glReadBuffer(buffer);
+        unsigned char rgba[4] = {};
+        glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        return uint32_t{rgba[0]} << 16 | uint32_t{rgba[1]} << 8 | rgba[2];
+    };
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ASSERT_TRUE(eglSwapBuffers(egl_, surface));
+    EXPECT_EQ(read(GL_FRONT), 0xFF0000u);
+    EXPECT_EQ(read(GL_BACK), 0xFF0000u);
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT); // the back only
+    glDrawBuffer(GL_FRONT);
+    glColor3f(0, 1, 0);
+    glRectf(-1, -1, 0, 0);
+    glFlush();
+    EXPECT_EQ(windowPixel(window, 4, 28), 0x00FF00u); // from the top: the lower left quarter
+    EXPECT_EQ(windowPixel(window, 28, 4), 0xFF0000u);
+    EXPECT_EQ(read(GL_FRONT), 0x00FF00u);
+    EXPECT_EQ(read(GL_BACK), 0x0000FFu);
+    ASSERT_TRUE(eglSwapBuffers(egl_, surface));
+    EXPECT_EQ(windowPixel(window, 4, 28), 0x0000FFu);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST_F(EglSmoke, PlatformWindowSurfaceSizeFollowsTheWindow) {
     const EGLConfig config = chooseConfig(EGL_WINDOW_BIT, 24);
     Window window = makeWindow(config, 40, 30);

@@ -29,6 +29,11 @@ target_link_libraries(glx_smoke_test PRIVATE swgl_xvfb_helper OpenGL::GL GTest::
 add_dependencies(glx_smoke_test swgl swgl_libGL)
 gtest_discover_tests(glx_smoke_test PROPERTIES ENVIRONMENT "${glx_test_environment}" TIMEOUT 30)
 
+add_executable(glx_front_buffer_test front_buffer_test.cpp)
+target_link_libraries(glx_front_buffer_test PRIVATE swgl_xvfb_helper OpenGL::GL GTest::gtest_main)
+add_dependencies(glx_front_buffer_test swgl swgl_libGL)
+gtest_discover_tests(glx_front_buffer_test PROPERTIES ENVIRONMENT "${glx_test_environment}" TIMEOUT 30)
+
 if(glfw3_FOUND)
   add_executable(glfw_smoke_test glfw_smoke_test.cpp)
   target_link_libraries(glfw_smoke_test PRIVATE swgl_xvfb_helper glfw GTest::gtest_main)

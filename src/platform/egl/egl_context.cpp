@@ -33,7 +33,11 @@ Context::Context(DisplayRecord& owner, const Config& config, int major, int mino
 }
 
 void Context::flush(context::Context&) {
-    if (draw && draw->singleBuffered) draw->drawable.present();
+    if (!draw) return;
+    if (draw->singleBuffered)
+        draw->drawable.present();
+    else
+        draw->drawable.presentAfterFlush(); // shows drawing into a back-buffered window's front
 }
 
 void releaseCurrent() {

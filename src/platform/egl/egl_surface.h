@@ -1,7 +1,9 @@
 #pragma once
 // An EGL surface: a GLX drawable record (framebuffer, size following, presenter) plus what EGL adds.
 // Window surfaces are back-buffered (EGL_BACK_BUFFER: shown at eglSwapBuffers) unless created with
-// EGL_RENDER_BUFFER EGL_SINGLE_BUFFER (shown at every flush); pbuffers are never shown.
+// EGL_RENDER_BUFFER EGL_SINGLE_BUFFER (shown at every flush); pbuffers are never shown. Back-buffered
+// windows keep a front colour buffer apart (glDrawBuffer(GL_FRONT)); pbuffers and single-buffered
+// windows have one colour buffer, which GL_FRONT and GL_BACK both name.
 
 #include "platform/egl/egl_config.h"
 #include "platform/glx/drawable_record.h"
@@ -17,7 +19,9 @@ struct Surface {
         : owner(owner), config(config), type(type),
           drawable(x, window, window,
                    type == EGL_PBUFFER_BIT ? glx::DrawableKind::Pbuffer : glx::DrawableKind::GlxWindow,
-                   &config.format, visual, depth) {}
+                   &config.format, visual, depth) {
+        if (type == EGL_PBUFFER_BIT) drawable.setSeparateFront(false);
+    }
 
     DisplayRecord& owner;
     const Config& config;

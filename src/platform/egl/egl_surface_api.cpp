@@ -63,6 +63,7 @@ EGLSurface createWindowSurface(EGLDisplay dpy, EGLConfig config, Window window,
                                              windowInfo.visual, windowInfo.depth);
     if (EGLint error = readWindowAttributes(attributes, *surface); error != EGL_SUCCESS)
         return fail(error, EGL_NO_SURFACE);
+    surface->drawable.setSeparateFront(!surface->singleBuffered);
     if (!surface->drawable.followSize()) return fail(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
     record->surfaces.push_back(std::move(surface));
     succeed();
@@ -287,7 +288,7 @@ EGLBoolean eglSwapBuffers(EGLDisplay dpy, EGLSurface surface) {
     if (found != currentDrawSurface()) return fail(EGL_BAD_SURFACE); // EGL 1.5 section 3.10.1
     // Pbuffers and single-buffered windows have no back buffer: nothing to do (section 3.10.1.1).
     if (found->type == EGL_WINDOW_BIT && !found->singleBuffered) {
-        found->drawable.present();
+        found->drawable.swapAndPresent();
         if (!found->drawable.followSize()) return fail(EGL_BAD_NATIVE_WINDOW);
     }
     succeed();

@@ -7,7 +7,7 @@ namespace swgl::platform::glx {
 DrawableRecord::DrawableRecord(Display* display, GLXDrawable id, Drawable xDrawable, DrawableKind kind,
                                const Config* config, Visual* visual, int depth)
     : display(display), id(id), xDrawable(xDrawable), kind(kind), config(config), visual_(visual),
-      depth_(depth) {}
+      depth_(depth), separateFront_(config->doubleBuffer) {}
 
 bool DrawableRecord::followSize() {
     if (kind == DrawableKind::Pbuffer) return true;
@@ -30,6 +30,7 @@ void DrawableRecord::reallocate(int width, int height) {
         std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
     framebuffer_->setAlphaBits(config->alphaBits);
     framebuffer_->setDoubleBuffered(config->doubleBuffer);
+    framebuffer_->setSeparateFront(separateFront_);
     for (context::Context* gl : boundContexts_) {
         gl->drawSurface = framebuffer_.get();
         gl->dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;
@@ -40,6 +41,23 @@ void DrawableRecord::present() {
     if (kind == DrawableKind::Pbuffer || !framebuffer_) return;
     if (!presenter_) presenter_ = std::make_unique<Presenter>(display, xDrawable, visual_, depth_);
     presenter_->present(*framebuffer_);
+    framebuffer_->markFrontShown();
+}
+
+void DrawableRecord::swapAndPresent() {
+    if (framebuffer_) framebuffer_->swapBuffers();
+    present();
+}
+
+void DrawableRecord::presentAfterFlush() {
+    if (!framebuffer_) return;
+    if (!config->doubleBuffer || (framebuffer_->hasSeparateFront() && framebuffer_->frontChangedSinceShown()))
+        present();
+}
+
+void DrawableRecord::setSeparateFront(bool separate) {
+    separateFront_ = separate;
+    if (framebuffer_) framebuffer_->setSeparateFront(separate);
 }
 
 void DrawableRecord::attach(context::Context& gl) {

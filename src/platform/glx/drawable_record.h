@@ -31,8 +31,16 @@ class DrawableRecord {
     bool followSize();
     void makePbufferStorage(int width, int height);
 
-    // Shows the framebuffer in the X drawable (nothing for a pbuffer).
+    // Shows the framebuffer's front colour buffer in the X drawable (nothing for a pbuffer).
     void present();
+    // glXSwapBuffers / eglSwapBuffers: the back's content goes to the front, which is then shown.
+    void swapAndPresent();
+    // glFlush / glFinish: single-buffered drawables show what was drawn; double-buffered ones show
+    // their front when it was drawn into (glDrawBuffer(GL_FRONT)) since last shown.
+    void presentAfterFlush();
+    // Whether the framebuffer keeps its front colour buffer apart from the back; by default when the
+    // config is double-buffered. EGL turns it off for pbuffers and single-buffered windows.
+    void setSeparateFront(bool separate);
 
     void attach(context::Context& gl);
     void detach(context::Context& gl);
@@ -56,6 +64,7 @@ class DrawableRecord {
 
     Visual* visual_;
     int depth_;
+    bool separateFront_;
     std::unique_ptr<context::Framebuffer> framebuffer_;
     std::unique_ptr<Presenter> presenter_;
     std::vector<context::Context*> boundContexts_;

@@ -12,8 +12,8 @@ __GLXcontextRec::__GLXcontextRec(Display* display, const swgl::platform::glx::Co
 }
 
 void __GLXcontextRec::flush(swgl::context::Context&) {
-    // Single-buffered rendering must be visible after glFlush/glFinish; a back buffer waits for a swap.
-    if (draw && !draw->config->doubleBuffer) draw->present();
+    // Rendering into a window's front must be visible after glFlush/glFinish; a back waits for a swap.
+    if (draw) draw->presentAfterFlush();
 }
 
 namespace swgl::platform::glx {
@@ -103,7 +103,7 @@ bool makeCurrent(Display* display, GLXDrawable draw, GLXDrawable read, GlxContex
 void swapBuffers(Display* display, GLXDrawable id) {
     DrawableRecord* drawable = Registry::instance().findDrawable(display, id);
     if (!drawable) return; // never bound: nothing rendered to show
-    drawable->present();
+    drawable->swapAndPresent();
     drawable->followSize();
 }
 

@@ -132,7 +132,8 @@ void Presenter::convert(const context::Framebuffer& framebuffer) {
     const bool directWrite = image_->bits_per_pixel == 32 &&
                              (image_->byte_order == LSBFirst) == (std::endian::native == std::endian::little);
     for (int y = 0; y < height; ++y) {
-        const uint8_t* source = framebuffer.colorRow(height - 1 - y); // GL rows go bottom-up, X top-down
+        // GL rows go bottom-up, X rows top-down.
+        const uint8_t* source = framebuffer.colorRow(context::ColorBuffer::Front, height - 1 - y);
         char* destination = image_->data + static_cast<size_t>(y) * image_->bytes_per_line;
         for (int x = 0; x < width; ++x) {
             const uint8_t* rgba = source + 4 * x;

@@ -19,7 +19,8 @@ class Presenter {
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
 
-    // Puts the whole framebuffer at the drawable's top-left corner and waits until the server has it.
+    // Puts the framebuffer's front colour buffer at the drawable's top-left corner and waits until the
+    // server has it.
     void present(const context::Framebuffer& framebuffer);
     bool usesShm() const { return shmAttached_; }
 

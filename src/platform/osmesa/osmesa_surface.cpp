@@ -82,7 +82,7 @@ void OSMesaSurface::copyRowToUser(int y) {
     const int stridePixels = rowLength > 0 ? rowLength : width;
     const int userRow = yUp ? y : height - 1 - y;
     auto* row = static_cast<uint8_t*>(userBuffer) + static_cast<size_t>(userRow) * stridePixels * pixelBytes;
-    const uint8_t* source = framebuffer->colorRow(y);
+    const uint8_t* source = framebuffer->colorRow(context::ColorBuffer::Front, y); // the one buffer
     if (format == OSMESA_RGBA && userType == GL_UNSIGNED_BYTE) { // the internal layout already
         std::memcpy(row, source, static_cast<size_t>(width) * 4);
         return;
