@@ -5,6 +5,7 @@
 // to nearest even), so the pixels are identical whichever path runs. SWGL_SIMD=sse2 in the
 // environment keeps a CPU with AVX2 on the SSE2 path (to compare them, in tests and benchmarks).
 
+#include "raster/fragment_ops.h"
 #include "raster/plane.h"
 #include "raster/raster.h"
 
@@ -18,8 +19,8 @@ struct SimpleSpan {
     const Plane* color; // four planes: R, G, B, A
     bool flat;          // every pixel gets flatColor; invW and color are not read
     uint32_t flatColor; // RGBA8 as it lies in memory
-    uint8_t* colorRow;
-    uint32_t* depthRow; // null: no depth test
+    uint8_t* colorRow;  // the row's first pixel (shadeSmallTriangleEightWide: row 0's)
+    uint32_t* depthRow; // likewise; null: no depth test
     int rowWidth;       // pixels in a framebuffer row
     CompareFunc depthFunc;
     bool depthWrite;
@@ -33,18 +34,18 @@ int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1);
 
-// A small triangle's three edge functions (edge.h) on one row, relative to pixel x0 of its bounding
+// A small triangle's three edge functions (edge.h) relative to the lower-left pixel of its bounding
 // box, when every value over the box and eight pixels either side of it fits in 32 bits.
-struct EdgeRow {
-    int32_t atX0[3];
-    int32_t stepX[3];
+struct SmallTriangleEdges {
+    int32_t atOrigin[3], stepX[3], stepY[3];
 };
 
-// Whether this CPU runs shadeSimpleRowEightWide (AVX2, and SWGL_SIMD does not say sse2).
+// Whether this CPU runs shadeSmallTriangleEightWide (AVX2, and SWGL_SIMD does not say sse2).
 bool hasEightWideRows();
 
-// Row py of a small triangle: the pixels of [x0, x1) that the edges cover, eight at a time, without
-// a span (no division). Returns false, doing nothing, when the build lacks AVX2.
-bool shadeSimpleRowEightWide(const SimpleSpan& span, int py, int x0, int x1, const EdgeRow& edges);
+// The rows of `box` that `rows` owns: the pixels the edges cover, eight at a time, without spans (no
+// division). `span` refers to row 0 of the buffers. Returns false, doing nothing, without AVX2.
+bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
+                                 const PixelBounds& box, const RowSubset& rows);
 
 } // namespace swgl::raster

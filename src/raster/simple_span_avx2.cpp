@@ -122,8 +122,21 @@ int groupStart(int x) {
     return x & ~7;
 }
 
+// Where one row's pixels and depths lie (depth null: no depth test).
+struct RowTarget {
+    uint32_t* color;
+    uint32_t* depth;
+};
+
+RowTarget rowTarget(const SimpleSpan& span, int py) {
+    const size_t rowStart = size_t(py) * size_t(span.rowWidth);
+    return {reinterpret_cast<uint32_t*>(span.colorRow) + rowStart,
+            span.depthRow ? span.depthRow + rowStart : nullptr};
+}
+
 // Pixels px .. px+7 of the row (px a multiple of 8), those in `covered` and in [x0, x1).
-void shadeGroup(const SimpleSpan& span, const RowConstants& row, int px, int x0, int x1, __m256i covered) {
+void shadeGroup(const SimpleSpan& span, const RowConstants& row, RowTarget target, int px, int x0, int x1,
+                __m256i covered) {
     const __m256i laneIndex = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
     const __m256i depthMask = _mm256_set1_epi32(int(kDepthMax));
     const bool plainAccess = px + 8 <= span.rowWidth;
@@ -131,57 +144,67 @@ void shadeGroup(const SimpleSpan& span, const RowConstants& row, int px, int x0,
                                                _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - px), laneIndex));
     const __m256 x = _mm256_add_ps(_mm256_set1_ps(float(px)), _mm256_set_ps(7, 6, 5, 4, 3, 2, 1, 0));
     __m256i write = _mm256_and_si256(inSpan, covered);
-    if (span.depthRow) {
+    if (target.depth) {
         const __m256i depth24 =
             toUnorm(evaluate(*span.depth, x, row.depthDadyY), _mm256_set1_ps(float(kDepthMax)));
-        const __m256i storedWords = loadWords(span.depthRow + px, inSpan, plainAccess);
+        const __m256i storedWords = loadWords(target.depth + px, inSpan, plainAccess);
         write = _mm256_and_si256(
             write, depthPasses(span.depthFunc, depth24, _mm256_and_si256(storedWords, depthMask)));
         if (_mm256_testz_si256(write, write)) return;
         if (span.depthWrite) {
             const __m256i written = _mm256_or_si256(_mm256_andnot_si256(depthMask, storedWords), depth24);
-            storeMerged(span.depthRow + px, written, storedWords, write, inSpan, plainAccess);
+            storeMerged(target.depth + px, written, storedWords, write, inSpan, plainAccess);
         }
     } else if (_mm256_testz_si256(write, write)) {
         return;
     }
-    uint32_t* colors = reinterpret_cast<uint32_t*>(span.colorRow) + px;
-    storeColors(colors, shadeColors(span, x, row.invWDadyY, row.colorDadyY), write, inSpan, plainAccess);
+    storeColors(target.color + px, shadeColors(span, x, row.invWDadyY, row.colorDadyY), write, inSpan,
+                plainAccess);
 }
 
 } // namespace
 
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
     const RowConstants row = rowConstants(span, py);
+    const RowTarget target{reinterpret_cast<uint32_t*>(span.colorRow), span.depthRow};
     const __m256i everyLane = _mm256_set1_epi32(-1);
     for (int px = groupStart(x0); px < x1; px += 8)
-        shadeGroup(span, row, px, x0, x1, everyLane);
+        shadeGroup(span, row, target, px, x0, x1, everyLane);
     return x1;
 }
 
-bool shadeSimpleRowEightWide(const SimpleSpan& span, int py, int x0, int x1, const EdgeRow& edges) {
-    const RowConstants row = rowConstants(span, py);
-    const int firstGroup = groupStart(x0);
-    // Lane i of the first group is pixel firstGroup + i, up to 7 pixels left of x0 (the caller's
-    // 32-bit bound allows for that).
+bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
+                                 const PixelBounds& box, const RowSubset& rows) {
+    const int firstGroup = groupStart(box.x0);
+    // Lane i of a row's first group is pixel firstGroup + i, up to 7 pixels left of the box (the
+    // caller's 32-bit bound allows for that); these per-lane offsets are the same on every row.
     const __m256i laneFromX0 =
-        _mm256_sub_epi32(_mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), _mm256_set1_epi32(x0 - firstGroup));
-    __m256i edgeValue[3], edgeGroupStep[3];
+        _mm256_sub_epi32(_mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), _mm256_set1_epi32(box.x0 - firstGroup));
+    __m256i laneOffset[3], groupStep[3];
     for (int e = 0; e < 3; ++e) {
         const __m256i stepX = _mm256_set1_epi32(edges.stepX[e]);
-        edgeValue[e] =
-            _mm256_add_epi32(_mm256_set1_epi32(edges.atX0[e]), _mm256_mullo_epi32(stepX, laneFromX0));
-        edgeGroupStep[e] = _mm256_slli_epi32(stepX, 3);
+        laneOffset[e] = _mm256_mullo_epi32(stepX, laneFromX0);
+        groupStep[e] = _mm256_slli_epi32(stepX, 3);
     }
-    for (int px = firstGroup; px < x1; px += 8) {
-        // Covered where no edge value is negative: the sign bit of their bitwise or.
-        const __m256i anyNegative =
-            _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
-        const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
-        if (!_mm256_testz_si256(covered, covered)) shadeGroup(span, row, px, x0, x1, covered);
-        for (int e = 0; e < 3; ++e)
-            edgeValue[e] = _mm256_add_epi32(edgeValue[e], edgeGroupStep[e]);
-    }
+    rows.forEachOwnedRow(box.y0, box.y1, [&](int py) {
+        const RowConstants row = rowConstants(span, py);
+        const RowTarget target = rowTarget(span, py);
+        __m256i edgeValue[3];
+        for (int e = 0; e < 3; ++e) {
+            const int32_t atRowStart = edges.atOrigin[e] + edges.stepY[e] * (py - box.y0);
+            edgeValue[e] = _mm256_add_epi32(_mm256_set1_epi32(atRowStart), laneOffset[e]);
+        }
+        for (int px = firstGroup; px < box.x1; px += 8) {
+            // Covered where no edge value is negative: the sign bit of their bitwise or.
+            const __m256i anyNegative =
+                _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
+            const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
+            if (!_mm256_testz_si256(covered, covered))
+                shadeGroup(span, row, target, px, box.x0, box.x1, covered);
+            for (int e = 0; e < 3; ++e)
+                edgeValue[e] = _mm256_add_epi32(edgeValue[e], groupStep[e]);
+        }
+    });
     return true;
 }
 
@@ -191,7 +214,8 @@ int shadeSimpleSpanEightWide(const SimpleSpan&, int, int x0, int) {
     return x0;
 }
 
-bool shadeSimpleRowEightWide(const SimpleSpan&, int, int, int, const EdgeRow&) {
+bool shadeSmallTriangleEightWide(const SimpleSpan&, const SmallTriangleEdges&, const PixelBounds&,
+                                 const RowSubset&) {
     return false;
 }
 

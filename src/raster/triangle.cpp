@@ -144,10 +144,6 @@ void shadeSimpleSpan(const RasterState& state, const TriangleSetup& setup, const
 // The edges of a triangle as 32-bit values relative to its bounding box's lower-left pixel, when
 // every value over the box and eight pixels either side fits (small triangles, the common case):
 // then rows need no division (shadeSimpleRowEightWide).
-struct SmallTriangleEdges {
-    int32_t atOrigin[3], stepX[3], stepY[3];
-};
-
 bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds, SmallTriangleEdges* out) {
     constexpr int64_t kLimit = INT32_MAX;
     const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
@@ -252,14 +248,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     SmallTriangleEdges small;
     if (simple && (setup.flat || setup.perspective) && hasEightWideRows() &&
         toSmallTriangleEdges(edges, bounds, &small)) {
-        rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
-            EdgeRow edgeRow;
-            for (int e = 0; e < 3; ++e) {
-                edgeRow.atX0[e] = small.atOrigin[e] + small.stepY[e] * (py - bounds.y0);
-                edgeRow.stepX[e] = small.stepX[e];
-            }
-            shadeSimpleRowEightWide(onRow(triangleSpan, fb, py), py, bounds.x0, bounds.x1, edgeRow);
-        });
+        shadeSmallTriangleEightWide(triangleSpan, small, bounds, rows);
         return;
     }
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
