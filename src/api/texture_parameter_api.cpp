@@ -161,7 +161,8 @@ QueryResult queryTexEnv(const Context& ctx, GLenum pname) {
     return {};
 }
 
-// Table 6.17: sizes are the 8 bits every channel is stored with, 0 for channels the format lacks.
+// Table 6.17: sizes are the 8 bits every channel is stored with, 0 for channels the format lacks (and
+// for depth: there are no depth textures).
 float channelSize(const TextureImage& image, GLenum pname) {
     using raster::TextureBaseFormat;
     const TextureBaseFormat base = image.baseFormat;
@@ -180,6 +181,9 @@ float channelSize(const TextureImage& image, GLenum pname) {
         return luminance ? 8.0f : 0.0f;
     case GL_TEXTURE_INTENSITY_SIZE:
         return base == TextureBaseFormat::Intensity ? 8.0f : 0.0f;
+    case GL_TEXTURE_DEPTH_SIZE:   // GL 1.4: no depth texture formats here
+    case GL_TEXTURE_STENCIL_SIZE: // beyond GL 1.5, but Mesa answers it whatever the version (piglit asks)
+        return 0.0f;
     default:
         return -1.0f;
     }
