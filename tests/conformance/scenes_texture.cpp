@@ -122,15 +122,20 @@ void textureMatrix(const Canvas& canvas) {
     glMatrixMode(GL_MODELVIEW);
 }
 
-// A ground plane in perspective, drawn as triangles: perspective-correct coordinates and minification
-// toward the horizon (both filters LINEAR, so the min/mag choice does not matter).
-void perspectivePlane(const Canvas& canvas) {
+// The camera of the ground-plane scenes: a perspective frustum reaching 40 units, identity modelview.
+void useGroundPerspective(const Canvas& canvas) {
     glViewport(0, 0, canvas.width, canvas.height);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glFrustum(-1, 1, -0.75, 0.75, 1, 40);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+}
+
+// A ground plane in perspective, drawn as triangles: perspective-correct coordinates and minification
+// toward the horizon (both filters LINEAR, so the min/mag choice does not matter).
+void perspectivePlane(const Canvas& canvas) {
+    useGroundPerspective(canvas);
     clearAll(0, 0, 0);
     uploadTexture(GL_RGBA, GL_RGBA, 4, 8, 33);
     setSampler(GL_LINEAR, GL_REPEAT);
@@ -220,12 +225,7 @@ void texGenObjectLinear(const Canvas& canvas) {
 // Eye-linear S and T, planes given under one modelview and a perspective ground plane drawn under
 // another: the stripes stay fixed in eye space. Q is eye-linear too, so the division by q shows.
 void texGenEyeLinear(const Canvas& canvas) {
-    glViewport(0, 0, canvas.width, canvas.height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1, 1, -0.75, 0.75, 1, 40);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    useGroundPerspective(canvas);
     clearAll(0, 0, 0);
     uploadTexture(GL_RGB, GL_RGB, 3, 4, 71);
     setSampler(GL_LINEAR, GL_REPEAT);
