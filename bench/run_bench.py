@@ -26,8 +26,7 @@ FULL_CASES = [
     ("fill", 1024, "pixels", True), ("fill", 2048, "pixels", False),
     ("lights", 1, "lights", True), ("lights", 2, "lights", False), ("lights", 4, "lights", False),
     ("lights", 8, "lights", True),
-    ("fog", 200_000, None, False), ("phong", 200_000, None, False), ("phong_fast", 200_000, None, False),
-    ("gears", 0, None, True),
+    ("fog", 200_000, None, False), ("phong", 200_000, None, False), ("gears", 0, None, True),
     ("tiny", 200_000, None, False), ("immediate", 100_000, None, True),
     ("elements", 100_000, "elements", True), ("elements", 1_000_000, "elements", False),
 ]
@@ -36,8 +35,7 @@ QUICK_CASES = [
     ("lit_spheres", 200_000, "triangles", False),
     ("fill", 1024, "pixels", True), ("fill", 2048, "pixels", False),
     ("lights", 1, "lights", False), ("lights", 4, "lights", False), ("lights", 8, "lights", True),
-    ("fog", 50_000, None, False), ("phong", 50_000, None, False), ("phong_fast", 50_000, None, False),
-    ("gears", 0, None, True),
+    ("fog", 50_000, None, False), ("phong", 50_000, None, False), ("gears", 0, None, True),
     ("tiny", 50_000, None, False), ("immediate", 20_000, None, True),
     ("elements", 100_000, "elements", False), ("elements", 400_000, "elements", False),
 ]
@@ -49,9 +47,6 @@ def implementations(args):
     """name -> (environment changes, text GL_RENDERER must contain). None in the changes removes a name."""
     mesa = {"LD_LIBRARY_PATH": None, "GLIBC_TUNABLES": None}
     impls = {"swgl": ({"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None}, "swgl")}
-    # The fast accuracy mode of per-vertex lighting (approximate pow and inverse square root).
-    impls["swgl-fast"] = ({"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None,
-                           "SWGL_LIGHTING": "fast"}, "swgl")
     for threads in (1, 2):
         impls[f"llvmpipe-{threads}"] = (
             {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads)}, "llvmpipe")

@@ -6,7 +6,6 @@ Scene* makeLitSpheres(long triangles);
 Scene* makeColouredLights(long lights);
 Scene* makeFog(long triangles);
 Scene* makePhong(long triangles);
-Scene* makePhongFastest(long triangles);
 Scene* makeFill(long resolution);
 Scene* makeGears(long);
 Scene* makeTiny(long count);
@@ -20,7 +19,6 @@ const std::vector<SceneKind>& sceneKinds() {
         {"lights", "coloured point lights (1..8)", 8, false, makeColouredLights},
         {"fog", "triangles", 200'000, false, makeFog},
         {"phong", "triangles", 200'000, false, makePhong},
-        {"phong_fast", "triangles", 200'000, false, makePhongFastest},
         {"gears", "unused", 0, false, makeGears},
         {"tiny", "triangles", 200'000, false, makeTiny},
         {"immediate", "triangles", 100'000, false, makeImmediate},

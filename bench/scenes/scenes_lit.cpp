@@ -23,7 +23,6 @@ struct GridOptions {
     int lightCount = 3;
     bool fog = false;
     bool phong = false;
-    bool phongFastest = false; // glHint(GL_PHONG_HINT_WIN, GL_FASTEST): swgl's approximate per-pixel lighting
 };
 
 class SphereGrid : public Scene {
@@ -42,10 +41,6 @@ class SphereGrid : public Scene {
             useColouredLights(options_.lightCount);
         glShadeModel(GL_SMOOTH);
         if (options_.phong) facts.note = usePhong();
-        if (options_.phongFastest) {
-            glHint(GL_PHONG_HINT_WIN, GL_FASTEST);
-            glGetError(); // Mesa does not know the hint (GL_INVALID_ENUM); it draws GL_SMOOTH anyway
-        }
         if (options_.fog) useFog();
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_NORMAL_ARRAY);
@@ -153,10 +148,6 @@ Scene* makeFog(long triangles) {
 }
 Scene* makePhong(long triangles) {
     return new SphereGrid({.triangles = triangles, .phong = true});
-}
-
-Scene* makePhongFastest(long triangles) {
-    return new SphereGrid({.triangles = triangles, .phong = true, .phongFastest = true});
 }
 Scene* makeFill(long) {
     return new FillLayers();

@@ -254,10 +254,7 @@ void glHint(GLenum target, GLenum mode) {
         case GL_LINE_SMOOTH_HINT: ctx.hints.lineSmooth = mode; break;
         case GL_POLYGON_SMOOTH_HINT: ctx.hints.polygonSmooth = mode; break;
         case GL_FOG_HINT: ctx.hints.fog = mode; break;
-        case GL_PHONG_HINT_WIN:
-            ctx.hints.phong = mode;
-            ctx.dirty |= kDirtyLighting; // GL_FASTEST selects the approximate per-pixel lighting
-            break;
+        case GL_PHONG_HINT_WIN: ctx.hints.phong = mode; break;
         default: setError(ctx, GL_INVALID_ENUM);
         }
     });

@@ -1,14 +1,9 @@
 #include "context/context.h"
 
-#include <cstdlib>
-#include <cstring>
-
 namespace swgl::context {
 
 Context::Context() {
     batch.clear();
-    const char* lightingMode = std::getenv("SWGL_LIGHTING");
-    fastVertexLighting = lightingMode && std::strcmp(lightingMode, "fast") == 0;
 }
 
 // Light 0 is white by default; the others are black (GL 1.5 table 6.12).

@@ -76,9 +76,6 @@ struct Context : AttribGroups {
     Framebuffer* drawSurface = nullptr;
     PlatformHooks* platform = nullptr;
     bool viewportInitialized = false; // the first MakeCurrent sets the viewport to the surface
-    // SWGL_LIGHTING=fast in the environment when the context was made: per-vertex lighting with
-    // approximate pow and inverse square root (PreparedLighting::fastMath), for speed against error.
-    bool fastVertexLighting = false;
 
     // --- derived state, written only by validate() ---
     uint32_t dirty = kDirtyAll;

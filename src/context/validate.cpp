@@ -82,7 +82,6 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
     if (!lighting.enabled) return;
     lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model,
                                                   state.colorMaterial, state.colorMaterialTracking);
-    lighting.prepared.fastMath = ctx.fastVertexLighting;
     lighting.material[0] = state.material[0];
     lighting.material[1] = state.material[1];
     Mat4 inverseModelview = Mat4::identity();
@@ -98,7 +97,6 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
 
     lighting::PerPixelLighting& perPixel = pipeline.perPixelLighting;
     perPixel.prepared = lighting.prepared;
-    perPixel.prepared.fastMath = ctx.hints.phong == GL_FASTEST;
     perPixel.material[0] = lighting.material[0];
     perPixel.material[1] = lighting.material[1];
     perPixel.colorVarying = geometry::kColorVarying;

@@ -3,11 +3,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
 
 namespace swgl::lighting {
 
@@ -20,77 +15,12 @@ Vec3 multiply(const Vec3& a, const Vec3& b) {
     return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
 
-// The two accuracy modes of the lighting equation (PreparedLighting::fastMath). Precise: libm's pow and
-// a correctly rounded square root, matching llvmpipe to an LSB. Fast: approximations (relative error
-// about 1e-4 for pow, 1e-7 for the inverse square root) that bench/ measures as error
-// against speed.
-struct PreciseMath {
-    static float pow(float base, float exponent) { return std::pow(base, exponent); }
-    static float inverseSqrt(float value) { return 1.0f / std::sqrt(value); }
-    // sqrt(value), given inverseSqrt(value) already (the fast mode reuses it).
-    static float sqrtGivenInverse(float value, float) { return std::sqrt(value); }
-};
-
-struct FastMath {
-    static float fromBits(uint32_t bits) {
-        float value;
-        std::memcpy(&value, &bits, 4);
-        return value;
-    }
-    static uint32_t bitsOf(float value) {
-        uint32_t bits;
-        std::memcpy(&bits, &value, 4);
-        return bits;
-    }
-    // 2^x for x <= 0 (the equation raises values in (0, 1] to powers >= 0): the integer part goes
-    // straight into the exponent field, the fraction through a degree-5 polynomial.
-    static float exp2(float x) {
-        if (!(x >= -126.0f)) return 0.0f; // also NaN
-        int whole = int(x);
-        if (float(whole) > x) --whole; // floor
-        const float f = x - float(whole);
-        const float poly =
-            1.0f +
-            f * (0.6931472f + f * (0.2402265f + f * (0.05550411f + f * (0.009618129f + f * 0.001333355f))));
-        return poly * fromBits(uint32_t(whole + 127) << 23);
-    }
-    // log2 of a positive normal float: the exponent field plus log2 of the mantissa m in [1, 2), as
-    // 2 atanh((m - 1) / (m + 1)) / ln 2 by its series.
-    static float log2(float value) {
-        const uint32_t bits = bitsOf(value);
-        const int exponent = int((bits >> 23) & 0xFF) - 127;
-        const float mantissa = fromBits((bits & 0x007FFFFFu) | 0x3F800000u);
-        const float t = (mantissa - 1.0f) / (mantissa + 1.0f);
-        const float t2 = t * t;
-        const float series = t * (2.0f + t2 * (0.6666667f + t2 * (0.4f + t2 * 0.2857143f)));
-        return float(exponent) + series * 1.442695f;
-    }
-    static float pow(float base, float exponent) {
-        if (exponent == 0.0f) return 1.0f;
-        if (base >= 1.0f) return std::pow(base, exponent); // beyond the range the polynomials cover
-        return exp2(exponent * log2(base));
-    }
-    // The CPU's reciprocal square root estimate (12 bits; its exact value differs between CPU makers)
-    // and one Newton step: about 23 bits.
-    static float inverseSqrt(float value) {
-#if defined(__SSE__)
-        const float estimate = _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(value)));
-        return estimate * (1.5f - 0.5f * value * estimate * estimate);
-#else
-        return 1.0f / std::sqrt(value);
-#endif
-    }
-    static float sqrtGivenInverse(float value, float inverse) {
-        return value * inverse;
-    }
-};
-
 // pow as llvmpipe evaluates it for the fixed-function program: exp2(y * log2(x)), so any x <= 0
 // (including pow(0, 0)) gives 0.
 // The result is capped at FLT_MAX: a non-unit normal (no GL_NORMALIZE) can make x^s overflow, and inf
 // times a zero specular colour would be NaN where the highlight should add nothing.
-template <class Math> float powerAsMesa(float base, float exponent) {
-    return base > 0.0f ? std::min(Math::pow(base, exponent), FLT_MAX) : 0.0f;
+float powerAsMesa(float base, float exponent) {
+    return base > 0.0f ? std::min(std::pow(base, exponent), FLT_MAX) : 0.0f;
 }
 
 // v divided by its largest |component| when |v|^2 would leave float's normal range: components beyond
@@ -114,11 +44,11 @@ float lengthOf(const Vec3& v) {
 }
 
 // Unit vector, or zero for a zero (or non-finite) vector.
-template <class Math = PreciseMath> Vec3 safeNormalize(const Vec3& original) {
+Vec3 safeNormalize(const Vec3& original) {
     const Vec3 v = withinSquareRange(original);
     const float lengthSquared = dot(v, v);
     if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared)) return {0, 0, 0};
-    return v * Math::inverseSqrt(lengthSquared);
+    return v * (1.0f / std::sqrt(lengthSquared));
 }
 
 PreparedLight prepareLight(const Light& light) {
@@ -155,7 +85,7 @@ struct LightIncidence {
     float factor;
 };
 
-template <class Math> LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
+LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
     LightIncidence result{light.direction, 1.0f};
     if (light.positional) {
         const Vec3 offset = light.position - eyePos;
@@ -163,11 +93,10 @@ template <class Math> LightIncidence incidence(const PreparedLight& light, const
         // In float's normal range (the usual case) the length serves both the direction and the
         // attenuation; these are the very operations safeNormalize and lengthOf would do.
         const bool usualRange = lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX;
-        const float inverseDistance = usualRange ? Math::inverseSqrt(lengthSquared) : 0.0f;
-        result.toLight = usualRange ? offset * inverseDistance : safeNormalize<Math>(offset);
+        const float usualDistance = usualRange ? std::sqrt(lengthSquared) : 0.0f;
+        result.toLight = usualRange ? offset * (1.0f / usualDistance) : safeNormalize(offset);
         if (light.attenuated) {
-            const float distance =
-                usualRange ? Math::sqrtGivenInverse(lengthSquared, inverseDistance) : lengthOf(offset);
+            const float distance = usualRange ? usualDistance : lengthOf(offset);
             const float denominator = light.constantAttenuation + light.linearAttenuation * distance +
                                       light.quadraticAttenuation * distance * distance;
             // All-zero attenuation at d = 0 would divide by zero; GL leaves it undefined, we keep it finite.
@@ -177,23 +106,21 @@ template <class Math> LightIncidence incidence(const PreparedLight& light, const
     if (light.spot) {
         const float spotCos = -dot(result.toLight, light.spotDirection);
         // Strict, as Mesa tests it: a vertex exactly on the cone's edge is outside.
-        result.factor *=
-            spotCos > light.spotCosCutoff ? powerAsMesa<Math>(spotCos, light.spotExponent) : 0.0f;
+        result.factor *= spotCos > light.spotCosCutoff ? powerAsMesa(spotCos, light.spotExponent) : 0.0f;
     }
     return result;
 }
 
 // (n . h) for GL's half-vector model, or (r . v) for the classic reflection-vector model.
-template <class Math>
 float specularCosine(const PreparedLighting& lighting, const PreparedLight& light, const Vec3& toLight,
                      const Vec3& eyePos, const Vec3& normal, float normalDotLight) {
-    const Vec3 toViewer = lighting.localViewer ? safeNormalize<Math>(Vec3{0, 0, 0} - eyePos) : Vec3{0, 0, 1};
+    const Vec3 toViewer = lighting.localViewer ? safeNormalize(Vec3{0, 0, 0} - eyePos) : Vec3{0, 0, 1};
     if (lighting.specularModel == SpecularModel::ReflectionVector) {
         const Vec3 reflected = normal * (2.0f * normalDotLight) - toLight;
         return dot(reflected, toViewer);
     }
-    const Vec3 half = (!light.positional && !lighting.localViewer) ? light.infiniteHalf
-                                                                   : safeNormalize<Math>(toLight + toViewer);
+    const Vec3 half =
+        (!light.positional && !lighting.localViewer) ? light.infiniteHalf : safeNormalize(toLight + toViewer);
     return dot(normal, half);
 }
 
@@ -223,16 +150,13 @@ Material effectiveMaterial(const PreparedLighting& lighting, const Material& mat
     return result;
 }
 
-namespace {
-
-template <class Math>
-LitColor evaluateWith(const PreparedLighting& lighting, const Material& material, const Vec3& eyePos,
-                      const Vec3& eyeNormal) {
+LitColor evaluateLighting(const PreparedLighting& lighting, const Material& material, const Vec3& eyePos,
+                          const Vec3& eyeNormal) {
     Vec3 color = rgb(material.emission) + multiply(lighting.modelAmbient, rgb(material.ambient));
     Vec3 specular{0, 0, 0};
     for (int i = 0; i < lighting.lightCount; ++i) {
         const PreparedLight& light = lighting.lights[i];
-        const LightIncidence lit = incidence<Math>(light, eyePos);
+        const LightIncidence lit = incidence(light, eyePos);
         if (lit.factor == 0.0f) continue;
         Vec3 contribution = multiply(light.ambient, rgb(material.ambient));
         const float normalDotLight = dot(eyeNormal, lit.toLight);
@@ -240,8 +164,8 @@ LitColor evaluateWith(const PreparedLighting& lighting, const Material& material
             contribution = contribution + multiply(light.diffuse, rgb(material.diffuse)) * normalDotLight;
             // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
             const float cosine =
-                specularCosine<Math>(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
-            const float highlight = powerAsMesa<Math>(cosine, material.shininess);
+                specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
+            const float highlight = powerAsMesa(cosine, material.shininess);
             specular = specular + multiply(light.specular, rgb(material.specular)) * (highlight * lit.factor);
         }
         color = color + contribution * lit.factor;
@@ -256,14 +180,6 @@ LitColor evaluateWith(const PreparedLighting& lighting, const Material& material
         result.secondary = {0, 0, 0, 0};
     }
     return result;
-}
-
-} // namespace
-
-LitColor evaluateLighting(const PreparedLighting& lighting, const Material& material, const Vec3& eyePos,
-                          const Vec3& eyeNormal) {
-    if (lighting.fastMath) return evaluateWith<FastMath>(lighting, material, eyePos, eyeNormal);
-    return evaluateWith<PreciseMath>(lighting, material, eyePos, eyeNormal);
 }
 
 } // namespace swgl::lighting

@@ -32,10 +32,6 @@ struct PreparedLighting {
     SpecularModel specularModel = SpecularModel::HalfVector;
     bool colorMaterial = false;
     ColorMaterial colorMaterialMode;
-    // Approximate pow and inverse square root (lighting_model.cpp FastMath): GL_FASTEST on
-    // GL_PHONG_HINT_WIN for per-pixel lighting, SWGL_LIGHTING=fast for per-vertex lighting. Off, the
-    // equation matches llvmpipe to an LSB.
-    bool fastMath = false;
 };
 
 PreparedLighting prepareLighting(const Light* lights, const bool* lightEnabled, const LightModel& model,

@@ -22,12 +22,9 @@ inline lighting::PreparedLighting prepare(const LightingScene& scene) {
 
 // One face lit by the fast path: the back face takes the back material and the negated normal, as
 // lightVertex does for two-sided lighting.
-// approximateMath: the fast accuracy mode (PreparedLighting::fastMath) instead of the default.
 inline lighting::LitColor fastLighting(const LightingScene& scene, Face face, const Vec3& eyePos,
-                                       const Vec3& eyeNormal, const Vec4& vertexColor,
-                                       bool approximateMath = false) {
-    lighting::PreparedLighting prepared = prepare(scene);
-    prepared.fastMath = approximateMath;
+                                       const Vec3& eyeNormal, const Vec4& vertexColor) {
+    const lighting::PreparedLighting prepared = prepare(scene);
     const bool back = face == Face::Back;
     const lighting::Material material =
         lighting::effectiveMaterial(prepared, scene.material[back ? 1 : 0], back, vertexColor);

@@ -176,36 +176,5 @@ TEST(RandomLighting, FastPathMatchesReferenceWithUnnormalizedNormals) {
     EXPECT_GT(stats.compared, 1900);
 }
 
-// The fast accuracy mode (approximate pow and inverse square root) on the same random scenes: every
-// clamped channel within one 8-bit step of the reference, the error this mode is allowed to trade.
-TEST(RandomLighting, ApproximateMathStaysWithinOneStepOfTheReference) {
-    SceneGenerator generate(20240611);
-    double largestError = 0;
-    int compared = 0;
-    for (int sceneIndex = 0; sceneIndex < 400; ++sceneIndex) {
-        const LightingScene scene = generate.scene();
-        for (int sample = 0; sample < 25; ++sample) {
-            const Vec3 eyePos = generate.point(10);
-            const Vec3 eyeNormal = generate.unitVector();
-            const Vec4 color = generate.color();
-            const reference::ReferenceColor ref = referenceFor(scene, Face::Front, eyePos, eyeNormal, color);
-            if (ref.nearDiscontinuity || ref.beyondFloatRange) continue;
-            const Channels expected = channelsOf(ref);
-            const Channels actual = channelsOf(
-                fastLighting(scene, Face::Front, eyePos, eyeNormal, color, /*approximateMath=*/true));
-            for (int c = 0; c < 7; ++c) {
-                const double error = std::fabs(std::clamp(actual.value[c], 0.0, 1.0) -
-                                               std::clamp(expected.value[c], 0.0, 1.0));
-                largestError = std::max(largestError, error);
-                EXPECT_LE(error, 1.0 / 255.0) << channelName(c) << " scene " << sceneIndex;
-            }
-            ++compared;
-        }
-    }
-    std::printf("[approximate math] %d comparisons, largest clamped error %.3g (%.2f of an 8-bit step)\n",
-                compared, largestError, largestError * 255.0);
-    EXPECT_GT(compared, 9000);
-}
-
 } // namespace
 } // namespace swgl::lighting_test
