@@ -1,8 +1,9 @@
 // The simple span eight pixels at a time with AVX2. This file alone is compiled with -mavx2 (and
 // without FMA contraction), and only called when the CPU has AVX2 (simple_span.cpp dispatches). The
 // arithmetic is lane for lane the scalar loop's, so the pixels are the same bytes as the SSE2 and
-// scalar paths give. A last group narrower than eight pixels uses masked loads and stores, so no
-// pixel outside [x0, x1) is read or written.
+// scalar paths give. Groups of eight start at multiples of eight pixels; lanes outside the span are
+// written back with the values they had (the row is this thread's), and at the end of a row, where
+// eight words would run past it, masked loads and stores touch nothing outside the span.
 
 #include "raster/simple_span.h"
 
