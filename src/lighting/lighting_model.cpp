@@ -45,6 +45,10 @@ float lengthOf(const Vec3& v) {
 
 // Unit vector, or zero for a zero (or non-finite) vector.
 Vec3 safeNormalize(const Vec3& original) {
+    const float originalLengthSquared = dot(original, original);
+    // The usual case, decided on the one dot product: what the general path below computes there.
+    if (originalLengthSquared >= FLT_MIN && originalLengthSquared <= FLT_MAX)
+        return original * (1.0f / std::sqrt(originalLengthSquared));
     const Vec3 v = withinSquareRange(original);
     const float lengthSquared = dot(v, v);
     if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared)) return {0, 0, 0};
