@@ -143,7 +143,7 @@ void shadeSimpleSpan(const RasterState& state, const TriangleSetup& setup, const
 
 // The edges of a triangle as 32-bit values relative to its bounding box's lower-left pixel, when
 // every value over the box and eight pixels either side fits (small triangles, the common case):
-// then rows need no division (shadeSimpleRowEightWide).
+// then rows need no division (shadeSmallTriangleEightWide).
 bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds, SmallTriangleEdges* out) {
     constexpr int64_t kLimit = INT32_MAX;
     const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
