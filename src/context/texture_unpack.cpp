@@ -64,6 +64,13 @@ constexpr InternalFormat kInternalFormats[] = {
     {GL_RGB10_A2, TextureBaseFormat::Rgba},
     {GL_RGBA12, TextureBaseFormat::Rgba},
     {GL_RGBA16, TextureBaseFormat::Rgba},
+    // GL 1.3's generic compressed formats: the GL may store them uncompressed (section 3.8.1), as here.
+    {GL_COMPRESSED_ALPHA, TextureBaseFormat::Alpha},
+    {GL_COMPRESSED_LUMINANCE, TextureBaseFormat::Luminance},
+    {GL_COMPRESSED_LUMINANCE_ALPHA, TextureBaseFormat::LuminanceAlpha},
+    {GL_COMPRESSED_INTENSITY, TextureBaseFormat::Intensity},
+    {GL_COMPRESSED_RGB, TextureBaseFormat::Rgb},
+    {GL_COMPRESSED_RGBA, TextureBaseFormat::Rgba},
 };
 
 // Bytes from one row's start to the next: whole groups, rounded up to the alignment (section 3.6.4).

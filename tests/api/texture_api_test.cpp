@@ -71,6 +71,11 @@ TEST_F(TextureApi, ErrorsOfTexImage2D) {
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE),
               GLenum(GL_INVALID_VALUE));
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, 5, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE), GLenum(GL_INVALID_VALUE));
+    // GL 1.3's generic compressed formats are valid; the GL may keep them uncompressed (and does).
+    for (GLint generic : {GL_COMPRESSED_ALPHA, GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA,
+                          GL_COMPRESSED_INTENSITY, GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA})
+        EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, generic, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE), GLenum(GL_NO_ERROR))
+            << std::hex << generic;
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE),
               GLenum(GL_INVALID_VALUE));
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE),
