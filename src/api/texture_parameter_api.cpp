@@ -200,6 +200,8 @@ QueryResult queryLevelParameter(const TextureImage& image, GLenum pname) {
         return one(0.0f);
     case GL_TEXTURE_INTERNAL_FORMAT:
         return one(static_cast<float>(image.internalFormat));
+    case GL_TEXTURE_COMPRESSED: // GL 1.3: every image is kept uncompressed, even a generic compressed one
+        return one(0.0f);
     default: {
         const float size = channelSize(image, pname);
         return size < 0.0f ? QueryResult{} : one(image.defined() ? size : 0.0f);

@@ -133,8 +133,9 @@ TEST_F(TextureApi, ParameterAndEnvironmentRoundTrips) {
     EXPECT_EQ(value, 3); // reported as given, as Mesa does
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_ALPHA_SIZE, &value);
     EXPECT_EQ(value, 0);
-    // Depth and stencil sizes are answered (0: no such textures), as Mesa answers them.
-    for (GLenum pname : {GL_TEXTURE_DEPTH_SIZE, GL_TEXTURE_STENCIL_SIZE}) {
+    // Depth and stencil sizes are answered (0: no such textures), as Mesa answers them; no image is
+    // kept compressed.
+    for (GLenum pname : {GL_TEXTURE_DEPTH_SIZE, GL_TEXTURE_STENCIL_SIZE, GL_TEXTURE_COMPRESSED}) {
         value = -1;
         glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, pname, &value);
         EXPECT_EQ(value, 0) << std::hex << pname;
