@@ -23,12 +23,17 @@ float powerAsMesa(float base, float exponent) {
     return base > 0.0f ? std::min(std::pow(base, exponent), FLT_MAX) : 0.0f;
 }
 
-// v divided by its largest |component| when |v|^2 would leave float's normal range: components beyond
-// ~1.8e19 overflow the square, below ~1e-19 underflow it (GL does not bound positions). The direction
-// is unchanged; in range (the usual case) v is returned as it is.
+// Whether |v|^2 is a normal float: components beyond ~1.8e19 overflow the square, below ~1e-19
+// underflow it (GL does not bound positions). The usual case, where no rescaling is needed.
+bool isNormalSquare(float lengthSquared) {
+    return lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX;
+}
+
+// v divided by its largest |component| when |v|^2 would leave float's normal range. The direction is
+// unchanged; in range (the usual case) v is returned as it is.
 Vec3 withinSquareRange(const Vec3& v) {
     const float lengthSquared = dot(v, v);
-    if (lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX) return v;
+    if (isNormalSquare(lengthSquared)) return v;
     const float largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
     if (!(largest > 0.0f) || !std::isfinite(largest)) return v;
     return {v.x / largest, v.y / largest, v.z / largest};
@@ -37,8 +42,9 @@ Vec3 withinSquareRange(const Vec3& v) {
 // |v|, also where |v|^2 leaves float's range.
 float lengthOf(const Vec3& v) {
     const float lengthSquared = dot(v, v);
+    if (isNormalSquare(lengthSquared)) return std::sqrt(lengthSquared); // the usual case
     const Vec3 scaled = withinSquareRange(v);
-    if (scaled.x == v.x && scaled.y == v.y && scaled.z == v.z) return std::sqrt(lengthSquared); // usual case
+    if (scaled.x == v.x && scaled.y == v.y && scaled.z == v.z) return std::sqrt(lengthSquared); // 0 or inf
     const float largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
     return largest * std::sqrt(dot(scaled, scaled));
 }
@@ -47,8 +53,7 @@ float lengthOf(const Vec3& v) {
 Vec3 safeNormalize(const Vec3& original) {
     const float originalLengthSquared = dot(original, original);
     // The usual case, decided on the one dot product: what the general path below computes there.
-    if (originalLengthSquared >= FLT_MIN && originalLengthSquared <= FLT_MAX)
-        return original * (1.0f / std::sqrt(originalLengthSquared));
+    if (isNormalSquare(originalLengthSquared)) return original * (1.0f / std::sqrt(originalLengthSquared));
     const Vec3 v = withinSquareRange(original);
     const float lengthSquared = dot(v, v);
     if (!(lengthSquared > 0.0f) || !std::isfinite(lengthSquared)) return {0, 0, 0};
@@ -96,7 +101,7 @@ LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
         const float lengthSquared = dot(offset, offset);
         // In float's normal range (the usual case) the length serves both the direction and the
         // attenuation; these are the very operations safeNormalize and lengthOf would do.
-        const bool usualRange = lengthSquared >= FLT_MIN && lengthSquared <= FLT_MAX;
+        const bool usualRange = isNormalSquare(lengthSquared);
         const float usualDistance = usualRange ? std::sqrt(lengthSquared) : 0.0f;
         result.toLight = usualRange ? offset * (1.0f / usualDistance) : safeNormalize(offset);
         if (light.attenuated) {
