@@ -159,7 +159,6 @@ struct RowSubset {
     int worker = 0;
     int workerCount = 1;
     int bandHeight = 16;
-    bool contains(int y) const { return workerCount == 1 || (y / bandHeight) % workerCount == worker; }
     // Calls rowFn(y) for each of this worker's rows in [y0, y1) (framebuffer rows, y0 >= 0), in order,
     // a band at a time: one division per band rather than per row.
     template <class RowFn> void forEachOwnedRow(int y0, int y1, RowFn&& rowFn) const {

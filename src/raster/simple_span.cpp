@@ -127,14 +127,14 @@ bool useEightWide() {
 
 } // namespace
 
-bool hasEightWideRows() {
+bool hasEightWidePath() {
     // Decided once per process: the CPU does not change, and the variable is read at start-up only.
     static const bool eightWide = useEightWide();
     return eightWide;
 }
 
 int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1) {
-    return hasEightWideRows() ? shadeSimpleSpanEightWide(span, py, x0, x1)
+    return hasEightWidePath() ? shadeSimpleSpanEightWide(span, py, x0, x1)
                               : shadeSimpleSpanFourWide(span, py, x0, x1);
 }
 

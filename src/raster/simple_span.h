@@ -40,8 +40,9 @@ struct SmallTriangleEdges {
     int32_t atOrigin[3], stepX[3], stepY[3];
 };
 
-// Whether this CPU runs shadeSmallTriangleEightWide (AVX2, and SWGL_SIMD does not say sse2).
-bool hasEightWideRows();
+// Whether the eight-wide AVX2 code runs here (shadeSimpleSpanWide, shadeSmallTriangleEightWide): the
+// CPU has AVX2 and SWGL_SIMD does not say sse2.
+bool hasEightWidePath();
 
 // The rows of `box` that `rows` owns: the pixels the edges cover, eight at a time, without spans (no
 // division). `span` refers to row 0 of the buffers. Returns false, doing nothing, without AVX2.

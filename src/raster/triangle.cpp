@@ -246,7 +246,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     const bool simple = isSimpleFragmentPath(state, fb);
     const SimpleSpan triangleSpan = simple ? simpleSpanOf(state, fb, setup) : SimpleSpan{};
     SmallTriangleEdges small;
-    if (simple && (setup.flat || setup.perspective) && hasEightWideRows() &&
+    if (simple && (setup.flat || setup.perspective) && hasEightWidePath() &&
         toSmallTriangleEdges(edges, bounds, &small)) {
         shadeSmallTriangleEightWide(triangleSpan, small, bounds, rows);
         return;
