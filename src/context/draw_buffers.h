@@ -12,7 +12,7 @@ namespace swgl::context {
 
 // The colour buffers GL_DRAW_BUFFER names on the current surface, back first (0, 1 or 2 of them).
 struct DrawColorBuffers {
-    ColorBuffer buffers[2];
+    ColorBuffer buffers[2] = {}; // the first `count` are meaningful
     int count = 0;
 };
 DrawColorBuffers drawColorBuffers(const Context& ctx);
