@@ -101,6 +101,7 @@ std::vector<float> indexColors(const Context& ctx, const UnpackedImage& image) {
 void drawImage(Context& ctx, const UnpackedImage& image) {
     if (surfaceLacks(ctx, image.kind)) return setError(ctx, GL_INVALID_OPERATION);
     if (!ctx.rasterPos.valid || !ctx.drawSurface) return;
+    finishQueuedDrawing(ctx);
     const raster::RasterState state = pixelRasterState(ctx);
     const raster::PixelPlacement placement = placementAtRasterPos(ctx);
     if (image.kind == PixelKind::Stencil) {
@@ -131,6 +132,7 @@ void drawBitmap(Context& ctx, int width, int height, float xorig, float yorig, f
     RasterPosState& raster = ctx.rasterPos;
     if (!raster.valid) return;
     if (ctx.drawSurface && width > 0 && height > 0) {
+        finishQueuedDrawing(ctx);
         const raster::RasterState state = pixelRasterState(ctx);
         const raster::PixelPlacement placement{int(std::floor(raster.windowPos.x - xorig + kBitmapEpsilon)),
                                                int(std::floor(raster.windowPos.y - yorig + kBitmapEpsilon)),
@@ -192,6 +194,7 @@ CopiedRegion copyRegion(const Framebuffer& fb, ColorBuffer source, int x, int y,
 void copyPixels(Context& ctx, int x, int y, int width, int height, PixelKind kind) {
     if (surfaceLacks(ctx, kind)) return setError(ctx, GL_INVALID_OPERATION);
     if (!ctx.rasterPos.valid || !ctx.drawSurface || width == 0 || height == 0) return;
+    finishQueuedDrawing(ctx);
     const CopiedRegion region = copyRegion(*ctx.drawSurface, readColorBuffer(ctx), x, y, width, height, kind);
     if (kind == PixelKind::Stencil) return drawImage(ctx, region.image);
     const raster::RasterState state = pixelRasterState(ctx);

@@ -20,6 +20,7 @@ constexpr const char* kExtensions = "GL_ARB_vertex_buffer_object GL_ARB_window_p
                                     "GL_SWGL_reflection_specular ";
 
 void flushToPlatform(Context& ctx) {
+    finishQueuedDrawing(ctx);
     if (ctx.platform) ctx.platform->flush(ctx);
 }
 

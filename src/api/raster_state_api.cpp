@@ -48,6 +48,7 @@ void clearColorBuffers(Context& ctx) {
 }
 
 void clearBuffers(Context& ctx, GLbitfield mask) {
+    finishQueuedDrawing(ctx);
     validate(ctx);
     const raster::FramebufferView& view = ctx.pipeline.framebuffer;
     const raster::RasterState& state = ctx.pipeline.raster;

@@ -6,6 +6,21 @@ Context::Context() {
     batch.clear();
 }
 
+Context::~Context() {
+    bindDrawSurface(*this, nullptr);
+}
+
+void bindDrawSurface(Context& ctx, Framebuffer* surface) {
+    finishQueuedDrawing(ctx);
+    if (ctx.drawSurface) ctx.drawSurface->forgetPendingDrawing(&ctx.scratch.triangles);
+    ctx.drawSurface = surface;
+}
+
+void finishQueuedDrawing(Context& ctx) {
+    ctx.scratch.triangles.finish();
+    if (ctx.drawSurface) ctx.drawSurface->finishPendingDrawing(); // another context's, drawing here too
+}
+
 // Light 0 is white by default; the others are black (GL 1.5 table 6.12).
 LightingState::LightingState() {
     lights[0].diffuse = {1, 1, 1, 1};

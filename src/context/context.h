@@ -48,6 +48,9 @@ class PlatformHooks {
 // everything else follow.
 struct Context : AttribGroups {
     Context();
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
 
     PixelStoreState pixelStore;
     ClientArrayState arrays;
@@ -72,7 +75,7 @@ struct Context : AttribGroups {
     // --- errors: the first one sticks until glGetError (GL 1.5 section 2.5) ---
     GLenum pendingError = GL_NO_ERROR;
 
-    // --- the surface; owned by the platform layer ---
+    // --- the surface; owned by the platform layer, bound with bindDrawSurface ---
     Framebuffer* drawSurface = nullptr;
     PlatformHooks* platform = nullptr;
     bool viewportInitialized = false; // the first MakeCurrent sets the viewport to the surface
@@ -83,6 +86,13 @@ struct Context : AttribGroups {
     geometry::DrawScratch scratch;
     std::unique_ptr<raster::WorkerPool> workers; // created at the first draw
 };
+
+// Makes `surface` (may be null) the one ctx draws into, first finishing what ctx queued for the old one.
+void bindDrawSurface(Context& ctx, Framebuffer* surface);
+
+// Waits until every triangle queued for the current surface is drawn (geometry::drawBatch leaves
+// filled triangles queued); called first by whatever reads or writes pixels other than by drawing.
+void finishQueuedDrawing(Context& ctx);
 
 // Records `error` unless an earlier one is still pending.
 void setError(Context& ctx, GLenum error);

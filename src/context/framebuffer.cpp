@@ -11,6 +11,7 @@ Framebuffer::Framebuffer(int width, int height, int depthBits, int stencilBits)
       stencil_(stencilBits > 0 ? static_cast<size_t>(width) * height : 0, 0) {}
 
 void Framebuffer::setSeparateFront(bool separate) {
+    finishPendingDrawing();
     backMirrorsFront_ = false;
     if (separate)
         front_ = back_; // a new front starts as the back is (both cleared on a fresh surface)
@@ -34,6 +35,7 @@ const std::vector<uint8_t>& Framebuffer::colorOf(ColorBuffer buffer) const {
 
 void Framebuffer::stopMirroring(bool replacesAll) {
     if (!backMirrorsFront_) return;
+    finishPendingDrawing();
     if (!replacesAll) std::copy(front_.begin(), front_.end(), back_.begin());
     backMirrorsFront_ = false;
 }
@@ -50,6 +52,7 @@ uint8_t* Framebuffer::writableColor(ColorBuffer buffer, bool replacesAll) {
 }
 
 void Framebuffer::swapBuffers() {
+    finishPendingDrawing();
     if (!hasSeparateFront() || backMirrorsFront_) return; // the front already holds the back's content
     front_.swap(back_);
     backMirrorsFront_ = true;
@@ -57,12 +60,14 @@ void Framebuffer::swapBuffers() {
 }
 
 void Framebuffer::saveDepthStencil(DepthStencilCopy& copy) const {
+    finishPendingDrawing();
     copy.depth.assign(depth_.begin(), depth_.end());
     copy.stencil.assign(stencil_.begin(), stencil_.end());
 }
 
 // Copied in place: the views drawing uses keep pointing at depth_ and stencil_.
 void Framebuffer::restoreDepthStencil(const DepthStencilCopy& copy) {
+    finishPendingDrawing();
     std::copy(copy.depth.begin(), copy.depth.end(), depth_.begin());
     std::copy(copy.stencil.begin(), copy.stencil.end(), stencil_.begin());
 }

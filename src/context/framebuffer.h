@@ -2,6 +2,7 @@
 // The drawing surface a context renders into: colour (RGBA8), 24-bit depth and 8-bit stencil, rows
 // bottom-up. The platform layer (OSMesa, GLX, EGL) owns one per drawable and copies it out.
 
+#include "raster/parallel_raster.h"
 #include "raster/raster.h"
 
 #include <cstddef>
@@ -16,6 +17,29 @@ enum class ColorBuffer { Front, Back };
 class Framebuffer {
   public:
     Framebuffer(int width, int height, int depthBits, int stencilBits);
+    ~Framebuffer() { finishPendingDrawing(); }
+    Framebuffer(Framebuffer&&) = default;
+    Framebuffer& operator=(Framebuffer&&) = delete;
+
+    // Drawing keeps filled triangles queued (raster::TriangleQueue) past the draw call. The queue that
+    // holds triangles for this surface is remembered here, and everything below that reads or
+    // rearranges the buffers finishes it first, so callers outside the drawing path (pixel reads,
+    // swaps, the platform's copies) always see finished pixels. Marking another queue finishes the
+    // previous one (two contexts drawing into one surface by turns).
+    void setPendingDrawing(raster::TriangleQueue* queue) {
+        if (pending_ != queue) finishPendingDrawing();
+        pending_ = queue;
+    }
+    void finishPendingDrawing() const {
+        if (!pending_) return;
+        raster::TriangleQueue* queue = pending_;
+        pending_ = nullptr;
+        queue->finish();
+    }
+    // A context going away or moving to another surface: its queue is finished and must not be called.
+    void forgetPendingDrawing(const raster::TriangleQueue* queue) {
+        if (pending_ == queue) pending_ = nullptr;
+    }
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -43,10 +67,17 @@ class Framebuffer {
     raster::FramebufferView view();
 
     const uint8_t* colorRow(ColorBuffer buffer, int y) const {
+        finishPendingDrawing();
         return colorOf(buffer).data() + static_cast<size_t>(y) * width_ * 4;
     }
-    const uint32_t* depthRow(int y) const { return depth_.data() + static_cast<size_t>(y) * width_; }
-    const uint8_t* stencilRow(int y) const { return stencil_.data() + static_cast<size_t>(y) * width_; }
+    const uint32_t* depthRow(int y) const {
+        finishPendingDrawing();
+        return depth_.data() + static_cast<size_t>(y) * width_;
+    }
+    const uint8_t* stencilRow(int y) const {
+        finishPendingDrawing();
+        return stencil_.data() + static_cast<size_t>(y) * width_;
+    }
 
     // The storage of `buffer`, about to be written. `replacesAll`: the write sets every pixel (a full
     // glClear), so a back still mirroring the front need not be copied first.
@@ -78,8 +109,9 @@ class Framebuffer {
     bool doubleBuffered_ = false, backIsFront_ = false;
     bool backMirrorsFront_ = false; // since a swap: back_ is stale, the back's content is front_'s
     bool frontChanged_ = false;
-    std::vector<uint8_t> back_;  // the back buffer, or the only colour buffer
-    std::vector<uint8_t> front_; // empty unless the front is separate
+    mutable raster::TriangleQueue* pending_ = nullptr; // see setPendingDrawing
+    std::vector<uint8_t> back_;                        // the back buffer, or the only colour buffer
+    std::vector<uint8_t> front_;                       // empty unless the front is separate
     std::vector<uint32_t> depth_;
     std::vector<uint8_t> stencil_;
 };

@@ -204,8 +204,11 @@ void flushBatch(Context& ctx, GLenum mode) {
         if (!ctx.workers) {
             ctx.workers = std::make_unique<raster::WorkerPool>(raster::WorkerPool::defaultThreadCount());
             ctx.scratch.workers = ctx.workers.get();
+            ctx.scratch.triangles.startThreads(ctx.workers->threadCount());
         }
         drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
+            // After the pass has set up its buffers (which finishes what was pending).
+            ctx.drawSurface->setPendingDrawing(&ctx.scratch.triangles);
             geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline,
                                 ctx.scratch);
         });

@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 namespace swgl::geometry {
 
 namespace {
+
+static_assert(std::is_trivially_copyable_v<lighting::PerPixelLighting>,
+              "the triangle queue copies the per-pixel lighting block as bytes");
 
 // A clipped triangle has at most 3 + one vertex per clip plane.
 constexpr int kMaxClippedVertices = kMaxClippedTriangleVertices;
@@ -109,12 +113,12 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
             storeVec3(varyings + kEyePositionVarying, eyePos);
             storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
         }
-        const Vec4 sourceTexCoord =
-            state.texGen.enabled ? generateTexCoord(state.texGen, batch.objectPos[i], vertex.eyePos,
-                                                    batch.normal[i], batch.texCoord[i])
-                                 : batch.texCoord[i];
-        const Vec4 texCoord = state.textureMatrixIsIdentity ? sourceTexCoord
-                                                            : state.textureMatrix.transform(sourceTexCoord);
+        const Vec4 sourceTexCoord = state.texGen.enabled
+                                        ? generateTexCoord(state.texGen, batch.objectPos[i], vertex.eyePos,
+                                                           batch.normal[i], batch.texCoord[i])
+                                        : batch.texCoord[i];
+        const Vec4 texCoord =
+            state.textureMatrixIsIdentity ? sourceTexCoord : state.textureMatrix.transform(sourceTexCoord);
         varyings[kTexCoordVarying + 0] = texCoord.x;
         varyings[kTexCoordVarying + 1] = texCoord.y;
         varyings[kTexCoordVarying + 2] = texCoord.z;
@@ -155,11 +159,15 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
 class PrimitiveSink {
   public:
     PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type)
-        : batch_(scratch.transformed), state_(state), type_(type), triangles_(scratch.triangles),
-          workers_(scratch.workers) {}
+        : batch_(scratch.transformed), state_(state), type_(type), triangles_(scratch.triangles) {
+        const bool perPixelLighting = state.raster.shading.lighting != nullptr;
+        triangles_.setTarget(state.raster, state.framebuffer,
+                             perPixelLighting ? &state.perPixelLighting : nullptr,
+                             sizeof(state.perPixelLighting));
+    }
 
     // Queued triangles go to the framebuffer before anything else is drawn, keeping GL's order.
-    void flushTriangles() { triangles_.flush(workers_); }
+    void flushTriangles() { triangles_.finish(); }
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
@@ -216,10 +224,9 @@ class PrimitiveSink {
     }
 
     void drawUnclippedFilledTriangle(const AssembledTriangle& triangle) {
-        // The per-vertex window coordinates stay put until drawBatch flushes the queue: share them.
         const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
         drawFilledTriangle(window[triangle.corner[0]], window[triangle.corner[1]], window[triangle.corner[2]],
-                           window[triangle.provoking], true);
+                           window[triangle.provoking]);
     }
 
     raster::RasterVertex provokingVertex(int index) const {
@@ -333,17 +340,11 @@ class PrimitiveSink {
             drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
     }
 
-    // `verticesStay`: the vertices live until the queue is flushed, so it may keep references.
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
-                            const raster::RasterVertex& c, const raster::RasterVertex& provoking,
-                            bool verticesStay = false) {
+                            const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
         int64_t area = raster::snappedTriangleArea(a, b, c);
         if (area == 0 || isCulled(isFrontFacing(area))) return;
-        if (verticesStay)
-            triangles_.addShared(state_.raster, state_.framebuffer, a, b, c, provoking);
-        else
-            triangles_.add(state_.raster, state_.framebuffer, a, b, c, provoking);
-        if (triangles_.full()) flushTriangles();
+        triangles_.add(a, b, c, provoking);
     }
 
     const TransformedBatch& batch_;
@@ -352,7 +353,6 @@ class PrimitiveSink {
     int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
     int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
     raster::TriangleQueue& triangles_;
-    raster::WorkerPool* workers_;
 };
 
 // Turns element numbers (positions in an index list) into vertex numbers for the sink.
@@ -395,7 +395,8 @@ void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
         assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
     }
-    sink.flushTriangles();
+    // The queue copies everything its triangles read except textures, which may change after this.
+    if (state.raster.shading.texture.enabled) sink.flushTriangles();
 }
 
 } // namespace swgl::geometry

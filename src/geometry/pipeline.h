@@ -37,17 +37,17 @@ enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
 
 // Where each attribute lives among the varyings. The rasterizer interpolates a prefix of them; the
 // back-face colours are only carried through clipping, until facing picks front or back.
-constexpr int kColorVarying = 0;            // RGBA primary colour (front), clamped to [0, 1]
-constexpr int kTexCoordVarying = 4;         // STRQ
-constexpr int kSecondaryColorVarying = 8;   // RGB(A) specular colour (front), or unlit GL_COLOR_SUM's
-constexpr int kFogDistanceVarying = 12;     // |z_eye| or |fog coordinate|, the distance fog uses
-constexpr int kBackColorVarying = 13;       // two-sided lighting: the back face's primary colour
-constexpr int kBackSecondaryVarying = 17;   // ... and its secondary colour
-constexpr int kEyePositionVarying = 21;     // per-pixel lighting: eye-space position (xyz)
-constexpr int kEyeNormalVarying = 24;       // ... eye-space normal (xyz)
-constexpr int kBackFaceVarying = 27;        // ... 1 on back faces lit with the back material
-constexpr int kRasterVaryingCount = 13;     // what the rasterizer needs without per-pixel lighting
-constexpr int kVaryingCount = 28;           // everything
+constexpr int kColorVarying = 0;          // RGBA primary colour (front), clamped to [0, 1]
+constexpr int kTexCoordVarying = 4;       // STRQ
+constexpr int kSecondaryColorVarying = 8; // RGB(A) specular colour (front), or unlit GL_COLOR_SUM's
+constexpr int kFogDistanceVarying = 12;   // |z_eye| or |fog coordinate|, the distance fog uses
+constexpr int kBackColorVarying = 13;     // two-sided lighting: the back face's primary colour
+constexpr int kBackSecondaryVarying = 17; // ... and its secondary colour
+constexpr int kEyePositionVarying = 21;   // per-pixel lighting: eye-space position (xyz)
+constexpr int kEyeNormalVarying = 24;     // ... eye-space normal (xyz)
+constexpr int kBackFaceVarying = 27;      // ... 1 on back faces lit with the back material
+constexpr int kRasterVaryingCount = 13;   // what the rasterizer needs without per-pixel lighting
+constexpr int kVaryingCount = 28;         // everything
 
 // The vertex lighting stage as validate() derived it.
 struct VertexLighting {
@@ -81,7 +81,7 @@ struct PipelineState {
     TexGenStage texGen;                          // texture coordinate generation, before the matrix
     bool textureMatrixIsIdentity = true;
     Mat4 textureMatrix = Mat4::identity();
-    int clipVaryingCount = kRasterVaryingCount;  // varyings carried through clipping
+    int clipVaryingCount = kRasterVaryingCount; // varyings carried through clipping
 };
 
 // Per-vertex results of one draw; owned by the caller and reused so draws do not reallocate.
@@ -94,16 +94,20 @@ struct TransformedBatch {
 };
 
 // What drawBatch works in, owned by the caller and reused from draw to draw: per-vertex results, the
-// triangles waiting for the rasterizer, and the threads that share the work (may be null: one thread).
+// triangles on their way to the framebuffer, and the threads that share the vertex work (may be null:
+// one thread).
 struct DrawScratch {
     TransformedBatch transformed;
-    raster::TriangleQueue triangles;
+    raster::TriangleQueue triangles; // may hold triangles after drawBatch returns: see drawBatch
     raster::WorkerPool* workers = nullptr;
     std::vector<uint8_t> elementEdgeFlags; // edge flags per element of an indexed batch
 };
 
 // Draws `batch` as primitives of `type` (incomplete trailing primitives are ignored, GL 1.5 section 2.6.1).
-// Everything is in the framebuffer when it returns.
-void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch);
+// Points and lines are in the framebuffer when it returns; filled triangles may still be in
+// scratch.triangles (textured ones never are), drawn in order with later draws' triangles: call
+// scratch.triangles.finish() before anything else reads or writes the framebuffer.
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+               DrawScratch& scratch);
 
 } // namespace swgl::geometry

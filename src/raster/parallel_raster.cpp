@@ -3,6 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace swgl::raster {
 
@@ -61,51 +67,288 @@ void WorkerPool::workerLoop(int worker) {
     }
 }
 
+// The state one run of queued triangles is drawn with, copied so that the caller may change its own.
+struct TriangleQueue::Target {
+    RasterState state;
+    FramebufferView fb;
+    std::vector<unsigned char> shadingBlock; // state.shading.lighting points here when not empty
+    int varyingCount = 0;                    // the varyings the rasterizer reads
+    int floatsPerVertex = 4;                 // x, y, z, 1/w, the varyings, padding to a multiple of 4
+    bool flat = false;                       // a fourth vertex, the provoking one, follows each triangle
+};
+
+// Up to kTrianglesPerChunk triangles with their targets; the unit handed to the workers. The storage
+// is allocated once, uninitialised, and reused chunk after chunk.
+struct TriangleQueue::Chunk {
+    struct alignas(16) Item {
+        uint32_t target;     // index into targets
+        uint32_t firstFloat; // into vertexFloats
+        uint64_t groups;     // bit g: the triangle may cover rows of band group g
+    };
+    static constexpr size_t kFloatsPerVertexMax = 4 + kMaxVaryings;
+    static constexpr size_t kFloatCapacity = kTrianglesPerChunk * 3 * kFloatsPerVertexMax;
+
+    std::vector<Target> targets; // the first targetCount are in use; the rest keep their capacity
+    size_t targetCount = 0;
+    std::unique_ptr<float[]> vertexFloats{new float[kFloatCapacity]}; // 16-byte aligned
+    size_t floatCount = 0;
+    std::unique_ptr<Item[]> items{new Item[kTrianglesPerChunk]};
+    size_t itemCount = 0;
+    int groupsLeft = 0; // groups yet to draw it; guarded by the queue's mutex
+
+    void clear() {
+        targetCount = 0;
+        floatCount = 0;
+        itemCount = 0;
+    }
+    bool full(size_t floatsOfNextTriangle) const {
+        return itemCount == kTrianglesPerChunk || floatCount + floatsOfNextTriangle > kFloatCapacity;
+    }
+};
+
 namespace {
 
-// Pixels in the triangle's bounding box: a cheap upper bound of its cost.
-int64_t boundingBoxPixels(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
-    const float width = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
-    const float height = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
-    if (!(width >= 0.0f) || !(height >= 0.0f)) return 0; // NaN: the rasterizer rejects it anyway
-    return int64_t(std::min(width + 1.0f, 65536.0f)) * int64_t(std::min(height + 1.0f, 65536.0f));
+static_assert(std::is_trivially_copyable_v<RasterState>, "queued states are copied and compared as bytes");
+
+// Copies keep the padding bytes, so an unchanged state compares equal byte for byte.
+bool sameBytes(const RasterState& a, const RasterState& b) {
+    return std::memcmp(&a, &b, sizeof(RasterState)) == 0;
+}
+
+bool sameView(const FramebufferView& a, const FramebufferView& b) {
+    return a.width == b.width && a.height == b.height && a.color == b.color && a.depth == b.depth &&
+           a.stencil == b.stencil;
+}
+
+// Writes x, y, z, 1/w and the varyings rounded up to four (kMaxVaryings is a multiple of 4) to
+// 16-byte aligned `out` with non-temporal stores: another core reads them next, so there is no use
+// in pulling the lines into this core's cache first (measured: plain stores to the recycled chunk
+// cost the producing thread a third of its time).
+float* appendVertex(const RasterVertex& vertex, int floatsPerVertex, float* out) {
+    static_assert(kMaxVaryings % 4 == 0);
+#if defined(__SSE2__)
+    _mm_stream_ps(out, _mm_setr_ps(vertex.x, vertex.y, vertex.z, vertex.invW));
+    for (int i = 0; i + 4 < floatsPerVertex; i += 4)
+        _mm_stream_ps(out + 4 + i, _mm_loadu_ps(vertex.varyings + i));
+#else
+    out[0] = vertex.x;
+    out[1] = vertex.y;
+    out[2] = vertex.z;
+    out[3] = vertex.invW;
+    std::copy_n(vertex.varyings, floatsPerVertex - 4, out + 4);
+#endif
+    return out + floatsPerVertex;
+}
+
+const float* readVertex(const float* in, int floatsPerVertex, RasterVertex* vertex) {
+    vertex->x = in[0];
+    vertex->y = in[1];
+    vertex->z = in[2];
+    vertex->invW = in[3];
+    std::copy_n(in + 4, floatsPerVertex - 4, vertex->varyings);
+    return in + floatsPerVertex;
+}
+
+template <class Item> void storeItem(const Item& item, Item* out) {
+#if defined(__SSE2__)
+    static_assert(sizeof(item) == 16);
+    __m128i bytes;
+    std::memcpy(&bytes, &item, sizeof(item));
+    _mm_stream_si128(reinterpret_cast<__m128i*>(out), bytes);
+#else
+    *out = item;
+#endif
+}
+
+// Non-temporal stores are weakly ordered: they must be visible before the chunk is handed over.
+void fenceStreamedStores() {
+#if defined(__SSE2__)
+    _mm_sfence();
+#endif
 }
 
 } // namespace
 
-void TriangleQueue::add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                        const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
-    const size_t first = copies_.size();
-    copies_.push_back(v0);
-    copies_.push_back(v1);
-    copies_.push_back(v2);
-    copies_.push_back(provoking);
-    addShared(state, fb, copies_[first], copies_[first + 1], copies_[first + 2], copies_[first + 3]);
+TriangleQueue::TriangleQueue() = default;
+
+TriangleQueue::~TriangleQueue() {
+    finish();
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stopping_ = true;
+    }
+    changed_.notify_all();
+    for (std::thread& thread : threads_)
+        thread.join();
 }
 
-void TriangleQueue::addShared(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                              const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking) {
-    items_.push_back({&state, fb, {&v0, &v1, &v2}, &provoking});
-    estimatedPixels_ += boundingBoxPixels(v0, v1, v2);
+void TriangleQueue::startThreads(int threadCount) {
+    if (!groupNextSequence_.empty()) return;
+    threadCount = std::clamp(threadCount, 1, 64);
+    // Several groups per thread, so that a thread finding its group's work done finds another's.
+    groupCount_ = threadCount == 1 ? 1 : std::min(64, 4 * threadCount);
+    groupNextSequence_.assign(groupCount_, 0);
+    for (int worker = 1; worker < threadCount; ++worker)
+        threads_.emplace_back([this] { workerLoop(); });
 }
 
-void TriangleQueue::flush(WorkerPool* pool) {
-    if (items_.empty()) return;
-    const bool parallel = pool && pool->threadCount() > 1 && estimatedPixels_ >= kParallelPixelThreshold;
-    const int workerCount = parallel ? pool->threadCount() : 1;
-    auto drawRows = [&](int worker) {
-        const RowSubset rows{worker, workerCount, kBandHeight};
-        for (const Item& item : items_)
-            drawTriangle(*item.state, item.fb, *item.corners[0], *item.corners[1], *item.corners[2],
-                         *item.provoking, rows);
-    };
-    if (parallel)
-        pool->run(drawRows);
-    else
-        drawRows(0);
-    items_.clear();
-    copies_.clear();
-    estimatedPixels_ = 0;
+void TriangleQueue::setTarget(const RasterState& state, const FramebufferView& fb, const void* shadingBlock,
+                              size_t shadingBlockBytes) {
+    targetState_ = &state;
+    targetFramebuffer_ = fb;
+    targetShadingBlock_ = shadingBlock;
+    targetShadingBlockBytes_ = shadingBlock ? shadingBlockBytes : 0;
+    // Consecutive draws with the same state (one glDrawElements per mesh, one glBegin per triangle)
+    // share one copy.
+    targetCopied_ = false;
+    if (current_ && current_->targetCount > 0 && targetShadingBlockBytes_ == 0) {
+        const Target& last = current_->targets[current_->targetCount - 1];
+        targetCopied_ = last.shadingBlock.empty() && sameBytes(last.state, state) && sameView(last.fb, fb);
+    }
+}
+
+TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
+    if (!current_) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (!spare_.empty()) {
+            current_ = std::move(spare_.back());
+            spare_.pop_back();
+        }
+        lock.unlock();
+        if (!current_) current_ = std::make_unique<Chunk>();
+        current_->clear();
+        targetCopied_ = false;
+    }
+    Chunk& chunk = *current_;
+    if (targetCopied_) return chunk;
+    if (chunk.targetCount == chunk.targets.size()) chunk.targets.emplace_back();
+    Target& target = chunk.targets[chunk.targetCount++];
+    std::memcpy(&target.state, targetState_, sizeof(RasterState));
+    target.fb = targetFramebuffer_;
+    const auto* block = static_cast<const unsigned char*>(targetShadingBlock_);
+    target.shadingBlock.assign(block, block + targetShadingBlockBytes_);
+    if (!target.shadingBlock.empty()) target.state.shading.lighting = target.shadingBlock.data();
+    target.varyingCount = triangleVaryingCount(target.state);
+    target.floatsPerVertex = 4 + (target.varyingCount + 3) / 4 * 4;
+    target.flat = target.state.flatShading;
+    targetCopied_ = true;
+    return chunk;
+}
+
+uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
+    const uint64_t all = groupCount_ == 64 ? ~uint64_t(0) : (uint64_t(1) << groupCount_) - 1;
+    if (groupCount_ == 1 || !(yMin >= -1e6f && yMax <= 1e6f)) return all; // NaN: drawTriangle rejects it
+    // A row y is covered only where y + 0.5 lies between the snapped vertices: two rows of margin
+    // beyond truncation are plenty.
+    const int firstBand = std::max(0, int(yMin) - 2) / kBandHeight;
+    const int lastBand = std::max(0, int(yMax) + 2) / kBandHeight;
+    if (lastBand - firstBand + 1 >= groupCount_) return all;
+    uint64_t mask = 0;
+    for (int band = firstBand; band <= lastBand; ++band)
+        mask |= uint64_t(1) << (band % groupCount_);
+    return mask;
+}
+
+void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                        const RasterVertex& provoking) {
+    if (groupNextSequence_.empty()) startThreads(1);
+    Chunk& chunk = chunkForNextTriangle();
+    const Target& target = chunk.targets[chunk.targetCount - 1];
+    const size_t first = chunk.floatCount;
+    float* out = chunk.vertexFloats.get() + first;
+    out = appendVertex(v0, target.floatsPerVertex, out);
+    out = appendVertex(v1, target.floatsPerVertex, out);
+    out = appendVertex(v2, target.floatsPerVertex, out);
+    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, out);
+    chunk.floatCount = size_t(out - chunk.vertexFloats.get());
+    const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
+    storeItem({uint32_t(chunk.targetCount - 1), uint32_t(first), groupMaskOf(yMin, yMax)},
+              &chunk.items[chunk.itemCount++]);
+    if (chunk.full(size_t(target.floatsPerVertex) * 4)) submitCurrentChunk();
+}
+
+void TriangleQueue::submitCurrentChunk() {
+    if (!current_ || current_->itemCount == 0) return;
+    targetCopied_ = false; // the next chunk needs its own copy
+    fenceStreamedStores();
+    if (threads_.empty()) {
+        drawChunk(*current_, 0);
+        current_->clear();
+        return;
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    int group = 0;
+    while (inFlight_.size() >= kMaxChunksInFlight)
+        if (!drawWaitingChunk(lock, group)) changed_.wait(lock);
+    current_->groupsLeft = groupCount_;
+    inFlight_.push_back(std::move(current_));
+    lock.unlock();
+    changed_.notify_all();
+}
+
+void TriangleQueue::finish() {
+    submitCurrentChunk();
+    if (threads_.empty()) return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    int group = 0;
+    while (!inFlight_.empty())
+        if (!drawWaitingChunk(lock, group)) changed_.wait(lock);
+}
+
+void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
+    const RowSubset rows{group, groupCount_, kBandHeight};
+    const uint64_t groupBit = uint64_t(1) << group;
+    RasterVertex corners[4];
+    for (size_t i = 0; i < chunk.itemCount; ++i) {
+        const Chunk::Item& item = chunk.items[i];
+        if (!(item.groups & groupBit)) continue;
+        const Target& target = chunk.targets[item.target];
+        const float* in = chunk.vertexFloats.get() + item.firstFloat;
+        for (int k = 0; k < (target.flat ? 4 : 3); ++k)
+            in = readVertex(in, target.floatsPerVertex, &corners[k]);
+        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2],
+                     target.flat ? corners[3] : corners[0], rows);
+    }
+}
+
+bool TriangleQueue::groupHasWork(int group) const {
+    return !((busyGroups_ >> group) & 1) &&
+           groupNextSequence_[group] < firstInFlightSequence_ + inFlight_.size();
+}
+
+bool TriangleQueue::drawWaitingChunk(std::unique_lock<std::mutex>& lock, int& preferredGroup) {
+    // Staying with one group keeps its rows of the framebuffer in this thread's cache.
+    int group = preferredGroup;
+    if (!groupHasWork(group)) {
+        group = -1;
+        for (int g = 0; g < groupCount_ && group < 0; ++g)
+            if (groupHasWork(g)) group = g;
+        if (group < 0) return false;
+    }
+    busyGroups_ |= uint64_t(1) << group;
+    Chunk* chunk = inFlight_[groupNextSequence_[group] - firstInFlightSequence_].get();
+    lock.unlock();
+    drawChunk(*chunk, group);
+    lock.lock();
+    busyGroups_ &= ~(uint64_t(1) << group);
+    ++groupNextSequence_[group];
+    --chunk->groupsLeft;
+    // Every group goes in order, so chunks are finished by all groups in order too.
+    while (!inFlight_.empty() && inFlight_.front()->groupsLeft == 0) {
+        spare_.push_back(std::move(inFlight_.front()));
+        inFlight_.pop_front();
+        ++firstInFlightSequence_;
+    }
+    preferredGroup = group;
+    changed_.notify_all();
+    return true;
+}
+
+void TriangleQueue::workerLoop() {
+    int group = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!stopping_)
+        if (!drawWaitingChunk(lock, group)) changed_.wait(lock);
 }
 
 } // namespace swgl::raster

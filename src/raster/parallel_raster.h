@@ -1,8 +1,7 @@
 #pragma once
-// Multi-threaded rasterization that gives the same pixels as one thread. The framebuffer is cut into
-// bands of rows dealt out round-robin to the workers; every worker walks the same triangles in the same
-// order but touches only its own rows, so each pixel sees its fragments in submission order and no two
-// threads ever write the same pixel.
+// Multi-threaded rasterization that gives the same pixels as one thread: a pool for work split evenly
+// over threads (the vertex stage of large batches), and the queue the triangles of every draw go
+// through on their way to the framebuffer.
 
 #include "raster/raster.h"
 
@@ -10,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -48,36 +48,80 @@ class WorkerPool {
     bool stopping_ = false;
 };
 
-// Triangles waiting to be rasterized, in submission order. The states they point to must stay
-// unchanged until flush(), which the geometry stage calls before anything else touches the framebuffer.
+// Filled triangles on their way to the framebuffer, drawn in submission order by worker threads while
+// the caller goes on with the next vertices, possibly across many draw calls.
+//
+// The framebuffer's bands of kBandHeight rows are dealt round-robin into G groups. Whoever draws a
+// queued chunk of triangles draws it for one group at a time, and each group takes the chunks in
+// submission order, so every pixel sees its fragments in GL's order however the groups are shared
+// out: 1 or N threads give the same bytes. Any thread may claim any idle group: the worker threads
+// (one fewer than the thread count: the caller feeds them and must not be starved of a core) and the
+// caller itself whenever it would otherwise wait (the queue is full, or finish()).
+//
+// Everything a queued triangle needs is copied into the queue: its vertices (only the varyings the
+// rasterizer reads), its RasterState and FramebufferView, and the block the state's per-pixel
+// lighting function reads. Textures are not copied: the caller finishes a textured draw before
+// returning. The framebuffer's storage must stay until finish(), which whoever reads or writes the
+// framebuffer other than through the queue calls first.
 class TriangleQueue {
   public:
-    // Queues a copy of the vertices.
-    void add(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-             const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
-    // Queues references: the vertices must stay where they are, unchanged, until flush().
-    void addShared(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking);
-    bool empty() const { return items_.empty(); }
-    // Queued triangles past which add() callers should flush, to bound the queue's memory.
-    bool full() const { return items_.size() >= kCapacity; }
-    // Draws everything queued, split over the pool's workers when there is enough work, then empties.
-    void flush(WorkerPool* pool);
+    TriangleQueue();
+    ~TriangleQueue();
+    TriangleQueue(const TriangleQueue&) = delete;
+    TriangleQueue& operator=(const TriangleQueue&) = delete;
+
+    // Rasterizes on `threadCount` threads, the caller included (at least 1; with 1 the caller draws
+    // each chunk as it fills). Call before the first add(); later calls keep the first count.
+    void startThreads(int threadCount);
+
+    // The state the following add() calls draw with; read at this call and at later add() calls
+    // until the next setTarget (the caller keeps them unchanged in between). `shadingBlock` is the
+    // state.shading.lighting block (null when none), `shadingBlockBytes` its size; the queued copy of
+    // the state points at a queued copy of it.
+    void setTarget(const RasterState& state, const FramebufferView& fb, const void* shadingBlock,
+                   size_t shadingBlockBytes);
+    // Queues a copy of the triangle (the provoking vertex matters only for flat shading).
+    void add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+             const RasterVertex& provoking);
+    // Returns when every queued triangle is in the framebuffer.
+    void finish();
 
   private:
-    static constexpr size_t kCapacity = 4096;
-    // Below this many covered pixels (estimated from bounding boxes) one thread is faster than waking more.
-    static constexpr int64_t kParallelPixelThreshold = 32 * 1024;
+    struct Target;
+    struct Chunk;
+    static constexpr size_t kTrianglesPerChunk = 1024;
+    static constexpr size_t kMaxChunksInFlight = 32; // bounds the queue's memory
 
-    struct Item {
-        const RasterState* state;
-        FramebufferView fb;
-        const RasterVertex* corners[3];
-        const RasterVertex* provoking;
-    };
-    std::vector<Item> items_;
-    std::deque<RasterVertex> copies_; // the vertices add() copied; a deque keeps their addresses
-    int64_t estimatedPixels_ = 0;
+    Chunk& chunkForNextTriangle();
+    void submitCurrentChunk();
+    uint64_t groupMaskOf(float yMin, float yMax) const;
+    void drawChunk(const Chunk& chunk, int group) const;
+    // With the lock held: draws one chunk for one group if any group has one waiting and is idle
+    // (`preferredGroup` first, updated to the group drawn). Returns false when there was nothing.
+    bool drawWaitingChunk(std::unique_lock<std::mutex>& lock, int& preferredGroup);
+    bool groupHasWork(int group) const;
+    void workerLoop();
+
+    int groupCount_ = 1; // G; at most 64, a bit each in Chunk::Item::groups
+    // The target of setTarget, not yet copied into the current chunk.
+    const RasterState* targetState_ = nullptr;
+    FramebufferView targetFramebuffer_;
+    const void* targetShadingBlock_ = nullptr;
+    size_t targetShadingBlockBytes_ = 0;
+    bool targetCopied_ = false;
+
+    std::unique_ptr<Chunk> current_; // being filled by the caller
+
+    // Guarded by mutex_; `changed_` is signalled whenever a chunk is submitted or drawn for a group.
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<std::unique_ptr<Chunk>> inFlight_; // submitted, oldest first, not yet drawn by every group
+    uint64_t firstInFlightSequence_ = 0;          // sequence number of inFlight_.front()
+    std::vector<uint64_t> groupNextSequence_;     // per group: the next chunk it draws
+    uint64_t busyGroups_ = 0;                     // bit g: a thread is drawing for group g
+    std::vector<std::unique_ptr<Chunk>> spare_;   // drawn chunks, kept for their capacity
+    std::vector<std::thread> threads_;
+    bool stopping_ = false;
 };
 
 } // namespace swgl::raster

@@ -187,6 +187,10 @@ struct RowSubset {
     }
 };
 
+// The varyings drawTriangle reads: those in use plus the colour; 0 when the colour index is bad (then
+// nothing is drawn).
+int triangleVaryingCount(const RasterState& state);
+
 // Fills the triangle with GL's rules (see triangle.cpp for the sub-pixel grid and tie rule).
 // `provoking` supplies the varyings when state.flatShading is set.
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,

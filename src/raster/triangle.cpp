@@ -24,12 +24,6 @@ int64_t areaOf(SnappedPoint p0, SnappedPoint p1, SnappedPoint p2) {
     return (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
 }
 
-// Varyings the fragment stage reads: those in use plus the colour; 0 when the colour index is bad.
-int activeVaryingCount(const RasterState& state) {
-    if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return 0;
-    return std::clamp(std::max(state.numVaryings, state.colorVarying + 4), 0, kMaxVaryings);
-}
-
 // Everything interpolated over one triangle.
 struct TriangleSetup {
     Plane depth;
@@ -45,7 +39,7 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
                      const RasterVertex& v2, const RasterVertex& provoking, TriangleSetup* setup) {
     const TriangleGradients g = makeTriangleGradients(v0, v1, v2);
     setup->depth = makePlane(g, v0.z, v1.z, v2.z);
-    setup->varyingCount = activeVaryingCount(state);
+    setup->varyingCount = triangleVaryingCount(state);
     setup->flat = state.flatShading;
     setup->flatVaryings = provoking.varyings;
     setup->perspective = state.perspectiveCorrect && !state.flatShading;
@@ -202,6 +196,11 @@ PixelBounds coverageBounds(const SnappedPoint p[3], const PixelBounds& clip) {
 
 } // namespace
 
+int triangleVaryingCount(const RasterState& state) {
+    if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return 0;
+    return std::clamp(std::max(state.numVaryings, state.colorVarying + 4), 0, kMaxVaryings);
+}
+
 int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
     SnappedPoint p0, p1, p2;
     if (!snapPoint(v0.x, v0.y, &p0) || !snapPoint(v1.x, v1.y, &p1) || !snapPoint(v2.x, v2.y, &p2)) return 0;
@@ -216,7 +215,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         return;
     }
     const int64_t area = areaOf(p[0], p[1], p[2]);
-    if (area == 0 || activeVaryingCount(state) == 0) return;
+    if (area == 0 || triangleVaryingCount(state) == 0) return;
     const PixelBounds bounds = coverageBounds(p, scissorBounds(state, fb));
     if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return;
 

@@ -33,9 +33,9 @@ add_executable(buffer_object_api_test buffer_object_test.cpp)
 target_link_libraries(buffer_object_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(buffer_object_api_test)
 
-# State queries, errors and glReadPixels through libswgl, one OSMesa context per test.
+# State queries, errors, glReadPixels and queued drawing through libswgl, one OSMesa context per test.
 find_package(Threads REQUIRED)
-foreach(get_test state_test errors_test readpixels_test)
+foreach(get_test state_test errors_test readpixels_test queued_drawing_test)
   add_executable(${get_test} ${get_test}.cpp)
   target_link_libraries(${get_test} PRIVATE swgl GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${get_test})

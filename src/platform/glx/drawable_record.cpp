@@ -26,13 +26,15 @@ void DrawableRecord::makePbufferStorage(int width, int height) {
 }
 
 void DrawableRecord::reallocate(int width, int height) {
+    for (context::Context* gl : boundContexts_)
+        context::bindDrawSurface(*gl, nullptr); // finishes their drawing into the old storage
     framebuffer_ =
         std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
     framebuffer_->setAlphaBits(config->alphaBits);
     framebuffer_->setDoubleBuffered(config->doubleBuffer);
     framebuffer_->setSeparateFront(separateFront_);
     for (context::Context* gl : boundContexts_) {
-        gl->drawSurface = framebuffer_.get();
+        context::bindDrawSurface(*gl, framebuffer_.get());
         gl->dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;
     }
 }
@@ -63,13 +65,13 @@ void DrawableRecord::setSeparateFront(bool separate) {
 void DrawableRecord::attach(context::Context& gl) {
     if (std::find(boundContexts_.begin(), boundContexts_.end(), &gl) == boundContexts_.end())
         boundContexts_.push_back(&gl);
-    gl.drawSurface = framebuffer_.get();
+    context::bindDrawSurface(gl, framebuffer_.get());
     gl.dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;
 }
 
 void DrawableRecord::detach(context::Context& gl) {
     std::erase(boundContexts_, &gl);
-    if (gl.drawSurface == framebuffer_.get()) gl.drawSurface = nullptr;
+    if (gl.drawSurface == framebuffer_.get()) context::bindDrawSurface(gl, nullptr);
 }
 
 } // namespace swgl::platform::glx

@@ -17,6 +17,8 @@ namespace swgl::platform {
 class OSMesaSurface : public context::PlatformHooks {
   public:
     OSMesaSurface(GLenum format, int depthBits, int stencilBits, int accumBits);
+    // Unbinds first: gl outlives framebuffer (members go in reverse order) and must not point at it.
+    ~OSMesaSurface() override { context::bindDrawSurface(gl, nullptr); }
 
     // OSMesaMakeCurrent's work. Returns false for an unsupported format/type or size.
     bool bind(void* buffer, GLenum type, int width, int height);

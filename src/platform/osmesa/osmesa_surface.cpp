@@ -56,6 +56,7 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
         return false;
     if (!isSupportedFormat(format, type)) return false;
     // A buffer of another size gets a fresh (cleared) framebuffer; the same size keeps its contents.
+    context::bindDrawSurface(gl, nullptr); // finishes drawing into the framebuffer it may replace
     if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight)
         framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
     const bool hasAlpha = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
@@ -65,7 +66,7 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
     userType = type;
     width = newWidth;
     height = newHeight;
-    gl.drawSurface = framebuffer.get();
+    context::bindDrawSurface(gl, framebuffer.get());
     gl.dirty |= context::kDirtyFramebuffer | context::kDirtyRaster;
     context::initializeViewportOnce(gl, newWidth, newHeight);
     return true;

@@ -1,0 +1,184 @@
+// Filled triangles stay queued after the draw call (raster::TriangleQueue) and are drawn by several
+// threads. These tests check that nothing can tell: whatever reads or writes pixels sees every earlier
+// triangle, drawn with the state of its own draw call, in GL's order.
+
+#include "gl_context_fixture.h"
+
+#include <GL/glext.h>
+
+#include <array>
+#include <cstdlib>
+#include <vector>
+
+namespace swgl::test {
+namespace {
+
+constexpr int kSize = 64; // four bands of 16 rows
+
+class QueuedDrawingTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        // Three threads share the rows (read when the context draws first).
+        setenv("SWGL_THREADS", "3", 1);
+        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+        ASSERT_NE(context_, nullptr);
+        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+        glMatrixMode(GL_PROJECTION);
+        glOrtho(0, kSize, 0, kSize, -1, 1);
+        glMatrixMode(GL_MODELVIEW);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    void TearDown() override {
+        if (context_) {
+            OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+            OSMesaDestroyContext(context_);
+        }
+        unsetenv("SWGL_THREADS");
+    }
+
+    std::array<uint8_t, 4> pixelAt(int x, int y) {
+        std::array<uint8_t, 4> rgba{};
+        glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        return rgba;
+    }
+
+    OSMesaContext context_ = nullptr;
+    std::vector<uint8_t> buffer_ = std::vector<uint8_t>(kSize * kSize * 4);
+};
+
+void fillRect(float x0, float y0, float x1, float y1) {
+    glBegin(GL_QUADS);
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y0);
+    glVertex2f(x1, y1);
+    glVertex2f(x0, y1);
+    glEnd();
+}
+
+// One-row strips over every row, many times over (several queue chunks); the last strip of each row
+// wins. Its colour says which strip it was.
+constexpr int kStrips = 3000;
+std::array<uint8_t, 4> stripColor(int strip) {
+    return {uint8_t(strip % 251), uint8_t(strip / 251), 7, 255};
+}
+void drawStrips() {
+    for (int strip = 0; strip < kStrips; ++strip) {
+        const std::array<uint8_t, 4> c = stripColor(strip);
+        glColor4ub(c[0], c[1], c[2], c[3]);
+        const int row = strip % kSize;
+        fillRect(0, float(row), kSize, float(row + 1));
+    }
+}
+std::array<uint8_t, 4> lastStripColorOfRow(int row) {
+    int last = row;
+    while (last + kSize < kStrips)
+        last += kSize;
+    return stripColor(last);
+}
+
+TEST_F(QueuedDrawingTest, ReadPixelsSeesEveryEarlierTriangleWithoutFinish) {
+    drawStrips();
+    for (int row = 0; row < kSize; row += 7) {
+        EXPECT_EQ(pixelAt(0, row), lastStripColorOfRow(row)) << "row " << row;
+        EXPECT_EQ(pixelAt(kSize - 1, row), lastStripColorOfRow(row)) << "row " << row;
+    }
+}
+
+TEST_F(QueuedDrawingTest, ClearComesAfterTheQueuedTriangles) {
+    drawStrips();
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (int row = 0; row < kSize; row += 5)
+        EXPECT_EQ(pixelAt(kSize / 2, row), (std::array<uint8_t, 4>{0, 0, 255, 255})) << "row " << row;
+}
+
+TEST_F(QueuedDrawingTest, FlushPutsThemIntoTheUserBuffer) {
+    drawStrips();
+    glFlush();
+    for (int row = 0; row < kSize; row += 9) {
+        const uint8_t* pixel = &buffer_[size_t(row * kSize + 3) * 4]; // OSMesa rows are bottom-up
+        EXPECT_EQ((std::array<uint8_t, 4>{pixel[0], pixel[1], pixel[2], pixel[3]}), lastStripColorOfRow(row));
+    }
+}
+
+TEST_F(QueuedDrawingTest, CopyPixelsCopiesWhatWasJustDrawn) {
+    drawStrips();
+    glRasterPos2i(32, 0);
+    glCopyPixels(0, 0, 8, kSize, GL_COLOR);
+    for (int row = 0; row < kSize; row += 6)
+        EXPECT_EQ(pixelAt(35, row), lastStripColorOfRow(row)) << "row " << row;
+}
+
+// Each queued draw keeps its own state: blending on for one, depth func and masks changed between.
+TEST_F(QueuedDrawingTest, EachDrawKeepsTheStateItWasMadeWith) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glColor3ub(200, 0, 0);
+    for (int i = 0; i < 2000; ++i) // many triangles, so later draws share chunks with these
+        fillRect(0, 0, kSize, kSize);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glDepthFunc(GL_ALWAYS);
+    glColor3ub(0, 50, 0);
+    fillRect(0, 0, kSize / 2, kSize); // left: red + green
+    glDisable(GL_BLEND);
+    glColorMask(GL_FALSE, GL_FALSE, GL_TRUE, GL_TRUE);
+    glColor3ub(0, 0, 90);
+    fillRect(kSize / 2, 0, kSize, kSize); // right: only blue written over red
+    EXPECT_EQ(pixelAt(5, 40), (std::array<uint8_t, 4>{200, 50, 0, 255}));
+    EXPECT_EQ(pixelAt(50, 20), (std::array<uint8_t, 4>{200, 0, 90, 255}));
+}
+
+// A texture changed after a textured draw does not reach that draw's pixels.
+TEST_F(QueuedDrawingTest, TextureChangedAfterADrawLeavesThatDraw) {
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    const uint8_t red[4] = {255, 0, 0, 255}, green[4] = {0, 255, 0, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red);
+    glEnable(GL_TEXTURE_2D);
+    glColor3f(1, 1, 1);
+    fillRect(0, 0, kSize / 2, kSize);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, green);
+    fillRect(kSize / 2, 0, kSize, kSize);
+    EXPECT_EQ(pixelAt(10, 30), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+    EXPECT_EQ(pixelAt(50, 30), (std::array<uint8_t, 4>{0, 255, 0, 255}));
+    glDeleteTextures(1, &texture);
+}
+
+// Per-pixel lighting reads its lights while the queue draws: a light changed after a draw does not
+// reach that draw's pixels.
+TEST_F(QueuedDrawingTest, LightChangedAfterAPerPixelLitDrawLeavesThatDraw) {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glShadeModel(GL_PHONG_WIN);
+    const float white[4] = {1, 1, 1, 1}, noAmbient[4] = {0, 0, 0, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, noAmbient);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, white);
+    const float redLight[4] = {1, 0, 0, 1}, blueLight[4] = {0, 0, 1, 1};
+    const float overhead[4] = {0, 0, 1, 0};
+    glLightfv(GL_LIGHT0, GL_POSITION, overhead);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, redLight);
+    glNormal3f(0, 0, 1);
+    fillRect(0, 0, kSize / 2, kSize);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, blueLight);
+    fillRect(kSize / 2, 0, kSize, kSize);
+    EXPECT_EQ(pixelAt(10, 30), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+    EXPECT_EQ(pixelAt(50, 30), (std::array<uint8_t, 4>{0, 0, 255, 255}));
+}
+
+// Destroying a context with triangles still queued (no glFinish) is safe, and a new one works.
+TEST_F(QueuedDrawingTest, DestroyingTheContextWithQueuedTrianglesIsSafe) {
+    drawStrips();
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    ASSERT_NE(context_, nullptr);
+    ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+} // namespace
+} // namespace swgl::test
