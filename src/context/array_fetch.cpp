@@ -20,9 +20,22 @@ template <class T, bool Normalize> Vec4 readComponents(const unsigned char* elem
     return {values[0], values[1], values[2], values[3]};
 }
 
+template <class T, bool Normalize>
+void readComponentRange(const unsigned char* first, size_t stride, int size, Vec4 fill, size_t count,
+                        Vec4* out) {
+    for (size_t i = 0; i < count; ++i)
+        out[i] = readComponents<T, Normalize>(first + i * stride, size, fill);
+}
+
 // Edge flags are GLbooleans: any non-zero byte is true (GL 1.5 section 2.6.2).
 Vec4 readEdgeFlag(const unsigned char* element, int, Vec4) {
     return {*element != 0 ? 1.0f : 0.0f, 0, 0, 1};
+}
+
+void readEdgeFlagRange(const unsigned char* first, size_t stride, int size, Vec4 fill, size_t count,
+                       Vec4* out) {
+    for (size_t i = 0; i < count; ++i)
+        out[i] = readEdgeFlag(first + i * stride, size, fill);
 }
 
 struct ComponentType {
@@ -30,17 +43,24 @@ struct ComponentType {
     size_t bytes;
     ComponentReader asIs;
     ComponentReader normalizing; // table 2.9 conversion, for colours and normals
+    ComponentRangeReader asIsRange;
+    ComponentRangeReader normalizingRange;
 };
 
+template <class T> constexpr ComponentType componentType(GLenum type) {
+    return {type,
+            sizeof(T),
+            readComponents<T, false>,
+            readComponents<T, true>,
+            readComponentRange<T, false>,
+            readComponentRange<T, true>};
+}
+
 const ComponentType kComponentTypes[] = {
-    {GL_BYTE, 1, readComponents<GLbyte, false>, readComponents<GLbyte, true>},
-    {GL_UNSIGNED_BYTE, 1, readComponents<GLubyte, false>, readComponents<GLubyte, true>},
-    {GL_SHORT, 2, readComponents<GLshort, false>, readComponents<GLshort, true>},
-    {GL_UNSIGNED_SHORT, 2, readComponents<GLushort, false>, readComponents<GLushort, true>},
-    {GL_INT, 4, readComponents<GLint, false>, readComponents<GLint, true>},
-    {GL_UNSIGNED_INT, 4, readComponents<GLuint, false>, readComponents<GLuint, true>},
-    {GL_FLOAT, 4, readComponents<GLfloat, false>, readComponents<GLfloat, true>},
-    {GL_DOUBLE, 8, readComponents<GLdouble, false>, readComponents<GLdouble, true>},
+    componentType<GLbyte>(GL_BYTE),   componentType<GLubyte>(GL_UNSIGNED_BYTE),
+    componentType<GLshort>(GL_SHORT), componentType<GLushort>(GL_UNSIGNED_SHORT),
+    componentType<GLint>(GL_INT),     componentType<GLuint>(GL_UNSIGNED_INT),
+    componentType<GLfloat>(GL_FLOAT), componentType<GLdouble>(GL_DOUBLE),
 };
 
 const ComponentType* findComponentType(GLenum type) {
@@ -61,6 +81,7 @@ AttributeSource makeSource(const ArrayBinding& binding, bool normalize, Vec4 fil
     source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : type->bytes * binding.size;
     source.fill = fill;
     source.read = normalize ? type->normalizing : type->asIs;
+    source.readRange = normalize ? type->normalizingRange : type->asIsRange;
     return source;
 }
 
@@ -72,11 +93,28 @@ AttributeSource makeEdgeFlagSource(const ArrayBinding& binding) {
     source.size = 1;
     source.stride = binding.stride != 0 ? static_cast<size_t>(binding.stride) : sizeof(GLboolean);
     source.read = readEdgeFlag;
+    source.readRange = readEdgeFlagRange;
     return source;
 }
 
 Vec3 xyz(Vec4 v) {
     return {v.x, v.y, v.z};
+}
+
+// out[0 .. count - 1] from `source` (elements first ...), converted by toOut, or `current` for every
+// vertex when the array is off. Read through a small block so that one indirect call serves many.
+template <class Out, class ToOut>
+void fetchAttribute(const AttributeSource& source, size_t first, size_t count, const Out& current, Out* out,
+                    ToOut toOut) {
+    if (!source) return void(std::fill_n(out, count, current));
+    constexpr size_t kBlock = 64;
+    Vec4 block[kBlock];
+    for (size_t done = 0; done < count; done += kBlock) {
+        const size_t n = std::min(kBlock, count - done);
+        source.range(first + done, n, block);
+        for (size_t i = 0; i < n; ++i)
+            out[done + i] = toOut(block[i]);
+    }
 }
 
 // A dense index list (the usual mesh) fetches the vertices it spans once each and keeps the indices,
@@ -107,8 +145,9 @@ void fetchIndices(const ArrayFetcher& fetcher, const CurrentState& current, cons
         }
         return;
     }
-    for (size_t i = 0; i < span; ++i) fetcher.appendVertex(lowest + i, current, batch);
-    for (uint32_t& index : elementIndices) index -= lowest;
+    fetcher.appendRange(lowest, span, current, batch);
+    for (uint32_t& index : elementIndices)
+        index -= lowest;
 }
 
 } // namespace
@@ -156,10 +195,25 @@ void ArrayFetcher::appendVertex(size_t index, const CurrentState& current,
                  edgeFlag_ ? edgeFlag_.at(index).x != 0.0f : current.edgeFlag);
 }
 
+void ArrayFetcher::appendRange(size_t first, size_t count, const CurrentState& current,
+                               geometry::VertexBatch& batch) const {
+    const size_t start = batch.objectPos.size();
+    batch.resize(start + count);
+    const auto asIs = [](const Vec4& v) { return v; };
+    fetchAttribute(position_, first, count, Vec4{0, 0, 0, 1}, &batch.objectPos[start], asIs);
+    fetchAttribute(color_, first, count, current.color, &batch.color[start], asIs);
+    fetchAttribute(secondaryColor_, first, count, current.secondaryColor, &batch.secondaryColor[start], asIs);
+    fetchAttribute(fogCoord_, first, count, current.fogCoord, &batch.fogCoord[start],
+                   [](const Vec4& v) { return v.x; });
+    fetchAttribute(normal_, first, count, current.normal, &batch.normal[start], xyz);
+    fetchAttribute(texCoord_, first, count, current.texCoord, &batch.texCoord[start], asIs);
+    fetchAttribute(edgeFlag_, first, count, uint8_t(current.edgeFlag ? 1 : 0), &batch.edgeFlag[start],
+                   [](const Vec4& v) { return uint8_t(v.x != 0.0f ? 1 : 0); });
+}
+
 void fetchRange(const ArrayFetcher& fetcher, const CurrentState& current, size_t first, size_t count,
                 geometry::VertexBatch& batch) {
-    for (size_t i = 0; i < count; ++i)
-        fetcher.appendVertex(first + i, current, batch);
+    fetcher.appendRange(first, count, current, batch);
 }
 
 void fetchIndexed(const ArrayFetcher& fetcher, const CurrentState& current, GLenum indexType,

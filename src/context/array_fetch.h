@@ -22,6 +22,10 @@ size_t componentBytes(GLenum type);
 
 // Converts the `size` components at `element` to float; missing components come from `fill`.
 using ComponentReader = Vec4 (*)(const unsigned char* element, int size, Vec4 fill);
+// The same for `count` elements `stride` bytes apart, into out[0 .. count - 1]: one indirect call per
+// run of elements rather than per element.
+using ComponentRangeReader = void (*)(const unsigned char* first, size_t stride, int size, Vec4 fill,
+                                      size_t count, Vec4* out);
 
 // One enabled array, ready to read: a null `read` means the array is disabled (or has no pointer).
 struct AttributeSource {
@@ -30,9 +34,13 @@ struct AttributeSource {
     int size = 0;
     Vec4 fill;
     ComponentReader read = nullptr;
+    ComponentRangeReader readRange = nullptr;
 
     explicit operator bool() const { return read != nullptr; }
     Vec4 at(size_t index) const { return read(base + index * stride, size, fill); }
+    void range(size_t first, size_t count, Vec4* out) const {
+        readRange(base + first * stride, stride, size, fill, count, out);
+    }
 };
 
 // The attributes one glArrayElement specifies: only those whose array is enabled.
@@ -63,6 +71,9 @@ class ArrayFetcher {
     ArrayElementValues element(size_t index) const;
     // Appends element `index` as a vertex; attributes without an enabled array come from `current`.
     void appendVertex(size_t index, const CurrentState& current, geometry::VertexBatch& batch) const;
+    // Appends elements first .. first + count - 1, as appendVertex would one by one.
+    void appendRange(size_t first, size_t count, const CurrentState& current,
+                     geometry::VertexBatch& batch) const;
 
   private:
     AttributeSource position_, color_, secondaryColor_, fogCoord_, normal_, texCoord_, edgeFlag_;

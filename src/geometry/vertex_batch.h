@@ -44,6 +44,17 @@ struct VertexBatch {
         materialChanges.clear();
         indices.clear();
     }
+    // Room for `count` vertices in every attribute (appended ones are then written in place).
+    void resize(size_t count) {
+        objectPos.resize(count);
+        color.resize(count);
+        secondaryColor.resize(count);
+        fogCoord.resize(count);
+        normal.resize(count);
+        texCoord.resize(count);
+        edgeFlag.resize(count);
+    }
+
     // How many vertices the primitives take, counting repeats.
     int elementCount() const { return indices.empty() ? size() : static_cast<int>(indices.size()); }
     void append(const Vec4& position, const Vec4& vertexColor, const Vec4& vertexSecondaryColor,
