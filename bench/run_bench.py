@@ -44,18 +44,21 @@ SLOPE_UNITS = {"triangles": ("ms per 100k triangles", 1e-5), "pixels": ("ms per 
 
 
 def implementations(args):
-    """name -> (environment changes, text GL_RENDERER must contain). None in the changes removes a name."""
+    """name -> (environment changes, text GL_RENDERER must contain, extra swgl_bench arguments). None in the
+    changes removes a name. swgl-fastest is swgl's accuracy mode: GL_FASTEST on the perspective, fog and
+    Phong hints (screen-linear varyings, fog per vertex, Phong lit per vertex)."""
     mesa = {"LD_LIBRARY_PATH": None, "GLIBC_TUNABLES": None}
-    impls = {"swgl": ({"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None}, "swgl")}
+    swgl = {"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None}
+    impls = {"swgl": (swgl, "swgl", []), "swgl-fastest": (swgl, "swgl", ["--hints", "fastest"])}
     for threads in (1, 2):
         impls[f"llvmpipe-{threads}"] = (
-            {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads)}, "llvmpipe")
+            {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads)}, "llvmpipe", [])
         if args.malloc_tunable:
             impls[f"llvmpipe-{threads}-mmap"] = (
                 {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads),
-                 "GLIBC_TUNABLES": MALLOC_TUNABLE}, "llvmpipe")
+                 "GLIBC_TUNABLES": MALLOC_TUNABLE}, "llvmpipe", [])
     if not args.no_softpipe:
-        impls["softpipe"] = ({**mesa, "GALLIUM_DRIVER": "softpipe"}, "softpipe")
+        impls["softpipe"] = ({**mesa, "GALLIUM_DRIVER": "softpipe"}, "softpipe", [])
     return impls
 
 
@@ -84,9 +87,9 @@ class MeasuredPopen(subprocess.Popen):
         return pid, status
 
 
-def run_once(args, impl, changes, renderer, scene, param, frames, image):
+def run_once(args, changes, renderer, extra_args, scene, param, frames, image):
     command = [str(args.bench), "--scene", scene, "--param", str(param), "--frames", str(frames),
-               "--max-seconds", str(args.max_seconds), "--out", str(image)]
+               "--max-seconds", str(args.max_seconds), "--out", str(image)] + extra_args
     child = MeasuredPopen(command, env=environment(changes), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           text=True)
     try:
@@ -120,12 +123,12 @@ def measure_case(args, impls, case_index, case):
     runs = {name: [] for name in names}
     for _ in range(args.repeat):
         for name in order:
-            changes, renderer = impls[name]
+            changes, renderer, extra_args = impls[name]
             image = args.out / "images" / name / f"{scene}_{param}.pam"
             image.parent.mkdir(parents=True, exist_ok=True)
             frames = args.frames if name != "softpipe" else max(3, args.frames // 3)
             started = time.monotonic()
-            result = run_once(args, name, changes, renderer, scene, param, frames, image)
+            result = run_once(args, changes, renderer, extra_args, scene, param, frames, image)
             print(f"  {scene:12} {param:>8} {name:16} "
                   + (f"{result['median_ms']:9.2f} ms/frame" if "error" not in result else result["error"])
                   + f"  ({time.monotonic() - started:.1f} s)", flush=True)

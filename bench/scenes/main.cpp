@@ -1,8 +1,7 @@
 // swgl_bench: times one benchmark scene through the OSMesa API and writes its last frame.
 //
-//   swgl_bench --scene NAME [--param N] [--size S] [--frames N] [--max-seconds S] [--out FILE.pam]
-//   swgl_bench --list
-//   swgl_bench --compare REFERENCE.pam CANDIDATE.pam
+//   swgl_bench --scene NAME [--param N] [--size S] [--frames N] [--max-seconds S] [--out FILE.pam] [--hints
+//   fastest] swgl_bench --list swgl_bench --compare REFERENCE.pam CANDIDATE.pam
 //
 // Like the conformance runner, the binary needs only libOSMesa.so.8: LD_LIBRARY_PATH decides whether
 // Mesa's or ours renders. Results go to stdout as one JSON object, so the driver needs no parser of ours.
@@ -10,6 +9,7 @@
 #include "scene.h"
 
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -29,6 +29,7 @@ struct Options {
     int frames = 10;
     double maxSeconds = 20.0;
     std::string out;
+    bool fastestHints = false; // --hints fastest: swgl's accuracy modes (Mesa rejects GL_PHONG_HINT_WIN)
 };
 
 bool parseOptions(int argc, char** argv, Options& options) {
@@ -48,6 +49,8 @@ bool parseOptions(int argc, char** argv, Options& options) {
             options.maxSeconds = std::atof(value);
         else if (arg == "--out")
             options.out = value;
+        else if (arg == "--hints" && std::string(value) == "fastest")
+            options.fastestHints = true;
         else
             return false;
     }
@@ -93,6 +96,11 @@ int runScene(Options options) {
         return 2;
     }
     glViewport(0, 0, size.width, size.height);
+    if (options.fastestHints) {
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+        glHint(GL_FOG_HINT, GL_FASTEST);
+        glHint(GL_PHONG_HINT_WIN, GL_FASTEST);
+    }
     const auto setUpStart = std::chrono::steady_clock::now();
     std::unique_ptr<bench::Scene> scene(kind->make(options.parameter));
     const bench::SceneFacts facts = scene->setUp(size);
@@ -156,7 +164,7 @@ int main(int argc, char** argv) {
     if (!parseOptions(argc, argv, options)) {
         std::fprintf(stderr,
                      "usage: %s --scene NAME [--param N] [--size S] [--frames N] [--max-seconds S] "
-                     "[--out FILE.pam] | --list | --compare A.pam B.pam\n",
+                     "[--out FILE.pam] [--hints fastest] | --list | --compare A.pam B.pam\n",
                      argv[0]);
         return 2;
     }

@@ -256,8 +256,10 @@ void glHint(GLenum target, GLenum mode) {
         case GL_POLYGON_SMOOTH_HINT: ctx.hints.polygonSmooth = mode; break;
         case GL_FOG_HINT: ctx.hints.fog = mode; break;
         case GL_PHONG_HINT_WIN: ctx.hints.phong = mode; break;
-        default: setError(ctx, GL_INVALID_ENUM);
+        default: return setError(ctx, GL_INVALID_ENUM);
         }
+        // Three hints choose accuracy modes (validate.cpp).
+        ctx.dirty |= kDirtyRaster | kDirtyLighting | kDirtyFog;
     });
 }
 

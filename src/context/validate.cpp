@@ -53,7 +53,9 @@ void deriveRasterState(const Context& ctx, raster::RasterState& raster) {
     raster.scissorTest = ctx.scissor.test;
     raster.scissor = {ctx.scissor.x, ctx.scissor.y, ctx.scissor.width, ctx.scissor.height};
     raster.flatShading = ctx.lighting.shadeModel == GL_FLAT;
-    raster.perspectiveCorrect = true; // llvmpipe interpolates perspective-correctly whatever the hint
+    // llvmpipe interpolates perspective-correctly whatever the hint; GL_FASTEST is our accuracy mode
+    // of screen-linear varyings, which section 3.5.1 allows.
+    raster.perspectiveCorrect = ctx.hints.perspectiveCorrection != GL_FASTEST;
     raster.colorVarying = geometry::kColorVarying;
     deriveFragmentState(ctx, raster);
 }
@@ -78,7 +80,8 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
     geometry::VertexLighting& lighting = pipeline.lighting;
     const LightingState& state = ctx.lighting;
     lighting.enabled = state.lighting;
-    lighting.perPixel = state.shadeModel == GL_PHONG_WIN;
+    // GL_PHONG_HINT_WIN GL_FASTEST is our accuracy mode of Phong lit per vertex (Gouraud).
+    lighting.perPixel = state.shadeModel == GL_PHONG_WIN && ctx.hints.phong != GL_FASTEST;
     if (!lighting.enabled) return;
     lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model,
                                                   state.colorMaterial, state.colorMaterialTracking);
@@ -133,26 +136,34 @@ int rasterVaryingCount(bool perPixel, bool colorSum, bool fog, bool texture) {
 void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     const geometry::VertexLighting& lighting = pipeline.lighting;
     raster::FragmentShading& shading = pipeline.raster.shading;
-    pipeline.fog = ctx.fog.enabled;
-    pipeline.fogFromCoordinate = ctx.fog.coordinateSource == GL_FOG_COORDINATE;
-    shading.fog = deriveFog(ctx.fog);
-    shading.primaryVarying = geometry::kColorVarying;
-    shading.fogDistanceVarying = geometry::kFogDistanceVarying;
     const bool separateSpecular = lighting.enabled && lighting.prepared.separateSpecular;
     // GL 1.5 section 3.9: lit, the secondary colour is the separate specular term whatever GL_COLOR_SUM
     // says; unlit, the vertex's secondary colour is added only with GL_COLOR_SUM on (Mesa 22 the same).
     pipeline.unlitSecondaryColor = !lighting.enabled && ctx.fog.colorSum;
     const bool colorSum = separateSpecular || pipeline.unlitSecondaryColor;
-    shading.secondaryVarying = colorSum ? geometry::kSecondaryColorVarying : -1;
     const bool perPixel = lighting.enabled && lighting.perPixel;
+    // GL_FOG_HINT GL_FASTEST is our accuracy mode of fog per vertex (section 3.10 allows it), blended
+    // into the vertex colours where nothing per fragment comes before fog; elsewhere fog stays per
+    // fragment, as Mesa computes it.
+    pipeline.fogPerVertex =
+        ctx.fog.enabled && ctx.hints.fog == GL_FASTEST && !colorSum && !perPixel && !shading.texture.enabled;
+    const bool fogPerFragment = ctx.fog.enabled && !pipeline.fogPerVertex;
+    pipeline.fog = fogPerFragment;
+    pipeline.fogFromCoordinate = ctx.fog.coordinateSource == GL_FOG_COORDINATE;
+    pipeline.vertexFog = deriveFog(ctx.fog);
+    shading.fog = deriveFog(ctx.fog);
+    shading.fog.enabled = fogPerFragment;
+    shading.primaryVarying = geometry::kColorVarying;
+    shading.fogDistanceVarying = geometry::kFogDistanceVarying;
+    shading.secondaryVarying = colorSum ? geometry::kSecondaryColorVarying : -1;
     shading.lightFragment = perPixel ? lighting::lightFragment : nullptr;
     shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
-    shading.enabled = ctx.fog.enabled || colorSum || perPixel || shading.texture.enabled;
+    shading.enabled = fogPerFragment || colorSum || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
     pipeline.clipVaryingCount =
         (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
     pipeline.raster.numVaryings =
-        rasterVaryingCount(perPixel, colorSum, ctx.fog.enabled, shading.texture.enabled);
+        rasterVaryingCount(perPixel, colorSum, fogPerFragment, shading.texture.enabled);
 }
 
 } // namespace

@@ -31,6 +31,12 @@ void storeColor(float* varyings, const Vec4& color) {
     varyings[3] = clamp01(color.w);
 }
 
+// GL 1.5 section 3.10's blend, C = f C + (1 - f) C_fog on RGB, applied to a vertex colour.
+void blendFog(float* color, float factor, const float* fogColor) {
+    for (int c = 0; c < 3; ++c)
+        color[c] = factor * color[c] + (1.0f - factor) * fogColor[c];
+}
+
 void storeVec3(float* varyings, const Vec3& value) {
     varyings[0] = value.x;
     varyings[1] = value.y;
@@ -89,7 +95,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
     const VertexLighting& lighting = state.lighting;
     const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
     const bool needEyePos =
-        lighting.enabled || state.fog || state.texGen.needsEyePos ||
+        lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
         (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
     MaterialCursor materials(batch, lighting);
     for (int i = begin; i < end; ++i) {
@@ -125,9 +131,17 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         varyings[kTexCoordVarying + 3] = texCoord.w;
         // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
         // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
-        if (state.fog)
-            varyings[kFogDistanceVarying] =
-                std::fabs(state.fogFromCoordinate ? batch.fogCoord[i] : vertex.eyePos.z);
+        const bool fogDistanceNeeded = state.fog || state.fogPerVertex;
+        const float fogDistance =
+            fogDistanceNeeded ? std::fabs(state.fogFromCoordinate ? batch.fogCoord[i] : vertex.eyePos.z)
+                              : 0.0f;
+        if (state.fog) varyings[kFogDistanceVarying] = fogDistance;
+        if (state.fogPerVertex) {
+            const float factor = raster::fogFactor(state.vertexFog, fogDistance);
+            blendFog(varyings + kColorVarying, factor, state.vertexFog.color);
+            if (perVertexLighting && lighting.prepared.twoSide)
+                blendFog(varyings + kBackColorVarying, factor, state.vertexFog.color);
+        }
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
         if (out.clipCodes[i] == 0)
             out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);

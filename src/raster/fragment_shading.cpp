@@ -5,16 +5,15 @@
 
 namespace swgl::raster {
 
-namespace {
-
-// GL 1.5 section 3.10, equations 3.24-3.26, clamped to [0, 1]. z is the eye distance.
 float fogFactor(const FogParams& fog, float z) {
     float factor = 1.0f;
     switch (fog.mode) {
     case FogMode::Linear:
         factor = fog.end == fog.start ? 1.0f : (fog.end - z) / (fog.end - fog.start);
         break;
-    case FogMode::Exp: factor = std::exp(-fog.density * z); break;
+    case FogMode::Exp:
+        factor = std::exp(-fog.density * z);
+        break;
     case FogMode::Exp2: {
         const float densityTimesZ = fog.density * z;
         factor = std::exp(-densityTimesZ * densityTimesZ);
@@ -23,8 +22,6 @@ float fogFactor(const FogParams& fog, float z) {
     }
     return std::isnan(factor) ? 1.0f : std::clamp(factor, 0.0f, 1.0f);
 }
-
-} // namespace
 
 void shadeFragment(const FragmentShading& shading, const FragmentInput& input, float rgbaOut[4]) {
     const float* varyings = input.varyings;
@@ -42,10 +39,12 @@ void shadeFragment(const FragmentShading& shading, const FragmentInput& input, f
     }
     // Colour sum (3.9): the secondary colour is added to RGB. Mesa leaves the sum unclamped until the
     // colour is written, so fog blends the unclamped sum (measured on a fogged highlight).
-    for (int c = 0; c < 3; ++c) rgbaOut[c] += secondary[c];
+    for (int c = 0; c < 3; ++c)
+        rgbaOut[c] += secondary[c];
     if (shading.fog.enabled && shading.fogDistanceVarying >= 0) {
         const float factor = fogFactor(shading.fog, varyings[shading.fogDistanceVarying]);
-        for (int c = 0; c < 3; ++c) rgbaOut[c] = factor * rgbaOut[c] + (1.0f - factor) * shading.fog.color[c];
+        for (int c = 0; c < 3; ++c)
+            rgbaOut[c] = factor * rgbaOut[c] + (1.0f - factor) * shading.fog.color[c];
     }
 }
 

@@ -30,10 +30,13 @@ struct FogParams {
     float color[4] = {0, 0, 0, 0};
 };
 
+// GL 1.5 section 3.10, equations 3.24-3.26, clamped to [0, 1] (NaN: 1). z is the eye distance.
+float fogFactor(const FogParams& fog, float z);
+
 struct FragmentShading {
-    bool enabled = false; // false: the interpolated colour goes to the fragment operations unchanged
-    int primaryVarying = 0;     // RGBA
-    int secondaryVarying = -1;  // RGB specular colour added after texturing; -1: none (single colour)
+    bool enabled = false;        // false: the interpolated colour goes to the fragment operations unchanged
+    int primaryVarying = 0;      // RGBA
+    int secondaryVarying = -1;   // RGB specular colour added after texturing; -1: none (single colour)
     int fogDistanceVarying = -1; // eye-space distance the fog factor is computed from
     int texCoordVarying = -1;    // STRQ of texture unit 0
 

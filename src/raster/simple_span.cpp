@@ -60,10 +60,15 @@ __m128i packPixels(__m128i r, __m128i g, __m128i b, __m128i a) {
     return _mm_or_si128(rg, ba);
 }
 
-// The colour of four pixels, interpolated through 1/w.
+// The colour of four pixels, interpolated through 1/w or linearly.
 __m128i shadeColors(const SimpleSpan& span, __m128 x, float y) {
-    const __m128 w = _mm_div_ps(_mm_set1_ps(1.0f), evaluate(*span.invW, x, y));
     __m128i channel[4];
+    if (!span.perspective) {
+        for (int c = 0; c < 4; ++c)
+            channel[c] = toUnorm(evaluate(span.color[c], x, y), 255.0f);
+        return packPixels(channel[0], channel[1], channel[2], channel[3]);
+    }
+    const __m128 w = _mm_div_ps(_mm_set1_ps(1.0f), evaluate(*span.invW, x, y));
     for (int c = 0; c < 4; ++c)
         channel[c] = toUnorm(_mm_mul_ps(evaluate(span.color[c], x, y), w), 255.0f);
     return packPixels(channel[0], channel[1], channel[2], channel[3]);

@@ -18,6 +18,7 @@ struct SimpleSpan {
     const Plane* invW;  // perspective-correct colour: the colour planes hold colour / w
     const Plane* color; // four planes: R, G, B, A
     bool flat;          // every pixel gets flatColor; invW and color are not read
+    bool perspective;   // colour = plane / (1/w); else the plane itself (invW not read)
     uint32_t flatColor; // RGBA8 as it lies in memory
     uint8_t* colorRow;  // the row's first pixel (shadeSmallTriangleEightWide: row 0's)
     uint32_t* depthRow; // likewise; null: no depth test

@@ -90,12 +90,17 @@ void storeColors(uint32_t* address, __m256i values, __m256i write, __m256i inSpa
     storeMerged(address, values, loadWords(address, inSpan, plainAccess), write, inSpan, plainAccess);
 }
 
-// The colour of eight pixels: interpolated through 1/w, or the flat colour.
+// The colour of eight pixels: interpolated through 1/w or linearly, or the flat colour.
 __m256i shadeColors(const SimpleSpan& span, __m256 x, __m256 invWDadyY, const __m256 colorDadyY[4]) {
     if (span.flat) return _mm256_set1_epi32(int(span.flatColor));
-    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), evaluate(*span.invW, x, invWDadyY));
     const __m256 scale = _mm256_set1_ps(255.0f);
     __m256i channel[4];
+    if (!span.perspective) {
+        for (int c = 0; c < 4; ++c)
+            channel[c] = toUnorm(evaluate(span.color[c], x, colorDadyY[c]), scale);
+        return packPixels(channel);
+    }
+    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), evaluate(*span.invW, x, invWDadyY));
     for (int c = 0; c < 4; ++c)
         channel[c] = toUnorm(_mm256_mul_ps(evaluate(span.color[c], x, colorDadyY[c]), w), scale);
     return packPixels(channel);
@@ -110,7 +115,8 @@ RowConstants rowConstants(const SimpleSpan& span, int py) {
     const float y = float(py);
     RowConstants row;
     row.depthDadyY = _mm256_set1_ps(span.depth->dady * y);
-    row.invWDadyY = span.flat ? _mm256_setzero_ps() : _mm256_set1_ps(span.invW->dady * y);
+    row.invWDadyY =
+        (span.flat || !span.perspective) ? _mm256_setzero_ps() : _mm256_set1_ps(span.invW->dady * y);
     for (int c = 0; c < 4; ++c)
         row.colorDadyY[c] = span.flat ? _mm256_setzero_ps() : _mm256_set1_ps(span.color[c].dady * y);
     return row;

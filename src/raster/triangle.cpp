@@ -87,6 +87,7 @@ SimpleSpan simpleSpanOf(const RasterState& state, const FramebufferView& fb, con
                     &setup.invW,
                     &setup.varyings[colorIndex],
                     setup.flat,
+                    setup.perspective,
                     0,
                     fb.color,
                     (state.depthTest && fb.depth) ? fb.depth : nullptr,
@@ -112,9 +113,8 @@ SimpleSpan onRow(const SimpleSpan& triangleSpan, const FramebufferView& fb, int 
 
 void shadeSimpleSpan(const RasterState& state, const TriangleSetup& setup, const SimpleSpan& span, int py,
                      int x0, int x1) {
-    // Flat spans and smooth perspective-correct ones (the usual cases) go several pixels at a time;
-    // what is left takes the scalar loop below, which computes the same values.
-    if (setup.flat || setup.perspective) x0 = shadeSimpleSpanWide(span, py, x0, x1);
+    // Several pixels at a time; what is left takes the scalar loop below, which computes the same values.
+    x0 = shadeSimpleSpanWide(span, py, x0, x1);
     for (int px = x0; px < x1; ++px) {
         if (span.depthRow) {
             const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
@@ -245,8 +245,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     const bool simple = isSimpleFragmentPath(state, fb);
     const SimpleSpan triangleSpan = simple ? simpleSpanOf(state, fb, setup) : SimpleSpan{};
     SmallTriangleEdges small;
-    if (simple && (setup.flat || setup.perspective) && hasEightWidePath() &&
-        toSmallTriangleEdges(edges, bounds, &small)) {
+    if (simple && hasEightWidePath() && toSmallTriangleEdges(edges, bounds, &small)) {
         shadeSmallTriangleEightWide(triangleSpan, small, bounds, rows);
         return;
     }

@@ -35,7 +35,8 @@ gtest_discover_tests(buffer_object_api_test)
 
 # State queries, errors, glReadPixels and queued drawing through libswgl, one OSMesa context per test.
 find_package(Threads REQUIRED)
-foreach(get_test state_test errors_test readpixels_test queued_drawing_test)
+foreach(get_test state_test errors_test readpixels_test queued_drawing_test
+                 accuracy_hints_test)
   add_executable(${get_test} ${get_test}.cpp)
   target_link_libraries(${get_test} PRIVATE swgl GTest::gtest_main Threads::Threads)
   gtest_discover_tests(${get_test})
