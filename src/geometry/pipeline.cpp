@@ -89,6 +89,21 @@ void lightVertex(const VertexLighting& lighting, const lighting::Material& front
     storeColor(varyings + kBackSecondaryVarying, backLit.secondary);
 }
 
+// Generated or given, then through the texture matrix.
+void storeTexCoord(const PipelineState& state, const VertexBatch& batch, int i, const Vec4& eyePos,
+                   float* out) {
+    const Vec4 sourceTexCoord =
+        state.texGen.enabled
+            ? generateTexCoord(state.texGen, batch.objectPos[i], eyePos, batch.normal[i], batch.texCoord[i])
+            : batch.texCoord[i];
+    const Vec4 texCoord =
+        state.textureMatrixIsIdentity ? sourceTexCoord : state.textureMatrix.transform(sourceTexCoord);
+    out[0] = texCoord.x;
+    out[1] = texCoord.y;
+    out[2] = texCoord.z;
+    out[3] = texCoord.w;
+}
+
 // Per-vertex work: object space to clip space, clip codes, lighting, varyings.
 void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end,
                     TransformedBatch& out) {
@@ -119,16 +134,9 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
             storeVec3(varyings + kEyePositionVarying, eyePos);
             storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
         }
-        const Vec4 sourceTexCoord = state.texGen.enabled
-                                        ? generateTexCoord(state.texGen, batch.objectPos[i], vertex.eyePos,
-                                                           batch.normal[i], batch.texCoord[i])
-                                        : batch.texCoord[i];
-        const Vec4 texCoord =
-            state.textureMatrixIsIdentity ? sourceTexCoord : state.textureMatrix.transform(sourceTexCoord);
-        varyings[kTexCoordVarying + 0] = texCoord.x;
-        varyings[kTexCoordVarying + 1] = texCoord.y;
-        varyings[kTexCoordVarying + 2] = texCoord.z;
-        varyings[kTexCoordVarying + 3] = texCoord.w;
+        // Texture coordinates matter only to texturing (they stay 0 otherwise).
+        if (state.raster.shading.texture.enabled)
+            storeTexCoord(state, batch, i, vertex.eyePos, varyings + kTexCoordVarying);
         // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
         // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
         const bool fogDistanceNeeded = state.fog || state.fogPerVertex;

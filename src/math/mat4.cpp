@@ -130,11 +130,6 @@ Mat4 Mat4::ortho(double left, double right, double bottom, double top, double zN
     return result;
 }
 
-Vec4 Mat4::transform(const Vec4& v) const {
-    auto row = [&](int r) { return at(r, 0) * v.x + at(r, 1) * v.y + at(r, 2) * v.z + at(r, 3) * v.w; };
-    return {row(0), row(1), row(2), row(3)};
-}
-
 Vec4 Mat4::transformRow(const Vec4& v) const {
     auto column = [&](int c) { return v.x * at(0, c) + v.y * at(1, c) + v.z * at(2, c) + v.w * at(3, c); };
     return {column(0), column(1), column(2), column(3)};
