@@ -39,6 +39,12 @@ QUICK_CASES = [
     ("tiny", 50_000, None, False), ("immediate", 20_000, None, True),
     ("elements", 100_000, "elements", False), ("elements", 400_000, "elements", False),
 ]
+# lit_spheres at 200k with one feature switched off (bench/scenes/scenes_lit.cpp): what each one costs.
+FEATURES = ["none", "specular", "spot", "attenuation", "lights 2 and 3", "lighting", "depth test",
+            "smooth shading", "back faces (culled)"]
+FEATURE_CASES = [("feature_off", index, None, False) for index in range(len(FEATURES))]
+FULL_CASES += FEATURE_CASES
+QUICK_CASES += FEATURE_CASES
 SLOPE_UNITS = {"triangles": ("ms per 100k triangles", 1e-5), "pixels": ("ms per megapixel", 1e-6),
                "lights": ("ms per light", 1.0), "elements": ("ms per 100k triangles (elements)", 1e-5)}
 
@@ -249,7 +255,9 @@ def write_outputs(args, rows, cases, impl_names, header):
               "per layer divide by 20); light slope: lights scene (~186k triangles, coloured point lights).",
               "phong: swgl draws GL_PHONG_WIN (per-pixel lighting); Mesa has no such mode and draws GL_SMOOTH, "
               "so that row's error is the difference between the two shadings, not a bug.",
-              "softpipe runs only the cases marked for it (the smaller sizes).", ""]
+              "softpipe runs only the cases marked for it (the smaller sizes).",
+              "feature_off: lit_spheres 200k with one feature switched off; param = "
+              + ", ".join(f"{index} {name}" for index, name in enumerate(FEATURES)) + ".", ""]
     (out / "results.md").write_text("\n".join(lines))
 
     series = {}

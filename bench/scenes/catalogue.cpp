@@ -7,6 +7,7 @@ Scene* makeColouredLights(long lights);
 Scene* makeFog(long triangles);
 Scene* makePhong(long triangles);
 Scene* makeFill(long resolution);
+Scene* makeFeatureOff(long feature);
 Scene* makeGears(long);
 Scene* makeTiny(long count);
 Scene* makeImmediate(long count);
@@ -19,6 +20,7 @@ const std::vector<SceneKind>& sceneKinds() {
         {"lights", "coloured point lights (1..8)", 8, false, makeColouredLights},
         {"fog", "triangles", 200'000, false, makeFog},
         {"phong", "triangles", 200'000, false, makePhong},
+        {"feature_off", "feature switched off (0 none .. 8, bench/README.md)", 0, false, makeFeatureOff},
         {"gears", "unused", 0, false, makeGears},
         {"tiny", "triangles", 200'000, false, makeTiny},
         {"immediate", "triangles", 100'000, false, makeImmediate},

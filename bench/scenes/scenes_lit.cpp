@@ -17,13 +17,64 @@ constexpr int kGridSide = 16;
 
 enum class Lights { three, coloured };
 
+// What the feature_off scene switches off, one at a time (its parameter), to show what each costs.
+enum class Feature {
+    none,
+    specular,    // every light's specular colour black
+    spot,        // the spot light's cutoff 180
+    attenuation, // the point light's attenuation (1, 0, 0)
+    extraLights, // only the directional light
+    lighting,    // unlit, the current colour
+    depthTest,   // depth test off
+    smooth,      // flat shading
+    backFaces,   // back faces culled
+    count
+};
+
 struct GridOptions {
     long triangles = 200'000;
     Lights lights = Lights::three;
     int lightCount = 3;
     bool fog = false;
     bool phong = false;
+    Feature off = Feature::none;
 };
+
+void switchOff(Feature feature) {
+    switch (feature) {
+    case Feature::specular:
+        for (GLenum light : {GL_LIGHT0, GL_LIGHT1, GL_LIGHT2})
+            setLight(light, GL_SPECULAR, 0, 0, 0, 1);
+        break;
+    case Feature::spot:
+        glLightf(GL_LIGHT2, GL_SPOT_CUTOFF, 180.0f);
+        break;
+    case Feature::attenuation:
+        glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.0f);
+        glLightf(GL_LIGHT1, GL_QUADRATIC_ATTENUATION, 0.0f);
+        break;
+    case Feature::extraLights:
+        glDisable(GL_LIGHT1);
+        glDisable(GL_LIGHT2);
+        break;
+    case Feature::lighting:
+        glDisable(GL_LIGHTING);
+        glColor3f(0.6f, 0.5f, 0.4f);
+        break;
+    case Feature::depthTest:
+        glDisable(GL_DEPTH_TEST);
+        break;
+    case Feature::smooth:
+        glShadeModel(GL_FLAT);
+        break;
+    case Feature::backFaces:
+        glEnable(GL_CULL_FACE);
+        break;
+    case Feature::none:
+    case Feature::count:
+        break;
+    }
+}
 
 class SphereGrid : public Scene {
   public:
@@ -42,6 +93,7 @@ class SphereGrid : public Scene {
         glShadeModel(GL_SMOOTH);
         if (options_.phong) facts.note = usePhong();
         if (options_.fog) useFog();
+        switchOff(options_.off);
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_NORMAL_ARRAY);
         glVertexPointer(3, GL_FLOAT, 0, sphere_.positions.data());
@@ -148,6 +200,10 @@ Scene* makeFog(long triangles) {
 }
 Scene* makePhong(long triangles) {
     return new SphereGrid({.triangles = triangles, .phong = true});
+}
+Scene* makeFeatureOff(long feature) {
+    const long index = feature >= 0 && feature < long(Feature::count) ? feature : 0;
+    return new SphereGrid({.off = Feature(index)});
 }
 Scene* makeFill(long) {
     return new FillLayers();
