@@ -72,9 +72,8 @@ struct TriangleQueue::Target {
     RasterState state;
     FramebufferView fb;
     std::vector<unsigned char> shadingBlock; // state.shading.lighting points here when not empty
-    int varyingCount = 0;                    // the varyings the rasterizer reads
-    int floatsPerVertex = 4;                 // x, y, z, 1/w, the varyings, padding to a multiple of 4
-    bool flat = false;                       // a fourth vertex, the provoking one, follows each triangle
+    int floatsPerVertex = 4; // x, y, z, 1/w, the varyings the rasterizer reads, padding to a multiple of 4
+    bool flat = false;       // a fourth vertex, the provoking one, follows each triangle
 };
 
 // Up to kTrianglesPerChunk triangles with their targets; the unit handed to the workers. The storage
@@ -121,22 +120,25 @@ bool sameView(const FramebufferView& a, const FramebufferView& b) {
 }
 
 // Writes x, y, z, 1/w and the varyings rounded up to four (kMaxVaryings is a multiple of 4) to
-// 16-byte aligned `out` with non-temporal stores: another core reads them next, so there is no use
-// in pulling the lines into this core's cache first (measured: plain stores to the recycled chunk
-// cost the producing thread a third of its time).
-float* appendVertex(const RasterVertex& vertex, int floatsPerVertex, float* out) {
+// 16-byte aligned `out`. With `streaming`, non-temporal stores: another core reads them next, so
+// there is no use in pulling the lines into this core's cache first (measured: plain stores to the
+// recycled chunk cost the producing thread a third of its time). Without worker threads this thread
+// reads them back at once, from its cache.
+float* appendVertex(const RasterVertex& vertex, int floatsPerVertex, bool streaming, float* out) {
     static_assert(kMaxVaryings % 4 == 0);
 #if defined(__SSE2__)
-    _mm_stream_ps(out, _mm_setr_ps(vertex.x, vertex.y, vertex.z, vertex.invW));
-    for (int i = 0; i + 4 < floatsPerVertex; i += 4)
-        _mm_stream_ps(out + 4 + i, _mm_loadu_ps(vertex.varyings + i));
-#else
+    if (streaming) {
+        _mm_stream_ps(out, _mm_setr_ps(vertex.x, vertex.y, vertex.z, vertex.invW));
+        for (int i = 0; i + 4 < floatsPerVertex; i += 4)
+            _mm_stream_ps(out + 4 + i, _mm_loadu_ps(vertex.varyings + i));
+        return out + floatsPerVertex;
+    }
+#endif
     out[0] = vertex.x;
     out[1] = vertex.y;
     out[2] = vertex.z;
     out[3] = vertex.invW;
     std::copy_n(vertex.varyings, floatsPerVertex - 4, out + 4);
-#endif
     return out + floatsPerVertex;
 }
 
@@ -149,15 +151,17 @@ const float* readVertex(const float* in, int floatsPerVertex, RasterVertex* vert
     return in + floatsPerVertex;
 }
 
-template <class Item> void storeItem(const Item& item, Item* out) {
+template <class Item> void storeItem(const Item& item, bool streaming, Item* out) {
 #if defined(__SSE2__)
     static_assert(sizeof(item) == 16);
-    __m128i bytes;
-    std::memcpy(&bytes, &item, sizeof(item));
-    _mm_stream_si128(reinterpret_cast<__m128i*>(out), bytes);
-#else
-    *out = item;
+    if (streaming) {
+        __m128i bytes;
+        std::memcpy(&bytes, &item, sizeof(item));
+        _mm_stream_si128(reinterpret_cast<__m128i*>(out), bytes);
+        return;
+    }
 #endif
+    *out = item;
 }
 
 // Non-temporal stores are weakly ordered: they must be visible before the chunk is handed over.
@@ -228,8 +232,7 @@ TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
     const auto* block = static_cast<const unsigned char*>(targetShadingBlock_);
     target.shadingBlock.assign(block, block + targetShadingBlockBytes_);
     if (!target.shadingBlock.empty()) target.state.shading.lighting = target.shadingBlock.data();
-    target.varyingCount = triangleVaryingCount(target.state);
-    target.floatsPerVertex = 4 + (target.varyingCount + 3) / 4 * 4;
+    target.floatsPerVertex = 4 + (triangleVaryingCount(target.state) + 3) / 4 * 4;
     target.flat = target.state.flatShading;
     targetCopied_ = true;
     return chunk;
@@ -256,13 +259,14 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
     const Target& target = chunk.targets[chunk.targetCount - 1];
     const size_t first = chunk.floatCount;
     float* out = chunk.vertexFloats.get() + first;
-    out = appendVertex(v0, target.floatsPerVertex, out);
-    out = appendVertex(v1, target.floatsPerVertex, out);
-    out = appendVertex(v2, target.floatsPerVertex, out);
-    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, out);
+    const bool streaming = !threads_.empty();
+    out = appendVertex(v0, target.floatsPerVertex, streaming, out);
+    out = appendVertex(v1, target.floatsPerVertex, streaming, out);
+    out = appendVertex(v2, target.floatsPerVertex, streaming, out);
+    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, streaming, out);
     chunk.floatCount = size_t(out - chunk.vertexFloats.get());
     const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
-    storeItem({uint32_t(chunk.targetCount - 1), uint32_t(first), groupMaskOf(yMin, yMax)},
+    storeItem({uint32_t(chunk.targetCount - 1), uint32_t(first), groupMaskOf(yMin, yMax)}, streaming,
               &chunk.items[chunk.itemCount++]);
     if (chunk.full(size_t(target.floatsPerVertex) * 4)) submitCurrentChunk();
 }
