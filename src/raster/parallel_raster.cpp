@@ -100,8 +100,9 @@ struct TriangleQueue::Chunk {
         floatCount = 0;
         itemCount = 0;
     }
-    bool full(size_t floatsOfNextTriangle) const {
-        return itemCount == kTrianglesPerChunk || floatCount + floatsOfNextTriangle > kFloatCapacity;
+    // Full unless any next triangle fits, whatever its state (four vertices of the most varyings).
+    bool full() const {
+        return itemCount == kTrianglesPerChunk || floatCount + 4 * kFloatsPerVertexMax > kFloatCapacity;
     }
 };
 
@@ -268,7 +269,7 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
     const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
     storeItem({uint32_t(chunk.targetCount - 1), uint32_t(first), groupMaskOf(yMin, yMax)}, streaming,
               &chunk.items[chunk.itemCount++]);
-    if (chunk.full(size_t(target.floatsPerVertex) * 4)) submitCurrentChunk();
+    if (chunk.full()) submitCurrentChunk();
 }
 
 void TriangleQueue::submitCurrentChunk() {
