@@ -51,11 +51,14 @@ SLOPE_UNITS = {"triangles": ("ms per 100k triangles", 1e-5), "pixels": ("ms per 
 
 def implementations(args):
     """name -> (environment changes, text GL_RENDERER must contain, extra swgl_bench arguments). None in the
-    changes removes a name. swgl-fastest is swgl's accuracy mode: GL_FASTEST on the perspective, fog and
-    Phong hints (screen-linear varyings, fog per vertex, Phong lit per vertex)."""
+    changes removes a name. swgl's accuracy modes: swgl-fast-pow is SWGL_ACCURACY=fast (whole powers by
+    repeated squaring); swgl-fastest adds GL_FASTEST on the perspective, fog and Phong hints (screen-linear
+    varyings, fog per vertex, Phong lit per vertex)."""
     mesa = {"LD_LIBRARY_PATH": None, "GLIBC_TUNABLES": None}
-    swgl = {"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None}
-    impls = {"swgl": (swgl, "swgl", []), "swgl-fastest": (swgl, "swgl", ["--hints", "fastest"])}
+    swgl = {"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None, "SWGL_ACCURACY": None}
+    fast = {**swgl, "SWGL_ACCURACY": "fast"}
+    impls = {"swgl": (swgl, "swgl", []), "swgl-fast-pow": (fast, "swgl", []),
+             "swgl-fastest": (fast, "swgl", ["--hints", "fastest"])}
     for threads in (1, 2):
         impls[f"llvmpipe-{threads}"] = (
             {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads)}, "llvmpipe", [])

@@ -1,9 +1,14 @@
 #include "context/context.h"
 
+#include <cstdlib>
+#include <cstring>
+
 namespace swgl::context {
 
 Context::Context() {
     batch.clear();
+    const char* accuracy = std::getenv("SWGL_ACCURACY");
+    fastAccuracy = accuracy && std::strcmp(accuracy, "fast") == 0;
 }
 
 Context::~Context() {

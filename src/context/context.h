@@ -80,6 +80,10 @@ struct Context : AttribGroups {
     PlatformHooks* platform = nullptr;
     bool viewportInitialized = false; // the first MakeCurrent sets the viewport to the surface
 
+    // SWGL_ACCURACY=fast in the environment when the context was made: the fast accuracy mode for what
+    // no GL hint covers (lighting_model.h: powers by repeated squaring).
+    bool fastAccuracy = false;
+
     // --- derived state, written only by validate() ---
     uint32_t dirty = kDirtyAll;
     geometry::PipelineState pipeline;

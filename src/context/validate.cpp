@@ -85,6 +85,7 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
     if (!lighting.enabled) return;
     lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model,
                                                   state.colorMaterial, state.colorMaterialTracking);
+    lighting.prepared.powersBySquaring = ctx.fastAccuracy;
     lighting.material[0] = state.material[0];
     lighting.material[1] = state.material[1];
     Mat4 inverseModelview = Mat4::identity();
@@ -132,6 +133,21 @@ int rasterVaryingCount(bool perPixel, bool colorSum, bool fog, bool texture) {
     return geometry::kColorVarying + 4;
 }
 
+// The groups of four varyings (pipeline.h's layout) below rasterVaryingCount that no fragment stage
+// reads: the back-face colours always (facing copied the chosen ones into the front slots), and each
+// stage's inputs when the stage is off. Per-pixel lighting makes its own secondary colour.
+uint32_t unreadVaryingGroups(bool perPixel, bool colorSum, bool fog, bool texture) {
+    static_assert(geometry::kTexCoordVarying == 4 && geometry::kSecondaryColorVarying == 8 &&
+                  geometry::kFogDistanceVarying == 12 && geometry::kBackColorVarying == 13 &&
+                  geometry::kEyePositionVarying == 21 && geometry::kEyeNormalVarying == 24);
+    uint32_t unread = 1u << 4; // varyings 16..19: back colours
+    if (!texture) unread |= 1u << 1;
+    if (!colorSum || perPixel) unread |= 1u << 2;
+    if (!fog) unread |= 1u << 3; // 12 fog distance, 13..15 back colour
+    if (!perPixel) unread |= (1u << 5) | (1u << 6);
+    return unread;
+}
+
 // Which varyings are carried and which per-fragment stages run, from lighting, fog and texturing.
 void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     const geometry::VertexLighting& lighting = pipeline.lighting;
@@ -164,6 +180,8 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
         (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
     pipeline.raster.numVaryings =
         rasterVaryingCount(perPixel, colorSum, fogPerFragment, shading.texture.enabled);
+    pipeline.raster.unreadVaryingGroups =
+        unreadVaryingGroups(perPixel, colorSum, fogPerFragment, shading.texture.enabled);
 }
 
 } // namespace

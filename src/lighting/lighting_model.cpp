@@ -23,6 +23,20 @@ float powerAsMesa(float base, float exponent) {
     return base > 0.0f ? std::min(std::pow(base, exponent), FLT_MAX) : 0.0f;
 }
 
+// x^n by repeated squaring, for the fast accuracy mode: the same as powerAsMesa up to a few ulps
+// (each squaring rounds) when n is whole and at most 128; otherwise powerAsMesa itself.
+float power(const PreparedLighting& lighting, float base, float exponent) {
+    const int whole = int(exponent);
+    if (!lighting.powersBySquaring || float(whole) != exponent || whole < 0 || whole > 128 || !(base > 0.0f))
+        return powerAsMesa(base, exponent);
+    float result = 1.0f, square = base;
+    for (int n = whole; n != 0; n >>= 1) {
+        if (n & 1) result *= square;
+        square *= square;
+    }
+    return std::min(result, FLT_MAX);
+}
+
 // Whether |v|^2 is a normal float: components beyond ~1.8e19 overflow the square, below ~1e-19
 // underflow it (GL does not bound positions). The usual case, where no rescaling is needed.
 bool isNormalSquare(float lengthSquared) {
@@ -94,7 +108,7 @@ struct LightIncidence {
     float factor;
 };
 
-LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
+LightIncidence incidence(const PreparedLighting& lighting, const PreparedLight& light, const Vec3& eyePos) {
     LightIncidence result{light.direction, 1.0f};
     if (light.positional) {
         const Vec3 offset = light.position - eyePos;
@@ -115,7 +129,7 @@ LightIncidence incidence(const PreparedLight& light, const Vec3& eyePos) {
     if (light.spot) {
         const float spotCos = -dot(result.toLight, light.spotDirection);
         // Strict, as Mesa tests it: a vertex exactly on the cone's edge is outside.
-        result.factor *= spotCos > light.spotCosCutoff ? powerAsMesa(spotCos, light.spotExponent) : 0.0f;
+        result.factor *= spotCos > light.spotCosCutoff ? power(lighting, spotCos, light.spotExponent) : 0.0f;
     }
     return result;
 }
@@ -165,7 +179,7 @@ LitColor evaluateLighting(const PreparedLighting& lighting, const Material& mate
     Vec3 specular{0, 0, 0};
     for (int i = 0; i < lighting.lightCount; ++i) {
         const PreparedLight& light = lighting.lights[i];
-        const LightIncidence lit = incidence(light, eyePos);
+        const LightIncidence lit = incidence(lighting, light, eyePos);
         if (lit.factor == 0.0f) continue;
         Vec3 contribution = multiply(light.ambient, rgb(material.ambient));
         const float normalDotLight = dot(eyeNormal, lit.toLight);
@@ -174,7 +188,7 @@ LitColor evaluateLighting(const PreparedLighting& lighting, const Material& mate
             // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
             const float cosine =
                 specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
-            const float highlight = powerAsMesa(cosine, material.shininess);
+            const float highlight = power(lighting, cosine, material.shininess);
             specular = specular + multiply(light.specular, rgb(material.specular)) * (highlight * lit.factor);
         }
         color = color + contribution * lit.factor;

@@ -32,6 +32,9 @@ struct PreparedLighting {
     SpecularModel specularModel = SpecularModel::HalfVector;
     bool colorMaterial = false;
     ColorMaterial colorMaterialMode;
+    // The fast accuracy mode (SWGL_ACCURACY=fast): x^n for a whole n up to 128 (shininess, spot
+    // exponent) by repeated squaring instead of pow, a few float ulps apart.
+    bool powersBySquaring = false;
 };
 
 PreparedLighting prepareLighting(const Light* lights, const bool* lightEnabled, const LightModel& model,

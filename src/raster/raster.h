@@ -111,6 +111,10 @@ struct RasterState {
     // Interpolate varyings with 1/w (GL's perspective-correct rule) or linearly in screen space.
     bool perspectiveCorrect = true;
     int numVaryings = 4;  // varyings actually used, starting at index 0
+    // Groups of four varyings (bit g: varyings 4g .. 4g+3) below numVaryings that no fragment stage
+    // reads, so filled triangles neither set them up nor interpolate them (per-pixel lighting reads
+    // the last of them but not the back colours in between). Flat shading still copies them.
+    uint32_t unreadVaryingGroups = 0;
     int colorVarying = 0; // index of the RGBA colour (4 consecutive floats, each in [0, 1])
     // Texturing, colour sum, fog and per-pixel lighting (fragment_shading.h).
     FragmentShading shading;

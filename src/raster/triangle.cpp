@@ -35,6 +35,11 @@ struct TriangleSetup {
     const float* flatVaryings = nullptr;
 };
 
+// Whether the group of four varyings starting at `first` (a multiple of 4) is unread (RasterState).
+bool isUnreadGroup(uint32_t unreadGroups, int first) {
+    return (unreadGroups >> (first / 4)) & 1u;
+}
+
 void setupAttributes(const RasterState& state, const RasterVertex& v0, const RasterVertex& v1,
                      const RasterVertex& v2, const RasterVertex& provoking, TriangleSetup* setup) {
     const TriangleGradients g = makeTriangleGradients(v0, v1, v2);
@@ -46,9 +51,11 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
     if (setup->flat) return;
     if (setup->perspective) setup->invW = makePlane(g, v0.invW, v1.invW, v2.invW);
     int i = 0;
+    const uint32_t unread = state.unreadVaryingGroups;
     if (setup->perspective) {
         // The planes of varying / w, so that dividing by the interpolated 1/w is perspective-correct.
         for (; i + 4 <= setup->varyingCount; i += 4) {
+            if (isUnreadGroup(unread, i)) continue;
             float corner0[4], corner1[4], corner2[4];
             for (int lane = 0; lane < 4; ++lane) {
                 corner0[lane] = v0.varyings[i + lane] * v0.invW;
@@ -63,7 +70,8 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
         return;
     }
     for (; i + 4 <= setup->varyingCount; i += 4)
-        makeFourPlanes(g, &v0.varyings[i], &v1.varyings[i], &v2.varyings[i], &setup->varyings[i]);
+        if (!isUnreadGroup(unread, i))
+            makeFourPlanes(g, &v0.varyings[i], &v1.varyings[i], &v2.varyings[i], &setup->varyings[i]);
     for (; i < setup->varyingCount; ++i)
         setup->varyings[i] = makePlane(g, v0.varyings[i], v1.varyings[i], v2.varyings[i]);
 }
@@ -154,6 +162,23 @@ bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds
     return true;
 }
 
+// The varyings at pixel (px, py) into out[], but for the unread groups (left as they are), the way
+// setupAttributes grouped them.
+void interpolateVaryings(const TriangleSetup& setup, uint32_t unreadGroups, int px, int py, float* out) {
+    const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
+    auto interpolate = [&](int i) {
+        const float value = setup.varyings[i].at(px, py);
+        out[i] = setup.perspective ? value * w : value;
+    };
+    int i = 0;
+    for (; i + 4 <= setup.varyingCount; i += 4)
+        if (!isUnreadGroup(unreadGroups, i))
+            for (int lane = 0; lane < 4; ++lane)
+                interpolate(i + lane);
+    for (; i < setup.varyingCount; ++i)
+        interpolate(i);
+}
+
 // The per-fragment inputs of pixel (px, py), through the full fragment pipeline.
 void shadeSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
                int x0, int x1) {
@@ -171,13 +196,7 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
         fragment.x = px;
         fragment.depth24 = depthToUnorm24(setup.depth.at(px, py));
         if (earlyDepth && !depthTestPasses(state, fb, px, py, fragment.depth24)) continue;
-        if (!setup.flat) {
-            const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
-            for (int i = 0; i < setup.varyingCount; ++i) {
-                interpolated[i] =
-                    setup.perspective ? setup.varyings[i].at(px, py) * w : setup.varyings[i].at(px, py);
-            }
-        }
+        if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, interpolated);
         writeFragment(state, fb, fragment);
     }
 }

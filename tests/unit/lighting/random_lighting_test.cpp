@@ -176,5 +176,49 @@ TEST(RandomLighting, FastPathMatchesReferenceWithUnnormalizedNormals) {
     EXPECT_GT(stats.compared, 1900);
 }
 
+// The fast accuracy mode (SWGL_ACCURACY=fast) computes whole specular and spot exponents by repeated
+// squaring: on random scenes with whole exponents it stays within a hundredth of an 8-bit step of the
+// default path, and with fractional exponents it is the default path exactly.
+TEST(RandomLighting, PowersBySquaringStayWithinAHundredthOfAStep) {
+    SceneGenerator generate(4242);
+    double largest = 0;
+    int compared = 0;
+    for (int sceneIndex = 0; sceneIndex < 300; ++sceneIndex) {
+        LightingScene scene = generate.scene();
+        // Two scenes in three with whole exponents, the third with exponents halfway between two.
+        const bool whole = sceneIndex % 3 != 0;
+        auto adjust = [whole](float exponent) {
+            return whole ? std::round(exponent) : std::min(127.5f, std::floor(exponent) + 0.5f);
+        };
+        for (lighting::Light& light : scene.lights)
+            light.spotExponent = adjust(light.spotExponent);
+        for (lighting::Material& material : scene.material)
+            material.shininess = adjust(material.shininess);
+        lighting::PreparedLighting usual = prepare(scene);
+        lighting::PreparedLighting squaring = usual;
+        squaring.powersBySquaring = true;
+        for (int sample = 0; sample < 20; ++sample) {
+            const Vec3 eyePos = generate.point(10);
+            const Vec3 eyeNormal = generate.unitVector();
+            const lighting::Material& material = scene.material[0];
+            const Channels expected =
+                channelsOf(lighting::evaluateLighting(usual, material, eyePos, eyeNormal));
+            const Channels actual =
+                channelsOf(lighting::evaluateLighting(squaring, material, eyePos, eyeNormal));
+            for (int c = 0; c < 7; ++c) {
+                const double error = std::fabs(actual.value[c] - expected.value[c]);
+                if (!whole) {
+                    EXPECT_EQ(error, 0.0) << channelName(c);
+                }
+                largest = std::max(largest, error);
+            }
+            ++compared;
+        }
+    }
+    std::printf("[powers by squaring] %d comparisons, largest difference %.3g (an 8-bit step is %.3g)\n",
+                compared, largest, 1.0 / 255);
+    EXPECT_LT(largest, 0.01 / 255);
+}
+
 } // namespace
 } // namespace swgl::lighting_test
