@@ -47,7 +47,11 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
     setup->varyingCount = triangleVaryingCount(state);
     setup->flat = state.flatShading;
     setup->flatVaryings = provoking.varyings;
-    setup->perspective = state.perspectiveCorrect && !state.flatShading;
+    // With w = 1 at every corner (orthographic views) the 1/w plane is exactly 1 everywhere and the
+    // planes of varying / w are those of the varyings, so the linear path gives the same bits without
+    // a division per pixel.
+    const bool unitW = v0.invW == 1.0f && v1.invW == 1.0f && v2.invW == 1.0f;
+    setup->perspective = state.perspectiveCorrect && !state.flatShading && !unitW;
     if (setup->flat) return;
     if (setup->perspective) setup->invW = makePlane(g, v0.invW, v1.invW, v2.invW);
     int i = 0;
