@@ -219,8 +219,9 @@ def write_outputs(args, rows, cases, impl_names, header):
              f"Median ms per frame; ratio = time / {REFERENCE} (below 1 is faster); error against {REFERENCE}'s "
              "image of the same scene (max channel difference, PSNR over RGB, % pixels off by >1 LSB).", ""]
     lines += ["## Summary (ms per frame, ratio to llvmpipe-2)", "",
-              "| scene | param | size | triangles | " + " | ".join(impl_names) + " |",
-              "|---|---:|---:|---:|" + "---:|" * len(impl_names)]
+              "Last column: how many times faster swgl is than softpipe (the issue's 10x floor), where it ran.", "",
+              "| scene | param | size | triangles | " + " | ".join(impl_names) + " | softpipe / swgl |",
+              "|---|---:|---:|---:|" + "---:|" * (len(impl_names) + 1)]
     keys = list(dict.fromkeys((row["scene"], row["param"]) for row in rows))
     for scene, param in keys:
         case_rows = {row["impl"]: row for row in rows if (row["scene"], row["param"]) == (scene, param)}
@@ -234,8 +235,11 @@ def write_outputs(args, rows, cases, impl_names, header):
                 cells.append("failed")
             else:
                 cells.append(f"{row['median_ms']:.1f} ({row.get('ratio', float('nan')):.2f}×)")
+        ours, soft = case_rows.get("swgl", {}), case_rows.get("softpipe", {})
+        speedup = (f"{soft['median_ms'] / ours['median_ms']:.1f}×"
+                   if "median_ms" in ours and "median_ms" in soft else "–")
         lines.append(f"| {scene} | {param} | {first.get('width', '?')}² | {first.get('triangles', '?')} | "
-                     + " | ".join(cells) + " |")
+                     + " | ".join(cells) + f" | {speedup} |")
     lines += ["", "## Every run", "",
               "| scene | param | impl | ms/frame | × llvmpipe-2 | max diff | PSNR dB | >1 LSB % | peak RSS MiB | note |",
               "|---|---:|---|---:|---:|---:|---:|---:|---:|---|"]
