@@ -279,13 +279,30 @@ GLenum drawElementsError(GLenum mode, GLsizei count, GLenum type) {
     return GL_NO_ERROR;
 }
 
+// Lists of separate primitives (points, lines, triangles, quads) are drawn in pieces of whole
+// primitives: the same fragments in the same order as one batch, while a draw's memory stays bounded
+// by the piece (a million-triangle glDrawElements would otherwise hold every vertex, transformed, at
+// once). Strips, fans, loops and polygons are drawn whole.
+constexpr size_t kPieceElements = 3 * 4096; // a multiple of 1, 2, 3 and 4 vertices
+
+template <class DrawPiece> void drawInPieces(GLenum mode, size_t count, const DrawPiece& drawPiece) {
+    const bool separatePrimitives =
+        mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
+    if (!separatePrimitives || count <= kPieceElements) return drawPiece(0, count);
+    for (size_t start = 0; start < count; start += kPieceElements)
+        drawPiece(start, std::min(kPieceElements, count - start));
+}
+
 void drawArrays(GLenum mode, GLint first, GLsizei count) {
-    draw(mode, drawArraysError(mode, count), false,
-         [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
-             // A negative first names no elements; Mesa raises no error for it either.
-             if (first >= 0)
-                 fetchRange(fetcher, current, static_cast<size_t>(first), static_cast<size_t>(count), batch);
-         });
+    const GLenum error = drawArraysError(mode, count);
+    // A negative first names no elements; Mesa raises no error for it either.
+    if (error != GL_NO_ERROR || first < 0) return draw(mode, error, false, [](auto&...) {});
+    drawInPieces(mode, static_cast<size_t>(count), [=](size_t start, size_t pieceCount) {
+        draw(mode, GL_NO_ERROR, false,
+             [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+                 fetchRange(fetcher, current, static_cast<size_t>(first) + start, pieceCount, batch);
+             });
+    });
 }
 
 size_t indexBytes(GLenum type) {
@@ -308,8 +325,13 @@ void drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices, 
     const Context* ctx = currentContext();
     if (!ctx) return;
     const void* resolved = resolveIndices(ctx->arrays, type, count, indices);
-    draw(mode, error, true, [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
-        if (resolved) fetchIndexed(fetcher, current, type, resolved, static_cast<size_t>(count), batch);
+    if (error != GL_NO_ERROR || !resolved) return draw(mode, error, true, [](auto&...) {});
+    drawInPieces(mode, static_cast<size_t>(count), [=](size_t start, size_t pieceCount) {
+        const auto* first = static_cast<const unsigned char*>(resolved) + start * indexBytes(type);
+        draw(mode, GL_NO_ERROR, true,
+             [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+                 fetchIndexed(fetcher, current, type, first, pieceCount, batch);
+             });
     });
 }
 
