@@ -16,24 +16,8 @@ namespace {
 
 constexpr int kSize = 64;
 
-class AccuracyHintsTest : public ::testing::Test {
+class AccuracyHintsTest : public SquareGlContextTest<kSize> {
   protected:
-    void SetUp() override {
-        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-        ASSERT_NE(context_, nullptr);
-        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
-    }
-    void TearDown() override {
-        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-        OSMesaDestroyContext(context_);
-    }
-
-    std::vector<uint8_t> readImage() {
-        std::vector<uint8_t> pixels(size_t(kSize) * kSize * 4);
-        glReadPixels(0, 0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-        return pixels;
-    }
-
     // The image `draw` gives with `hint` at GL_DONT_CARE and at GL_FASTEST.
     template <class Draw>
     std::pair<std::vector<uint8_t>, std::vector<uint8_t>> drawBothWays(GLenum hint, Draw draw) {
@@ -45,9 +29,6 @@ class AccuracyHintsTest : public ::testing::Test {
         EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
         return {usual, readImage()};
     }
-
-    OSMesaContext context_ = nullptr;
-    std::vector<uint8_t> buffer_ = std::vector<uint8_t>(kSize * kSize * 4);
 };
 
 void clearAll() {

@@ -37,4 +37,31 @@ class GlContextTest : public ::testing::Test {
     std::vector<uint8_t> buffer_ = std::vector<uint8_t>(kWidth * kHeight * 4);
 };
 
+// A current RGBA context (depth 24, stencil 8) on a Size x Size buffer, one per test, with the buffer's
+// pixels read back through glReadPixels.
+template <int Size> class SquareGlContextTest : public ::testing::Test {
+  protected:
+    static constexpr int kSize = Size;
+
+    void SetUp() override {
+        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+        ASSERT_NE(context_, nullptr);
+        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+    }
+    void TearDown() override {
+        if (!context_) return;
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
+    }
+
+    std::vector<uint8_t> readImage() {
+        std::vector<uint8_t> pixels(size_t(kSize) * kSize * 4);
+        glReadPixels(0, 0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        return pixels;
+    }
+
+    OSMesaContext context_ = nullptr;
+    std::vector<uint8_t> buffer_ = std::vector<uint8_t>(size_t(kSize) * kSize * 4);
+};
+
 } // namespace swgl::test

@@ -15,14 +15,12 @@ namespace {
 
 constexpr int kSize = 64; // four bands of 16 rows
 
-class QueuedDrawingTest : public ::testing::Test {
+class QueuedDrawingTest : public SquareGlContextTest<kSize> {
   protected:
     void SetUp() override {
         // Three threads share the rows (read when the context draws first).
         setenv("SWGL_THREADS", "3", 1);
-        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-        ASSERT_NE(context_, nullptr);
-        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
+        SquareGlContextTest::SetUp();
         glMatrixMode(GL_PROJECTION);
         glOrtho(0, kSize, 0, kSize, -1, 1);
         glMatrixMode(GL_MODELVIEW);
@@ -30,10 +28,7 @@ class QueuedDrawingTest : public ::testing::Test {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
     void TearDown() override {
-        if (context_) {
-            OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-            OSMesaDestroyContext(context_);
-        }
+        SquareGlContextTest::TearDown();
         unsetenv("SWGL_THREADS");
     }
 
@@ -42,9 +37,6 @@ class QueuedDrawingTest : public ::testing::Test {
         glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
         return rgba;
     }
-
-    OSMesaContext context_ = nullptr;
-    std::vector<uint8_t> buffer_ = std::vector<uint8_t>(kSize * kSize * 4);
 };
 
 void fillRect(float x0, float y0, float x1, float y1) {
