@@ -9,6 +9,8 @@
 
 #include "raster/fixed_point.h"
 
+#include <type_traits>
+
 #if defined(__AVX2__)
 #include <immintrin.h>
 #endif
@@ -32,27 +34,45 @@ __m256i toUnorm(__m256 value, __m256 scale) {
 }
 
 // Lanes where the depth test passes; depths are below 2^24, so signed 32-bit compares are exact.
-__m256i depthPasses(CompareFunc func, __m256i fragment, __m256i stored) {
+// The function is a template argument: each kernel below is built once per depth function, chosen
+// once per span or triangle (withDepthFunc), so no group pays for the choice.
+template <CompareFunc Func> __m256i depthPasses(__m256i fragment, __m256i stored) {
     const __m256i all = _mm256_set1_epi32(-1);
-    switch (func) {
-    case CompareFunc::Never:
-        return _mm256_setzero_si256();
-    case CompareFunc::Less:
-        return _mm256_cmpgt_epi32(stored, fragment);
-    case CompareFunc::Equal:
-        return _mm256_cmpeq_epi32(fragment, stored);
-    case CompareFunc::LessEqual:
+    if constexpr (Func == CompareFunc::Never) return _mm256_setzero_si256();
+    if constexpr (Func == CompareFunc::Less) return _mm256_cmpgt_epi32(stored, fragment);
+    if constexpr (Func == CompareFunc::Equal) return _mm256_cmpeq_epi32(fragment, stored);
+    if constexpr (Func == CompareFunc::LessEqual)
         return _mm256_andnot_si256(_mm256_cmpgt_epi32(fragment, stored), all);
-    case CompareFunc::Greater:
-        return _mm256_cmpgt_epi32(fragment, stored);
-    case CompareFunc::NotEqual:
+    if constexpr (Func == CompareFunc::Greater) return _mm256_cmpgt_epi32(fragment, stored);
+    if constexpr (Func == CompareFunc::NotEqual)
         return _mm256_andnot_si256(_mm256_cmpeq_epi32(fragment, stored), all);
-    case CompareFunc::GreaterEqual:
+    if constexpr (Func == CompareFunc::GreaterEqual)
         return _mm256_andnot_si256(_mm256_cmpgt_epi32(stored, fragment), all);
-    case CompareFunc::Always:
-        return all;
+    return all; // Always
+}
+
+// Calls call(std::integral_constant<CompareFunc, func>{}): the run-time function as a template argument.
+template <class Call> auto withDepthFunc(CompareFunc func, const Call& call) {
+    using F = CompareFunc;
+    switch (func) {
+    case F::Never:
+        return call(std::integral_constant<F, F::Never>{});
+    case F::Less:
+        return call(std::integral_constant<F, F::Less>{});
+    case F::Equal:
+        return call(std::integral_constant<F, F::Equal>{});
+    case F::LessEqual:
+        return call(std::integral_constant<F, F::LessEqual>{});
+    case F::Greater:
+        return call(std::integral_constant<F, F::Greater>{});
+    case F::NotEqual:
+        return call(std::integral_constant<F, F::NotEqual>{});
+    case F::GreaterEqual:
+        return call(std::integral_constant<F, F::GreaterEqual>{});
+    case F::Always:
+        break;
     }
-    return all;
+    return call(std::integral_constant<F, F::Always>{});
 }
 
 __m256i packPixels(const __m256i channel[4]) {
@@ -142,6 +162,7 @@ RowTarget rowTarget(const SimpleSpan& span, int py) {
 }
 
 // Pixels px .. px+7 of the row (px a multiple of 8), those in `covered` and in [x0, x1).
+template <CompareFunc DepthFunc>
 void shadeGroup(const SimpleSpan& span, const RowConstants& row, RowTarget target, int px, int x0, int x1,
                 __m256i covered) {
     const __m256i laneIndex = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
@@ -155,8 +176,8 @@ void shadeGroup(const SimpleSpan& span, const RowConstants& row, RowTarget targe
         const __m256i depth24 =
             toUnorm(evaluate(*span.depth, x, row.depthDadyY), _mm256_set1_ps(float(kDepthMax)));
         const __m256i storedWords = loadWords(target.depth + px, inSpan, plainAccess);
-        write = _mm256_and_si256(
-            write, depthPasses(span.depthFunc, depth24, _mm256_and_si256(storedWords, depthMask)));
+        write = _mm256_and_si256(write,
+                                 depthPasses<DepthFunc>(depth24, _mm256_and_si256(storedWords, depthMask)));
         if (_mm256_testz_si256(write, write)) return;
         if (span.depthWrite) {
             const __m256i written = _mm256_or_si256(_mm256_andnot_si256(depthMask, storedWords), depth24);
@@ -169,19 +190,17 @@ void shadeGroup(const SimpleSpan& span, const RowConstants& row, RowTarget targe
                 plainAccess);
 }
 
-} // namespace
-
-int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
+template <CompareFunc DepthFunc> void shadeSpan(const SimpleSpan& span, int py, int x0, int x1) {
     const RowConstants row = rowConstants(span, py);
     const RowTarget target{reinterpret_cast<uint32_t*>(span.colorRow), span.depthRow};
     const __m256i everyLane = _mm256_set1_epi32(-1);
     for (int px = groupStart(x0); px < x1; px += 8)
-        shadeGroup(span, row, target, px, x0, x1, everyLane);
-    return x1;
+        shadeGroup<DepthFunc>(span, row, target, px, x0, x1, everyLane);
 }
 
-bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
-                                 const PixelBounds& box, const RowSubset& rows) {
+template <CompareFunc DepthFunc>
+void shadeSmallTriangle(const SimpleSpan& span, const SmallTriangleEdges& edges, const PixelBounds& box,
+                        const RowSubset& rows) {
     const int firstGroup = groupStart(box.x0);
     // Lane i of a row's first group is pixel firstGroup + i, up to 7 pixels left of the box (the
     // caller's 32-bit bound allows for that); these per-lane offsets are the same on every row.
@@ -207,11 +226,24 @@ bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdge
                 _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
             const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
             if (!_mm256_testz_si256(covered, covered))
-                shadeGroup(span, row, target, px, box.x0, box.x1, covered);
+                shadeGroup<DepthFunc>(span, row, target, px, box.x0, box.x1, covered);
             for (int e = 0; e < 3; ++e)
                 edgeValue[e] = _mm256_add_epi32(edgeValue[e], groupStep[e]);
         }
     });
+}
+
+} // namespace
+
+int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
+    withDepthFunc(span.depthFunc, [&](auto func) { shadeSpan<decltype(func)::value>(span, py, x0, x1); });
+    return x1;
+}
+
+bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
+                                 const PixelBounds& box, const RowSubset& rows) {
+    withDepthFunc(span.depthFunc,
+                  [&](auto func) { shadeSmallTriangle<decltype(func)::value>(span, edges, box, rows); });
     return true;
 }
 
