@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 namespace swgl::test {
@@ -170,6 +171,69 @@ TEST_F(QueuedDrawingTest, DestroyingTheContextWithQueuedTrianglesIsSafe) {
     ASSERT_NE(context_, nullptr);
     ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// Random triangles with the state changed at random between draws (blending, depth function, masks,
+// scissor, shading, polygon offset, stipple). The queue copies each draw's state, or shares the
+// previous copy when the state is unchanged; with a glFlush after every draw nothing is shared or
+// queued across draws. Both ways, on one thread and on three, must give the same bytes.
+std::vector<uint8_t> drawRandomScene(const char* threads, bool flushEveryDraw) {
+    setenv("SWGL_THREADS", threads, 1);
+    constexpr int kSide = 96;
+    std::vector<uint8_t> pixels(kSide * kSide * 4);
+    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    EXPECT_TRUE(OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, kSide, kSide));
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, kSide, 0, kSide, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(0.1f, 0.2f, 0.3f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    std::mt19937 random(1234);
+    auto uniform = [&](float low, float high) {
+        return std::uniform_real_distribution<float>(low, high)(random);
+    };
+    auto coin = [&] { return std::bernoulli_distribution(0.3)(random); };
+    GLubyte stipple[128];
+    for (GLubyte& byte : stipple)
+        byte = GLubyte(random());
+    glPolygonStipple(stipple);
+    const GLenum depthFuncs[] = {GL_LESS, GL_LEQUAL, GL_GREATER, GL_ALWAYS, GL_NOTEQUAL};
+    for (int draw = 0; draw < 600; ++draw) {
+        if (coin()) (coin() ? glEnable : glDisable)(GL_BLEND);
+        if (coin()) glBlendFunc(GL_SRC_ALPHA, coin() ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
+        if (coin()) glDepthFunc(depthFuncs[random() % 5]);
+        if (coin()) glColorMask(coin(), GL_TRUE, coin(), GL_TRUE);
+        if (coin()) (coin() ? glEnable : glDisable)(GL_SCISSOR_TEST);
+        if (coin()) glScissor(int(random() % 40), int(random() % 40), 50, 50);
+        if (coin()) glShadeModel(coin() ? GL_FLAT : GL_SMOOTH);
+        if (coin()) (coin() ? glEnable : glDisable)(GL_POLYGON_OFFSET_FILL);
+        if (coin()) glPolygonOffset(uniform(-2, 2), uniform(-2, 2));
+        if (coin()) (coin() ? glEnable : glDisable)(GL_POLYGON_STIPPLE);
+        glBegin(GL_TRIANGLES);
+        for (int vertex = 0; vertex < 3 * 4; ++vertex) {
+            glColor4f(uniform(0, 1), uniform(0, 1), uniform(0, 1), uniform(0, 1));
+            glVertex3f(uniform(-10, kSide + 10), uniform(-10, kSide + 10), uniform(-1, 1));
+        }
+        glEnd();
+        if (flushEveryDraw) glFlush();
+    }
+    glFinish();
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context);
+    unsetenv("SWGL_THREADS");
+    return pixels;
+}
+
+TEST(QueuedDrawing, RandomStateChangesGiveTheSameBytesQueuedOrNotOnOneOrThreeThreads) {
+    const std::vector<uint8_t> oneThread = drawRandomScene("1", true);
+    EXPECT_EQ(oneThread, drawRandomScene("1", false));
+    EXPECT_EQ(oneThread, drawRandomScene("3", false));
+    EXPECT_EQ(oneThread, drawRandomScene("3", true));
+    int drawnPixels = 0; // not the clear colour (26, 51, 77)
+    for (size_t i = 0; i < oneThread.size(); i += 4)
+        drawnPixels += oneThread[i] != 26 || oneThread[i + 1] != 51 || oneThread[i + 2] != 77;
+    EXPECT_GT(drawnPixels, int(oneThread.size() / 4 / 2));
 }
 
 } // namespace
