@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <system_error>
 #include <type_traits>
 
 #if defined(__SSE2__)
@@ -12,9 +13,14 @@
 
 namespace swgl::raster {
 
+// Where the system refuses more threads (std::system_error), the pool keeps the ones it has: fewer
+// threads, the same results.
 WorkerPool::WorkerPool(int threadCount) {
-    for (int worker = 1; worker < threadCount; ++worker)
-        threads_.emplace_back([this, worker] { workerLoop(worker); });
+    try {
+        for (int worker = 1; worker < threadCount; ++worker)
+            threads_.emplace_back([this, worker] { workerLoop(worker); });
+    } catch (const std::system_error&) {
+    }
 }
 
 WorkerPool::~WorkerPool() {
@@ -190,11 +196,17 @@ TriangleQueue::~TriangleQueue() {
 void TriangleQueue::startThreads(int threadCount) {
     if (!groupNextSequence_.empty()) return;
     threadCount = std::clamp(threadCount, 1, 64);
+    // The workers wait for the lock until the groups are set up.
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+        for (int worker = 1; worker < threadCount; ++worker)
+            threads_.emplace_back([this] { workerLoop(); });
+    } catch (const std::system_error&) {
+        // The system refuses more threads: fewer workers, the same pixels; none, the caller draws alone.
+    }
     // Several groups per thread, so that a thread finding its group's work done finds another's.
-    groupCount_ = threadCount == 1 ? 1 : std::min(64, 4 * threadCount);
+    groupCount_ = threads_.empty() ? 1 : std::min(64, 4 * (int(threads_.size()) + 1));
     groupNextSequence_.assign(groupCount_, 0);
-    for (int worker = 1; worker < threadCount; ++worker)
-        threads_.emplace_back([this] { workerLoop(); });
 }
 
 void TriangleQueue::setTarget(const RasterState& state, const FramebufferView& fb, const void* shadingBlock,
