@@ -166,8 +166,7 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     const bool fogPerFragment = ctx.fog.enabled && !pipeline.fogPerVertex;
     pipeline.fog = fogPerFragment;
     pipeline.fogFromCoordinate = ctx.fog.coordinateSource == GL_FOG_COORDINATE;
-    pipeline.vertexFog = deriveFog(ctx.fog);
-    shading.fog = deriveFog(ctx.fog);
+    shading.fog = deriveFog(ctx.fog); // the vertex stage reads these parameters too (fogPerVertex)
     shading.fog.enabled = fogPerFragment;
     shading.primaryVarying = geometry::kColorVarying;
     shading.fogDistanceVarying = geometry::kFogDistanceVarying;

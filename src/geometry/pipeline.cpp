@@ -145,10 +145,12 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
                               : 0.0f;
         if (state.fog) varyings[kFogDistanceVarying] = fogDistance;
         if (state.fogPerVertex) {
-            const float factor = raster::fogFactor(state.vertexFog, fogDistance);
-            blendFog(varyings + kColorVarying, factor, state.vertexFog.color);
+            // The rasterizer's fog parameters, its fog switched off (fogFactor does not read the switch).
+            const raster::FogParams& fog = state.raster.shading.fog;
+            const float factor = raster::fogFactor(fog, fogDistance);
+            blendFog(varyings + kColorVarying, factor, fog.color);
             if (perVertexLighting && lighting.prepared.twoSide)
-                blendFog(varyings + kBackColorVarying, factor, state.vertexFog.color);
+                blendFog(varyings + kBackColorVarying, factor, fog.color);
         }
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
         if (out.clipCodes[i] == 0)

@@ -77,8 +77,7 @@ struct PipelineState {
     lighting::PerPixelLighting perPixelLighting; // read by raster through raster.shading.lighting
     bool fog = false;                            // compute kFogDistanceVarying
     bool fogFromCoordinate = false;              // ... from the batch's fog coordinates, not z_eye
-    bool fogPerVertex = false;                   // GL_FASTEST fog: blended into the vertex colours
-    raster::FogParams vertexFog;                 // ... with these
+    bool fogPerVertex = false;                   // GL_FASTEST fog, with raster.shading.fog's parameters
     bool unlitSecondaryColor = false;            // unlit GL_COLOR_SUM: the batch's secondary colours
     TexGenStage texGen;                          // texture coordinate generation, before the matrix
     bool textureMatrixIsIdentity = true;
