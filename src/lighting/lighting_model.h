@@ -8,24 +8,26 @@
 
 namespace swgl::lighting {
 
-struct PreparedLight {
+// Real is float for the pipeline and double for the reference accuracy mode (SWGL_ACCURACY=reference):
+// one implementation, so the reference measures exactly what float rounding costs.
+template <class Real> struct BasicPreparedLight {
     bool positional = false;
-    Vec3 position;      // eye space, divided by w (positional lights)
-    Vec3 direction;     // unit vector towards the light (directional lights)
-    Vec3 infiniteHalf;  // normalize(direction + (0, 0, 1)): directional light, infinite viewer
-    bool spot = false;  // cutoff != 180
-    Vec3 spotDirection; // unit vector
-    float spotCosCutoff = -1;
-    float spotExponent = 0;
+    Vector3<Real> position;      // eye space, divided by w (positional lights)
+    Vector3<Real> direction;     // unit vector towards the light (directional lights)
+    Vector3<Real> infiniteHalf;  // normalize(direction + (0, 0, 1)): directional light, infinite viewer
+    bool spot = false;           // cutoff != 180
+    Vector3<Real> spotDirection; // unit vector
+    Real spotCosCutoff = -1;
+    Real spotExponent = 0;
     bool attenuated = false; // positional with attenuation other than (1, 0, 0)
-    float constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
-    Vec3 ambient, diffuse, specular; // the light's colours
+    Real constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
+    Vector3<Real> ambient, diffuse, specular; // the light's colours
 };
 
-struct PreparedLighting {
+template <class Real> struct BasicPreparedLighting {
     int lightCount = 0;
-    PreparedLight lights[kMaxLights];
-    Vec3 modelAmbient;
+    BasicPreparedLight<Real> lights[kMaxLights];
+    Vector3<Real> modelAmbient;
     bool localViewer = false;
     bool twoSide = false;
     bool separateSpecular = false;
@@ -37,26 +39,43 @@ struct PreparedLighting {
     bool powersBySquaring = false;
 };
 
-PreparedLighting prepareLighting(const Light* lights, const bool* lightEnabled, const LightModel& model,
-                                 bool colorMaterialEnabled, const ColorMaterial& colorMaterial);
+using PreparedLight = BasicPreparedLight<float>;
+using PreparedLighting = BasicPreparedLighting<float>;
+using ReferenceLighting = BasicPreparedLighting<double>;
+
+// Instantiated for float and double.
+template <class Real = float>
+BasicPreparedLighting<Real> prepareLighting(const Light* lights, const bool* lightEnabled,
+                                            const LightModel& model, bool colorMaterialEnabled,
+                                            const ColorMaterial& colorMaterial);
 
 // The lit colours of one face: primary (emission, ambient, diffuse; with a single colour also the
 // specular) and secondary (the specular term with GL_SEPARATE_SPECULAR_COLOR, else zero). Unclamped:
 // the caller clamps to [0, 1] (section 2.14.6).
-struct LitColor {
-    Vec4 primary;
-    Vec4 secondary;
+template <class Real> struct BasicLitColor {
+    Vector4<Real> primary;
+    Vector4<Real> secondary;
 };
+using LitColor = BasicLitColor<float>;
 
 // Evaluates the lighting equation at eyePos with the (already transformed, normalized as the state
 // asks) eyeNormal and the face's material. For a back face pass the back material and the negated
 // normal. Never returns NaN: degenerate inputs (zero normal, light at the vertex) give finite colours.
-LitColor evaluateLighting(const PreparedLighting& lighting, const Material& material, const Vec3& eyePos,
-                          const Vec3& eyeNormal);
+// Instantiated for float and double.
+template <class Real>
+BasicLitColor<Real> evaluateLighting(const BasicPreparedLighting<Real>& lighting, const Material& material,
+                                     const Vector3<Real>& eyePos, const Vector3<Real>& eyeNormal);
 
 // The effective material for one vertex: `material` with the colour-material properties replaced by
 // the vertex colour when colour material applies to this face.
-Material effectiveMaterial(const PreparedLighting& lighting, const Material& material, bool backFace,
-                           const Vec4& vertexColor);
+template <class Real>
+Material effectiveMaterial(const BasicPreparedLighting<Real>& lighting, const Material& material,
+                           bool backFace, const Vec4& vertexColor) {
+    Material result = material;
+    const bool tracksFace = backFace ? lighting.colorMaterialMode.back : lighting.colorMaterialMode.front;
+    if (lighting.colorMaterial && tracksFace)
+        applyColorMaterial(lighting.colorMaterialMode.property, vertexColor, result);
+    return result;
+}
 
 } // namespace swgl::lighting

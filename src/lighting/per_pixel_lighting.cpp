@@ -15,6 +15,16 @@ Vec3 varyingVec3(const float* varyings, int index) {
     return {varyings[index], varyings[index + 1], varyings[index + 2]};
 }
 
+// Interpolated normals are shorter than unit length between vertices: renormalized per pixel, in Real.
+template <class Real>
+LitColor lightAt(const BasicPreparedLighting<Real>& prepared, const Material& material, const Vec3& eyePos,
+                 const Vec3& interpolatedNormal, bool backFace) {
+    Vector3<Real> normal = normalize(convertVector<Real>(interpolatedNormal));
+    if (backFace) normal = normal * Real(-1);
+    const BasicLitColor<Real> lit = evaluateLighting(prepared, material, convertVector<Real>(eyePos), normal);
+    return {convertVector<float>(lit.primary), convertVector<float>(lit.secondary)};
+}
+
 } // namespace
 
 void lightFragment(const void* lighting, const raster::FragmentInput& input, float primary[4],
@@ -22,19 +32,17 @@ void lightFragment(const void* lighting, const raster::FragmentInput& input, flo
     const auto& data = *static_cast<const PerPixelLighting*>(lighting);
     const float* varyings = input.varyings;
     const bool backFace = varyings[data.backFaceVarying] > 0.5f;
-    // Interpolated normals are shorter than unit length between vertices: renormalize per pixel.
-    Vec3 normal = normalize(varyingVec3(varyings, data.eyeNormalVarying));
-    if (backFace) normal = normal * -1.0f;
+    const Vec3 normal = varyingVec3(varyings, data.eyeNormalVarying);
     const Vec3 eyePos = varyingVec3(varyings, data.eyePositionVarying);
     const Vec4 vertexColor{varyings[data.colorVarying], varyings[data.colorVarying + 1],
                            varyings[data.colorVarying + 2], varyings[data.colorVarying + 3]};
     const Material material =
         effectiveMaterial(data.prepared, data.material[backFace ? 1 : 0], backFace, vertexColor);
-    const LitColor lit = evaluateLighting(data.prepared, material, eyePos, normal);
-    const Vec4 outPrimary = lit.primary, outSecondary = lit.secondary;
+    const LitColor lit = data.reference ? lightAt(data.referencePrepared, material, eyePos, normal, backFace)
+                                        : lightAt(data.prepared, material, eyePos, normal, backFace);
     for (int c = 0; c < 4; ++c) {
-        primary[c] = clamp01(outPrimary[c]);
-        secondary[c] = clamp01(outSecondary[c]);
+        primary[c] = clamp01(lit.primary[c]);
+        secondary[c] = clamp01(lit.secondary[c]);
     }
 }
 

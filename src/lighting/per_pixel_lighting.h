@@ -11,6 +11,9 @@ namespace swgl::lighting {
 // Everything the fragment function reads; lives in the geometry PipelineState during a draw.
 struct PerPixelLighting {
     PreparedLighting prepared;
+    // The reference accuracy mode (SWGL_ACCURACY=reference): the same lighting in double.
+    bool reference = false;
+    ReferenceLighting referencePrepared;
     Material material[2];       // front, back
     int colorVarying = 0;       // the vertex colour, for colour material
     int eyePositionVarying = 0; // xyz

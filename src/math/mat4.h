@@ -26,6 +26,14 @@ struct Mat4 {
         auto row = [&](int r) { return at(r, 0) * v.x + at(r, 1) * v.y + at(r, 2) * v.z + at(r, 3) * v.w; };
         return {row(0), row(1), row(2), row(3)};
     }
+    // The same product in double, for the reference accuracy mode.
+    Vector4<double> transformInDouble(const Vector4<double>& v) const {
+        auto row = [&](int r) {
+            return double(at(r, 0)) * v.x + double(at(r, 1)) * v.y + double(at(r, 2)) * v.z +
+                   double(at(r, 3)) * v.w;
+        };
+        return {row(0), row(1), row(2), row(3)};
+    }
     // v^T * M: transforms a plane (or a normal, with w = 0) given the inverse of the point transform, as
     // glClipPlane (GL 1.5 section 2.12) and the normal transform (section 2.11.3) do. Each component
     // sums v.x*M(0,c) + v.y*M(1,c) + v.z*M(2,c) + v.w*M(3,c), Mesa's _mesa_transform_vector order.

@@ -176,6 +176,46 @@ TEST(RandomLighting, FastPathMatchesReferenceWithUnnormalizedNormals) {
     EXPECT_GT(stats.compared, 1900);
 }
 
+// The reference accuracy mode (SWGL_ACCURACY=reference) evaluates the same lighting code in double: on
+// random scenes it agrees with the independent double reference to the float budget's reasoning applied
+// to double's epsilon, so what the benchmark reports as error against it is float rounding alone.
+TEST(RandomLighting, DoubleInstantiationMatchesReferenceToDoublePrecision) {
+    SceneGenerator generate(99173);
+    double largestBudgetFraction = 0;
+    int compared = 0;
+    for (int sceneIndex = 0; sceneIndex < 300; ++sceneIndex) {
+        const LightingScene scene = generate.scene();
+        const lighting::ReferenceLighting prepared = lighting::prepareLighting<double>(
+            scene.lights, scene.lightEnabled, scene.model, scene.colorMaterial, scene.colorMaterialMode);
+        for (int sample = 0; sample < 20; ++sample) {
+            const Vec3 eyePos = generate.point(10);
+            const Vec3 eyeNormal = generate.unitVector();
+            const Vec4 color = generate.color();
+            const reference::ReferenceColor ref = referenceFor(scene, Face::Front, eyePos, eyeNormal, color);
+            if (ref.nearDiscontinuity) continue;
+            const lighting::Material material =
+                lighting::effectiveMaterial(prepared, scene.material[0], false, color);
+            const lighting::BasicLitColor<double> lit = lighting::evaluateLighting(
+                prepared, material, convertVector<double>(eyePos), convertVector<double>(eyeNormal));
+            const double actual[7] = {lit.primary.x,   lit.primary.y,   lit.primary.z,  lit.primary.w,
+                                      lit.secondary.x, lit.secondary.y, lit.secondary.z};
+            const Channels expected = channelsOf(ref);
+            const double tolerance =
+                16 * DBL_EPSILON * (ref.termMagnitude + ref.exponentSensitivity) + DBL_MIN;
+            for (int c = 0; c < 7; ++c) {
+                const double error = std::fabs(actual[c] - expected.value[c]);
+                largestBudgetFraction = std::max(largestBudgetFraction, error / tolerance);
+                EXPECT_LE(error, tolerance) << channelName(c);
+            }
+            ++compared;
+        }
+    }
+    std::printf("[double instantiation] %d comparisons, largest error %.2f DBL_EPSILON x (termMagnitude + "
+                "exponentSensitivity)\n",
+                compared, largestBudgetFraction * 16);
+    EXPECT_GT(compared, 5500);
+}
+
 // The fast accuracy mode (SWGL_ACCURACY=fast) computes whole specular and spot exponents by repeated
 // squaring: on random scenes with whole exponents it stays within a hundredth of an 8-bit step of the
 // default path, and with fractional exponents it is the default path exactly.

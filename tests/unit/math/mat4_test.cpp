@@ -242,10 +242,10 @@ TEST(Mat4, OrthoMapsBoxCornersToNdc) {
 }
 
 TEST(Vec, CrossNormalizeLerp) {
-    const Vec3 z = cross({1, 0, 0}, {0, 1, 0});
+    const Vec3 z = cross(Vec3{1, 0, 0}, Vec3{0, 1, 0});
     EXPECT_EQ(z.z, 1.0f);
-    EXPECT_FLOAT_EQ(length(normalize({3, 4, 0})), 1.0f);
-    EXPECT_EQ(normalize({0, 0, 0}).x, 0.0f);
+    EXPECT_FLOAT_EQ(length(normalize(Vec3{3, 4, 0})), 1.0f);
+    EXPECT_EQ(normalize(Vec3{0, 0, 0}).x, 0.0f);
     EXPECT_EQ(lerp(2.0f, 6.0f, 0.0f), 2.0f);
     EXPECT_EQ(lerp(2.0f, 6.0f, 0.25f), 3.0f);
 }
