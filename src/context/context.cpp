@@ -8,7 +8,8 @@ namespace swgl::context {
 Context::Context() {
     batch.clear();
     const char* accuracy = std::getenv("SWGL_ACCURACY");
-    fastAccuracy = accuracy && std::strcmp(accuracy, "fast") == 0;
+    if (accuracy && std::strcmp(accuracy, "fast") == 0) this->accuracy = Accuracy::Fast;
+    if (accuracy && std::strcmp(accuracy, "reference") == 0) this->accuracy = Accuracy::Reference;
 }
 
 Context::~Context() {

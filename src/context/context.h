@@ -80,9 +80,11 @@ struct Context : AttribGroups {
     PlatformHooks* platform = nullptr;
     bool viewportInitialized = false; // the first MakeCurrent sets the viewport to the surface
 
-    // SWGL_ACCURACY=fast in the environment when the context was made: the fast accuracy mode for what
-    // no GL hint covers (lighting_model.h: powers by repeated squaring).
-    bool fastAccuracy = false;
+    // SWGL_ACCURACY in the environment when the context was made, for what no GL hint covers: "fast"
+    // takes whole powers by repeated squaring (lighting_model.h), "reference" runs the vertex stage and
+    // per-pixel lighting in double (pipeline.h), to measure the default's error against.
+    enum class Accuracy : uint8_t { Default, Fast, Reference };
+    Accuracy accuracy = Accuracy::Default;
 
     // --- derived state, written only by validate() ---
     uint32_t dirty = kDirtyAll;

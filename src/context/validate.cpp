@@ -85,7 +85,11 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
     if (!lighting.enabled) return;
     lighting.prepared = lighting::prepareLighting(state.lights, state.lightEnabled, state.model,
                                                   state.colorMaterial, state.colorMaterialTracking);
-    lighting.prepared.powersBySquaring = ctx.fastAccuracy;
+    lighting.prepared.powersBySquaring = ctx.accuracy == Context::Accuracy::Fast;
+    const bool reference = ctx.accuracy == Context::Accuracy::Reference;
+    if (reference)
+        lighting.referencePrepared = lighting::prepareLighting<double>(
+            state.lights, state.lightEnabled, state.model, state.colorMaterial, state.colorMaterialTracking);
     lighting.material[0] = state.material[0];
     lighting.material[1] = state.material[1];
     Mat4 inverseModelview = Mat4::identity();
@@ -101,6 +105,8 @@ void deriveLighting(const Context& ctx, geometry::PipelineState& pipeline) {
 
     lighting::PerPixelLighting& perPixel = pipeline.perPixelLighting;
     perPixel.prepared = lighting.prepared;
+    perPixel.reference = reference;
+    if (reference) perPixel.referencePrepared = lighting.referencePrepared;
     perPixel.material[0] = lighting.material[0];
     perPixel.material[1] = lighting.material[1];
     perPixel.colorVarying = geometry::kColorVarying;
@@ -190,6 +196,8 @@ void validate(Context& ctx) {
     if (ctx.dirty & kDirtyTransform) {
         pipeline.modelview = ctx.modelview.top();
         pipeline.modelviewProjection = ctx.projection.top() * ctx.modelview.top();
+        pipeline.projection = ctx.projection.top();
+        pipeline.referenceArithmetic = ctx.accuracy == Context::Accuracy::Reference;
     }
     if (ctx.dirty & (kDirtyViewport | kDirtyFramebuffer)) {
         geometry::Viewport& viewport = pipeline.viewport;

@@ -43,14 +43,31 @@ void storeVec3(float* varyings, const Vec3& value) {
     varyings[2] = value.z;
 }
 
+// The vertex stage's arithmetic in Real: float, or double in the reference accuracy mode, where the
+// matrices (GL state, float as in Mesa) are applied in double and results rounded to float once.
+template <class Real> Vector4<Real> transformed(const Mat4& matrix, const Vector4<Real>& v) {
+    if constexpr (std::is_same_v<Real, double>)
+        return matrix.transformInDouble(v);
+    else
+        return matrix.transform(v);
+}
+
+template <class Real>
+const lighting::BasicPreparedLighting<Real>& preparedFor(const VertexLighting& lighting) {
+    if constexpr (std::is_same_v<Real, double>)
+        return lighting.referencePrepared;
+    else
+        return lighting.prepared;
+}
+
 // The eye-space normal as lighting uses it (GL 1.5 section 2.11.3): inverse-transpose transform, then
 // GL_NORMALIZE or else GL_RESCALE_NORMAL.
-Vec3 eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
-    const Vec4 transformed =
-        lighting.normalMatrix.transform({objectNormal.x, objectNormal.y, objectNormal.z, 0});
-    Vec3 normal{transformed.x, transformed.y, transformed.z};
+template <class Real> Vector3<Real> eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
+    const Vector4<Real> transformedNormal =
+        transformed(lighting.normalMatrix, Vector4<Real>{objectNormal.x, objectNormal.y, objectNormal.z, 0});
+    Vector3<Real> normal{transformedNormal.x, transformedNormal.y, transformedNormal.z};
     if (lighting.normalize) return normalize(normal);
-    if (lighting.rescaleNormal) return normal * lighting.rescaleFactor;
+    if (lighting.rescaleNormal) return normal * Real(lighting.rescaleFactor);
     return normal;
 }
 
@@ -74,19 +91,38 @@ class MaterialCursor {
     size_t next_ = 0;
 };
 
+template <class Real>
 void lightVertex(const VertexLighting& lighting, const lighting::Material& front,
-                 const lighting::Material& back, const Vec3& eyePos, const Vec3& eyeNormal,
+                 const lighting::Material& back, const Vector3<Real>& eyePos, const Vector3<Real>& eyeNormal,
                  const Vec4& vertexColor, float* varyings) {
-    const lighting::PreparedLighting& prepared = lighting.prepared;
-    const lighting::LitColor lit = lighting::evaluateLighting(
+    const lighting::BasicPreparedLighting<Real>& prepared = preparedFor<Real>(lighting);
+    const lighting::BasicLitColor<Real> lit = lighting::evaluateLighting(
         prepared, lighting::effectiveMaterial(prepared, front, false, vertexColor), eyePos, eyeNormal);
-    storeColor(varyings + kColorVarying, lit.primary);
-    storeColor(varyings + kSecondaryColorVarying, lit.secondary);
+    storeColor(varyings + kColorVarying, convertVector<float>(lit.primary));
+    storeColor(varyings + kSecondaryColorVarying, convertVector<float>(lit.secondary));
     if (!prepared.twoSide) return;
-    const lighting::LitColor backLit = lighting::evaluateLighting(
-        prepared, lighting::effectiveMaterial(prepared, back, true, vertexColor), eyePos, eyeNormal * -1.0f);
-    storeColor(varyings + kBackColorVarying, backLit.primary);
-    storeColor(varyings + kBackSecondaryVarying, backLit.secondary);
+    const lighting::BasicLitColor<Real> backLit =
+        lighting::evaluateLighting(prepared, lighting::effectiveMaterial(prepared, back, true, vertexColor),
+                                   eyePos, eyeNormal * Real(-1));
+    storeColor(varyings + kBackColorVarying, convertVector<float>(backLit.primary));
+    storeColor(varyings + kBackSecondaryVarying, convertVector<float>(backLit.secondary));
+}
+
+// Object to clip space, and to eye space where `eyePos` is wanted. Float: the product matrix, as Mesa;
+// double: modelview, then projection.
+template <class Real>
+void positionVertex(const PipelineState& state, const Vec4& objectPos, bool needEyePos, ClipVertex& vertex,
+                    Vector3<Real>& eyePos) {
+    if constexpr (std::is_same_v<Real, double>) {
+        const Vector4<double> eye = state.modelview.transformInDouble(convertVector<double>(objectPos));
+        vertex.clipPos = convertVector<float>(state.projection.transformInDouble(eye));
+        vertex.eyePos = convertVector<float>(eye);
+        eyePos = toVec3(eye);
+    } else {
+        vertex.clipPos = state.modelviewProjection.transform(objectPos);
+        vertex.eyePos = needEyePos ? state.modelview.transform(objectPos) : Vec4{};
+        eyePos = toVec3(vertex.eyePos);
+    }
 }
 
 // Generated or given, then through the texture matrix.
@@ -105,6 +141,7 @@ void storeTexCoord(const PipelineState& state, const VertexBatch& batch, int i, 
 }
 
 // Per-vertex work: object space to clip space, clip codes, lighting, varyings.
+template <class Real>
 void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end,
                     TransformedBatch& out) {
     const VertexLighting& lighting = state.lighting;
@@ -115,15 +152,14 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
     MaterialCursor materials(batch, lighting);
     for (int i = begin; i < end; ++i) {
         ClipVertex& vertex = out.vertices[i];
-        vertex.clipPos = state.modelviewProjection.transform(batch.objectPos[i]);
-        vertex.eyePos = needEyePos ? state.modelview.transform(batch.objectPos[i]) : Vec4{};
+        Vector3<Real> eyePos;
+        positionVertex(state, batch.objectPos[i], needEyePos, vertex, eyePos);
         vertex.edgeFlag = true;
         float* varyings = vertex.varyings;
         std::fill_n(varyings, state.clipVaryingCount, 0.0f);
-        const Vec3 eyePos{vertex.eyePos.x, vertex.eyePos.y, vertex.eyePos.z};
         if (perVertexLighting) {
             lightVertex(lighting, materials.material(i, 0), materials.material(i, 1), eyePos,
-                        eyeNormalOf(lighting, batch.normal[i]), batch.color[i], varyings);
+                        eyeNormalOf<Real>(lighting, batch.normal[i]), batch.color[i], varyings);
         } else {
             // Unlit, or lit per pixel: the colour (the colour-material input) is interpolated as is.
             storeColor(varyings + kColorVarying, batch.color[i]);
@@ -131,8 +167,9 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
                 storeColor(varyings + kSecondaryColorVarying, batch.secondaryColor[i]);
         }
         if (lighting.enabled && lighting.perPixel) {
-            storeVec3(varyings + kEyePositionVarying, eyePos);
-            storeVec3(varyings + kEyeNormalVarying, eyeNormalOf(lighting, batch.normal[i]));
+            storeVec3(varyings + kEyePositionVarying, convertVector<float>(eyePos));
+            storeVec3(varyings + kEyeNormalVarying,
+                      convertVector<float>(eyeNormalOf<Real>(lighting, batch.normal[i])));
         }
         // Texture coordinates matter only to texturing (they stay 0 otherwise).
         if (state.raster.shading.texture.enabled)
@@ -170,12 +207,13 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
     raster::WorkerPool* workers = scratch.workers;
     const bool parallel = workers && workers->threadCount() > 1 && batch.materialChanges.empty() &&
                           count >= 2 * kMinVerticesPerWorker;
-    if (!parallel) return transformRange(batch, state, 0, count, out);
+    const auto transformVertices = state.referenceArithmetic ? transformRange<double> : transformRange<float>;
+    if (!parallel) return transformVertices(batch, state, 0, count, out);
     const int workerCount = workers->threadCount();
     workers->run([&](int worker) {
         const int begin = int(int64_t(count) * worker / workerCount);
         const int end = int(int64_t(count) * (worker + 1) / workerCount);
-        transformRange(batch, state, begin, end, out);
+        transformVertices(batch, state, begin, end, out);
     });
 }
 

@@ -54,8 +54,9 @@ struct VertexLighting {
     bool enabled = false;
     bool perPixel = false; // GL_PHONG_WIN: lighting is evaluated per fragment instead
     lighting::PreparedLighting prepared;
-    lighting::Material material[2]; // front, back, as current when the batch began
-    Mat4 normalMatrix;              // inverse transpose of the modelview (upper 3x3 used)
+    lighting::ReferenceLighting referencePrepared; // the same in double, read in the reference mode
+    lighting::Material material[2];                // front, back, as current when the batch began
+    Mat4 normalMatrix;                             // inverse transpose of the modelview (upper 3x3 used)
     bool normalize = false;
     bool rescaleNormal = false;
     float rescaleFactor = 1.0f;
@@ -64,6 +65,10 @@ struct VertexLighting {
 struct PipelineState {
     Mat4 modelview;
     Mat4 modelviewProjection; // projection * modelview, computed once per validate
+    Mat4 projection;          // read by the reference mode, which applies modelview and projection in turn
+    // The reference accuracy mode (SWGL_ACCURACY=reference): the vertex stage (transforms, normals,
+    // lighting) and per-pixel lighting in double, rounded to float once per result.
+    bool referenceArithmetic = false;
     ClipPlanes clipPlanes;
     Viewport viewport;
     CullMode cullMode = CullMode::None;
