@@ -20,7 +20,7 @@ GLYPHS = {
 }
 
 PALETTE = [(220, 40, 40), (40, 120, 220), (30, 160, 60), (230, 150, 20), (140, 60, 200), (20, 170, 170),
-           (120, 120, 120), (200, 60, 150)]
+           (120, 120, 120), (200, 60, 150), (110, 70, 20), (0, 0, 0)]
 
 
 class Canvas:
@@ -54,8 +54,9 @@ class Canvas:
                 chunk(b"IEND", b""))
 
 
-def scatter(path, series, psnr_cap=60.0):
-    """series: {label: [(time_ratio, psnr_db), ...]}. x: log2 of the time ratio, y: PSNR (capped)."""
+def scatter(path, series, against, psnr_cap=100.0):
+    """series: {label: [(time_ratio, psnr_db), ...]}. x: log2 of the time ratio, y: PSNR (capped) against
+    the image named by `against`."""
     width, height, left, right, top, bottom = 900, 560, 70, 200, 30, 60
     canvas = Canvas(width, height)
     ratios = [r for points in series.values() for r, _ in points if r > 0] or [1.0]
@@ -81,7 +82,7 @@ def scatter(path, series, psnr_cap=60.0):
     canvas.box(left, top, left, top + plot_h, black)
     canvas.box(left, top + plot_h, left + plot_w, top + plot_h, black)
     canvas.text(left + plot_w // 2 - 150, height - 22, "TIME / LLVMPIPE-2 (LOG)")
-    canvas.text(8, 8, f"PSNR DB VS LLVMPIPE-2 (TOP = {psnr_cap:g} OR SAME)")
+    canvas.text(8, 8, f"PSNR DB VS {against} (TOP = {psnr_cap:g} OR SAME)")
     for index, (label, points) in enumerate(series.items()):
         colour = PALETTE[index % len(PALETTE)]
         for ratio, psnr in points:

@@ -16,6 +16,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import plot_png  # noqa: E402
 
 REFERENCE = "llvmpipe-2"
+# Our double-precision reference: swgl with SWGL_ACCURACY=reference (vertex stage and per-pixel lighting in
+# double, src/geometry/pipeline.h). Every image is also compared with its image of the same scene.
+PRECISE = "swgl-reference"
 MALLOC_TUNABLE = "glibc.malloc.mmap_threshold=268435456"
 
 # (scene, parameter, slope group, softpipe runs it). Softpipe only on the smallest size of each scene so
@@ -53,12 +56,14 @@ def implementations(args):
     """name -> (environment changes, text GL_RENDERER must contain, extra swgl_bench arguments). None in the
     changes removes a name. swgl's accuracy modes: swgl-fast-pow is SWGL_ACCURACY=fast (whole powers by
     repeated squaring); swgl-fastest adds GL_FASTEST on the perspective, fog and Phong hints (screen-linear
-    varyings, fog per vertex, Phong lit per vertex)."""
+    varyings, fog per vertex, Phong lit per vertex); swgl-reference is SWGL_ACCURACY=reference, the
+    double-precision reference the error columns also compare with."""
     mesa = {"LD_LIBRARY_PATH": None, "GLIBC_TUNABLES": None}
     swgl = {"LD_LIBRARY_PATH": str(args.swgl_lib), "GLIBC_TUNABLES": None, "SWGL_ACCURACY": None}
     fast = {**swgl, "SWGL_ACCURACY": "fast"}
     impls = {"swgl": (swgl, "swgl", []), "swgl-fast-pow": (fast, "swgl", []),
-             "swgl-fastest": (fast, "swgl", ["--hints", "fastest"])}
+             "swgl-fastest": (fast, "swgl", ["--hints", "fastest"]),
+             PRECISE: ({**swgl, "SWGL_ACCURACY": "reference"}, "swgl", [])}
     for threads in (1, 2):
         impls[f"llvmpipe-{threads}"] = (
             {**mesa, "GALLIUM_DRIVER": "llvmpipe", "LP_NUM_THREADS": str(threads)}, "llvmpipe", [])
@@ -159,16 +164,21 @@ def merge_runs(args, scene, param, runs):
                    median_ms=statistics.median(r["median_ms"] for r in good), frames=last["frames"],
                    peak_rss_mib=max(r["peak_rss_mib"] for r in good), note=last["note"])
         rows.append(row)
-    reference_image = args.out / "images" / REFERENCE / f"{scene}_{param}.pam"
+    def image_of(impl):
+        return args.out / "images" / impl / f"{scene}_{param}.pam"
     reference_ms = next((r.get("median_ms") for r in rows if r["impl"] == REFERENCE), None)
+    has_precise = any(r["impl"] == PRECISE and "median_ms" in r for r in rows)
     for row in rows:
         if "median_ms" not in row:
             continue
         if reference_ms:
             row["ratio"] = row["median_ms"] / reference_ms
-        difference = compare(args, reference_image, args.out / "images" / row["impl"] / f"{scene}_{param}.pam")
+        difference = compare(args, image_of(REFERENCE), image_of(row["impl"]))
         if difference:
             row.update(difference)
+        precise_difference = compare(args, image_of(PRECISE), image_of(row["impl"])) if has_precise else None
+        if precise_difference:
+            row.update({f"precise_{key}": value for key, value in precise_difference.items()})
     return rows
 
 
@@ -199,16 +209,24 @@ def slopes(rows, cases, impl_names):
     return table
 
 
-def format_psnr(row):
-    if "psnr_db" not in row:
+def format_psnr(row, key="psnr_db"):
+    if key not in row:
         return ""
-    return "same" if row["psnr_db"] >= 999 else f"{row['psnr_db']:.1f}"
+    return "same" if row[key] >= 999 else f"{row[key]:.1f}"
+
+
+def format_error(row, prefix=""):
+    """'max difference / PSNR' against one image, e.g. '1 / 88.6'."""
+    if f"{prefix}max_diff" not in row:
+        return "–"
+    return f"{row[f'{prefix}max_diff']} / {format_psnr(row, f'{prefix}psnr_db')}"
 
 
 def write_outputs(args, rows, cases, impl_names, header):
     out = args.out
     fields = ["scene", "param", "impl", "width", "height", "triangles", "lights", "frames", "median_ms", "ratio",
-              "max_diff", "psnr_db", "share_over_1", "share_over_8", "peak_rss_mib", "note", "error"]
+              "max_diff", "psnr_db", "share_over_1", "share_over_8", "precise_max_diff", "precise_psnr_db",
+              "precise_share_over_1", "precise_share_over_8", "peak_rss_mib", "note", "error"]
     with open(out / "results.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()
@@ -240,18 +258,29 @@ def write_outputs(args, rows, cases, impl_names, header):
                    if "median_ms" in ours and "median_ms" in soft else "–")
         lines.append(f"| {scene} | {param} | {first.get('width', '?')}² | {first.get('triangles', '?')} | "
                      + " | ".join(cells) + f" | {speedup} |")
+    lines += ["", f"## Error per scene: max channel difference / PSNR dB, against {REFERENCE} and against {PRECISE}",
+              "", f"{PRECISE} is swgl with its vertex stage and per-pixel lighting in double (SWGL_ACCURACY=reference).",
+              f"Each cell: against {REFERENCE} · against {PRECISE}.",
+              "", "| scene | param | " + " | ".join(impl_names) + " |", "|---|---:|" + "---:|" * len(impl_names)]
+    for scene, param in keys:
+        case_rows = {row["impl"]: row for row in rows if (row["scene"], row["param"]) == (scene, param)}
+        cells = [f"{format_error(case_rows.get(impl, {}))} · {format_error(case_rows.get(impl, {}), 'precise_')}"
+                 for impl in impl_names]
+        lines.append(f"| {scene} | {param} | " + " | ".join(cells) + " |")
     lines += ["", "## Every run", "",
-              "| scene | param | impl | ms/frame | × llvmpipe-2 | max diff | PSNR dB | >1 LSB % | peak RSS MiB | note |",
-              "|---|---:|---|---:|---:|---:|---:|---:|---:|---|"]
+              f"| scene | param | impl | ms/frame | × {REFERENCE} | max diff | PSNR dB | >1 LSB % | vs {PRECISE}: max diff "
+              "| PSNR dB | peak RSS MiB | note |",
+              "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for row in rows:
         if "median_ms" not in row:
             lines.append(f"| {row['scene']} | {row['param']} | {row['impl']} | failed: {row.get('error', '')} |"
-                         " | | | | | |")
+                         " | | | | | | | |")
             continue
         share = f"{100 * row['share_over_1']:.3f}" if "share_over_1" in row else ""
         lines.append(f"| {row['scene']} | {row['param']} | {row['impl']} | {row['median_ms']:.2f} | "
                      f"{row.get('ratio', float('nan')):.2f} | {row.get('max_diff', '')} | {format_psnr(row)} | "
-                     f"{share} | {row['peak_rss_mib']:.0f} | {row.get('note', '')} |")
+                     f"{share} | {row.get('precise_max_diff', '')} | {format_psnr(row, 'precise_psnr_db')} | "
+                     f"{row['peak_rss_mib']:.0f} | {row.get('note', '')} |")
     units = list(dict.fromkeys(unit for _, unit in slope_table))
     lines += ["", "## Cost slopes (least-squares fit of ms per frame)", "",
               "| impl | " + " | ".join(units) + " |", "|---|" + "---:|" * len(units)]
@@ -267,11 +296,13 @@ def write_outputs(args, rows, cases, impl_names, header):
               + ", ".join(f"{index} {name}" for index, name in enumerate(FEATURES)) + ".", ""]
     (out / "results.md").write_text("\n".join(lines))
 
-    series = {}
-    for row in rows:
-        if "ratio" in row and "psnr_db" in row and row["impl"] != REFERENCE:
-            series.setdefault(row["impl"], []).append((row["ratio"], row["psnr_db"]))
-    plot_png.scatter(out / "runtime_vs_error.png", series)
+    for name, against, key in (("runtime_vs_error.png", REFERENCE, "psnr_db"),
+                               ("runtime_vs_reference_error.png", PRECISE, "precise_psnr_db")):
+        series = {}
+        for row in rows:
+            if "ratio" in row and key in row and row["impl"] != against:
+                series.setdefault(row["impl"], []).append((row["ratio"], row[key]))
+        plot_png.scatter(out / name, series, against.upper())
 
 
 def main():
@@ -314,7 +345,7 @@ def main():
     header = (f"{'quick' if args.quick else 'full'} set, {args.frames} frames, load average {load:.1f} at "
               f"start on {os.cpu_count()} CPUs, {time.monotonic() - started:.0f} s")
     write_outputs(args, rows, cases, list(impls), header)
-    print(f"\nwrote {args.out}/results.md, results.csv, runtime_vs_error.png\n")
+    print(f"\nwrote {args.out}/results.md, results.csv, runtime_vs_error.png, runtime_vs_reference_error.png\n")
     print((args.out / "results.md").read_text())
 
 
