@@ -206,6 +206,7 @@ void TriangleQueue::startThreads(int threadCount) {
     }
     // Several groups per thread, so that a thread finding its group's work done finds another's.
     groupCount_ = threads_.empty() ? 1 : std::min(64, 4 * (int(threads_.size()) + 1));
+    bandShift_ = bandShiftFor(groupCount_);
     groupNextSequence_.assign(groupCount_, 0);
 }
 
@@ -256,8 +257,8 @@ uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
     if (groupCount_ == 1 || !(yMin >= -1e6f && yMax <= 1e6f)) return all; // NaN: drawTriangle rejects it
     // A row y is covered only where y + 0.5 lies between the snapped vertices: two rows of margin
     // beyond truncation are plenty.
-    const int firstBand = std::max(0, int(yMin) - 2) / kBandHeight;
-    const int lastBand = std::max(0, int(yMax) + 2) / kBandHeight;
+    const int firstBand = std::max(0, int(yMin) - 2) >> bandShift_;
+    const int lastBand = std::max(0, int(yMax) + 2) >> bandShift_;
     if (lastBand - firstBand + 1 >= groupCount_) return all;
     uint64_t mask = 0;
     for (int band = firstBand; band <= lastBand; ++band)
@@ -313,7 +314,7 @@ void TriangleQueue::finish() {
 }
 
 void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
-    const RowSubset rows{group, groupCount_, kBandHeight};
+    const RowSubset rows{group, groupCount_, bandShift_};
     const uint64_t groupBit = uint64_t(1) << group;
     RasterVertex corners[4];
     for (size_t i = 0; i < chunk.itemCount; ++i) {

@@ -16,9 +16,13 @@
 
 namespace swgl::raster {
 
-// Rows of one band: small enough to balance the load between workers, large enough to keep a
-// worker's rows of one triangle together in cache.
-constexpr int kBandHeight = 16;
+// Rows of one band, as a power of two: 1 << bandShiftFor(G) for G groups. Large, because every triangle
+// that crosses into a second band is set up twice (16-row bands cost lit_spheres 200k 7 % of its frame
+// against 64); small enough that a 1024-row frame still deals every group two bands to balance:
+// 64 rows up to 8 groups, 32 up to 16, else 16.
+constexpr int bandShiftFor(int groupCount) {
+    return groupCount <= 8 ? 6 : groupCount <= 16 ? 5 : 4;
+}
 
 // A fixed set of threads that run one job at a time; the calling thread takes part as worker 0.
 class WorkerPool {
@@ -51,7 +55,7 @@ class WorkerPool {
 // Filled triangles on their way to the framebuffer, drawn in submission order by worker threads while
 // the caller goes on with the next vertices, possibly across many draw calls.
 //
-// The framebuffer's bands of kBandHeight rows are dealt round-robin into G groups. Whoever draws a
+// The framebuffer's bands of rows (bandShiftFor) are dealt round-robin into G groups. Whoever draws a
 // queued chunk of triangles draws it for one group at a time, and each group takes the chunks in
 // submission order, so every pixel sees its fragments in GL's order however the groups are shared
 // out: 1 or N threads give the same bytes. Any thread may claim any idle group: the worker threads
@@ -103,6 +107,7 @@ class TriangleQueue {
     void workerLoop();
 
     int groupCount_ = 1; // G; at most 64, a bit each in Chunk::Item::groups
+    int bandShift_ = bandShiftFor(1);
     // The target of setTarget, not yet copied into the current chunk.
     const RasterState* targetState_ = nullptr;
     FramebufferView targetFramebuffer_;

@@ -157,12 +157,12 @@ struct FramebufferView {
 // facing (culling, two-sided lighting) with this so it agrees exactly with coverage.
 int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2);
 
-// The rows one worker of the parallel rasterizer owns (parallel_raster.h): bands of bandHeight rows,
-// band b belonging to worker b % workerCount. The default owns every row.
+// The rows one worker of the parallel rasterizer owns (parallel_raster.h): bands of 1 << bandShift
+// rows, band b belonging to worker b % workerCount. The default owns every row.
 struct RowSubset {
     int worker = 0;
     int workerCount = 1;
-    int bandHeight = 16;
+    int bandShift = 4;
     // Calls rowFn(y) for each of this worker's rows in [y0, y1) (framebuffer rows, y0 >= 0), in order,
     // a band at a time: one division per band rather than per row.
     template <class RowFn> void forEachOwnedRow(int y0, int y1, RowFn&& rowFn) const {
@@ -172,8 +172,8 @@ struct RowSubset {
             return;
         }
         for (int y = y0; y < y1;) {
-            const int band = y / bandHeight;
-            const int bandEnd = std::min(y1, (band + 1) * bandHeight);
+            const int band = y >> bandShift;
+            const int bandEnd = std::min(y1, (band + 1) << bandShift);
             if (band % workerCount == worker)
                 for (; y < bandEnd; ++y)
                     rowFn(y);
@@ -183,7 +183,7 @@ struct RowSubset {
     // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
     bool intersects(int y0, int y1) const {
         if (workerCount == 1) return y0 < y1;
-        const int firstBand = y0 / bandHeight, lastBand = (y1 - 1) / bandHeight;
+        const int firstBand = y0 >> bandShift, lastBand = (y1 - 1) >> bandShift;
         if (lastBand - firstBand + 1 >= workerCount) return y0 < y1;
         for (int band = firstBand; band <= lastBand; ++band)
             if (band % workerCount == worker) return true;

@@ -14,7 +14,7 @@
 namespace swgl::test {
 namespace {
 
-constexpr int kSize = 64; // four bands of 16 rows
+constexpr int kSize = 64; // two bands of 32 rows with three threads (twelve groups: bandShiftFor)
 
 class QueuedDrawingTest : public SquareGlContextTest<kSize> {
   protected:
