@@ -17,9 +17,9 @@
 namespace swgl::raster {
 
 // Rows of one band, as a power of two: 1 << bandShiftFor(G) for G groups. Large, because every triangle
-// that crosses into a second band is set up twice (16-row bands cost lit_spheres 200k 7 % of its frame
-// against 64); small enough that a 1024-row frame still deals every group two bands to balance:
-// 64 rows up to 8 groups, 32 up to 16, else 16.
+// that crosses into a second band is set up twice (lit_spheres 200k on two threads: 25.5 ms a frame
+// with 16-row bands, 23.9 with 32, 64 no slower); small enough that a 1024-row frame still deals every
+// group two bands to balance: 64 rows up to 8 groups, 32 up to 16, else 16.
 constexpr int bandShiftFor(int groupCount) {
     return groupCount <= 8 ? 6 : groupCount <= 16 ? 5 : 4;
 }
