@@ -101,6 +101,7 @@ template <class Real> BasicPreparedLight<Real> prepareLight(const Light& light) 
     prepared.ambient = rgb<Real>(light.ambient);
     prepared.diffuse = rgb<Real>(light.diffuse);
     prepared.specular = rgb<Real>(light.specular);
+    prepared.hasSpecular = light.specular.x != 0.0f || light.specular.y != 0.0f || light.specular.z != 0.0f;
     return prepared;
 }
 
@@ -180,16 +181,20 @@ BasicLitColor<Real> evaluateLighting(const BasicPreparedLighting<Real>& lighting
     Vector3<Real> color =
         rgb<Real>(material.emission) + multiply(lighting.modelAmbient, rgb<Real>(material.ambient));
     Vector3<Real> specular{0, 0, 0};
+    // A black specular colour (the default material's) makes the highlight add exactly zero: no pow.
+    const bool materialSpecular =
+        material.specular.x != 0.0f || material.specular.y != 0.0f || material.specular.z != 0.0f;
     for (int i = 0; i < lighting.lightCount; ++i) {
         const BasicPreparedLight<Real>& light = lighting.lights[i];
         const LightIncidence<Real> lit = incidence(lighting, light, eyePos);
         if (lit.factor == Real(0)) continue;
         Vector3<Real> contribution = multiply(light.ambient, rgb<Real>(material.ambient));
         const Real normalDotLight = dot(eyeNormal, lit.toLight);
-        if (normalDotLight > Real(0)) {
+        if (normalDotLight > Real(0))
             contribution =
                 contribution + multiply(light.diffuse, rgb<Real>(material.diffuse)) * normalDotLight;
-            // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
+        // The specular term is zero on the unlit side (n . l <= 0), as in Mesa.
+        if (normalDotLight > Real(0) && light.hasSpecular && materialSpecular) {
             const Real cosine =
                 specularCosine(lighting, light, lit.toLight, eyePos, eyeNormal, normalDotLight);
             const Real highlight = power(lighting, cosine, Real(material.shininess));

@@ -22,6 +22,7 @@ template <class Real> struct BasicPreparedLight {
     bool attenuated = false; // positional with attenuation other than (1, 0, 0)
     Real constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
     Vector3<Real> ambient, diffuse, specular; // the light's colours
+    bool hasSpecular = false;                 // specular not black: the highlight can add something
 };
 
 template <class Real> struct BasicPreparedLighting {
