@@ -31,33 +31,44 @@ bool clearReplacesAll(const raster::RasterState& state, const raster::Framebuffe
            (box.x <= 0 && box.y <= 0 && box.x + box.width >= view.width && box.y + box.height >= view.height);
 }
 
-// Each colour buffer of the draw buffer is cleared; depth and stencil, shared, once.
+// Each colour buffer of the draw buffer is cleared; depth and stencil, shared, once. The clears go
+// through the triangle queue, in order with the drawing, on the rasterizer's threads.
 void clearColorBuffers(Context& ctx) {
     const raster::RasterState& state = ctx.pipeline.raster;
     raster::FramebufferView view = ctx.pipeline.framebuffer;
     const Vec4& c = ctx.colorBuffer.clearColor;
+    raster::ClearRequest request;
+    request.color = true;
     // The same float-to-8-bit rounding as drawn fragments (round half to even in float, as llvmpipe).
     const uint8_t rgba[4] = {raster::floatToUnorm8(c.x), raster::floatToUnorm8(c.y), raster::floatToUnorm8(c.z),
                              raster::floatToUnorm8(c.w)};
+    std::copy_n(rgba, 4, request.rgba);
     const DrawColorBuffers targets = drawColorBuffers(ctx);
     const bool replacesAll = clearReplacesAll(state, view);
     for (int i = 0; i < targets.count; ++i) {
         view.color = ctx.drawSurface->writableColor(targets.buffers[i], replacesAll);
-        raster::clearColor(state, view, rgba);
+        // After writableColor, which may finish what was pending.
+        raster::TriangleQueue& queue = queueForDrawSurface(ctx);
+        queue.setTarget(state, view, nullptr, 0);
+        queue.addClear(request);
     }
 }
 
 void clearBuffers(Context& ctx, GLbitfield mask) {
-    finishQueuedDrawing(ctx);
     validate(ctx);
     const raster::FramebufferView& view = ctx.pipeline.framebuffer;
     const raster::RasterState& state = ctx.pipeline.raster;
     if (mask & GL_COLOR_BUFFER_BIT) clearColorBuffers(ctx);
-    if ((mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask)
-        raster::clearDepth(state, view, static_cast<uint32_t>(std::lround(ctx.depth.clearValue * 0xFFFFFF)));
-    if ((mask & GL_STENCIL_BUFFER_BIT) && view.stencil)
-        raster::clearStencil(state, view, static_cast<uint8_t>(ctx.stencil.clearValue),
-                             static_cast<uint8_t>(ctx.stencil.writeMask));
+    raster::ClearRequest request;
+    request.depth = (mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask;
+    request.depth24 = static_cast<uint32_t>(std::lround(ctx.depth.clearValue * 0xFFFFFF));
+    request.stencil = (mask & GL_STENCIL_BUFFER_BIT) && view.stencil;
+    request.stencilValue = static_cast<uint8_t>(ctx.stencil.clearValue);
+    request.stencilWriteMask = static_cast<uint8_t>(ctx.stencil.writeMask);
+    if (!request.depth && !request.stencil) return;
+    raster::TriangleQueue& queue = queueForDrawSurface(ctx);
+    queue.setTarget(state, view, nullptr, 0);
+    queue.addClear(request);
 }
 
 } // namespace

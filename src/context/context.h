@@ -119,4 +119,8 @@ void validate(Context& ctx);
 // Draws ctx.batch as `mode` and empties it.
 void flushBatch(Context& ctx, GLenum mode);
 
+// The queue that will draw into ctx.drawSurface (non-null), its threads started (SWGL_THREADS) and the
+// surface told that it holds pending drawing; for whatever queues work (drawing, glClear).
+raster::TriangleQueue& queueForDrawSurface(Context& ctx);
+
 } // namespace swgl::context

@@ -234,17 +234,22 @@ void validate(Context& ctx) {
     ctx.dirty = 0;
 }
 
+raster::TriangleQueue& queueForDrawSurface(Context& ctx) {
+    if (!ctx.workers) {
+        ctx.workers = std::make_unique<raster::WorkerPool>(raster::WorkerPool::defaultThreadCount());
+        ctx.scratch.workers = ctx.workers.get();
+        ctx.scratch.triangles.startThreads(ctx.workers->threadCount());
+    }
+    ctx.drawSurface->setPendingDrawing(&ctx.scratch.triangles);
+    return ctx.scratch.triangles;
+}
+
 void flushBatch(Context& ctx, GLenum mode) {
     if (ctx.batch.size() > 0 && ctx.drawSurface) {
         validate(ctx);
-        if (!ctx.workers) {
-            ctx.workers = std::make_unique<raster::WorkerPool>(raster::WorkerPool::defaultThreadCount());
-            ctx.scratch.workers = ctx.workers.get();
-            ctx.scratch.triangles.startThreads(ctx.workers->threadCount());
-        }
         drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
             // After the pass has set up its buffers (which finishes what was pending).
-            ctx.drawSurface->setPendingDrawing(&ctx.scratch.triangles);
+            queueForDrawSurface(ctx);
             geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline,
                                 ctx.scratch);
         });

@@ -10,7 +10,8 @@
 
 namespace swgl::raster {
 
-void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4]) {
+void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4],
+                const RowSubset& rows) {
     const PixelBounds bounds = scissorBounds(state, fb);
     if (fb.color == nullptr || bounds.empty()) return;
     // Per channel: keep the old byte where the mask is off, write the clear value where it is on;
@@ -23,7 +24,7 @@ void clearColor(const RasterState& state, const FramebufferView& fb, const uint8
     uint32_t keep, value;
     std::memcpy(&keep, keepBytes, 4);
     std::memcpy(&value, writeBytes, 4);
-    for (int y = bounds.y0; y < bounds.y1; ++y) {
+    rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int y) {
         uint8_t* row = fb.color + (size_t(y) * size_t(fb.width) + size_t(bounds.x0)) * 4;
         for (int x = 0; x < bounds.x1 - bounds.x0; ++x) {
             uint32_t pixel;
@@ -31,29 +32,30 @@ void clearColor(const RasterState& state, const FramebufferView& fb, const uint8
             pixel = (pixel & keep) | value;
             std::memcpy(row + 4 * x, &pixel, 4);
         }
-    }
+    });
 }
 
-void clearDepth(const RasterState& state, const FramebufferView& fb, uint32_t depth24) {
+void clearDepth(const RasterState& state, const FramebufferView& fb, uint32_t depth24,
+                const RowSubset& rows) {
     const PixelBounds bounds = scissorBounds(state, fb);
     if (fb.depth == nullptr || bounds.empty()) return;
     depth24 &= kDepthMax;
-    for (int y = bounds.y0; y < bounds.y1; ++y) {
+    rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int y) {
         uint32_t* row = fb.depth + size_t(y) * size_t(fb.width);
         for (int x = bounds.x0; x < bounds.x1; ++x)
             row[x] = (row[x] & ~kDepthMax) | depth24;
-    }
+    });
 }
 
-void clearStencil(const RasterState& state, const FramebufferView& fb, uint8_t value, uint8_t writeMask) {
+void clearStencil(const RasterState& state, const FramebufferView& fb, uint8_t value, uint8_t writeMask,
+                  const RowSubset& rows) {
     const PixelBounds bounds = scissorBounds(state, fb);
     if (fb.stencil == nullptr || bounds.empty()) return;
-    for (int y = bounds.y0; y < bounds.y1; ++y) {
+    rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int y) {
         uint8_t* row = fb.stencil + size_t(y) * size_t(fb.width);
-        for (int x = bounds.x0; x < bounds.x1; ++x) {
+        for (int x = bounds.x0; x < bounds.x1; ++x)
             row[x] = uint8_t((row[x] & ~writeMask) | (value & writeMask));
-        }
-    }
+    });
 }
 
 } // namespace swgl::raster

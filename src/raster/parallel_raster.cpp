@@ -86,8 +86,8 @@ struct TriangleQueue::Target {
 // is allocated once, uninitialised, and reused chunk after chunk.
 struct TriangleQueue::Chunk {
     struct alignas(16) Item {
-        uint32_t target;     // index into targets
-        uint32_t firstFloat; // into vertexFloats
+        uint32_t target;     // index into targets, with kClearItem set for a clear
+        uint32_t firstFloat; // into vertexFloats; for a clear, into clears
         uint64_t groups;     // bit g: the triangle may cover rows of band group g
     };
     static constexpr size_t kFloatsPerVertexMax = 4 + kMaxVaryings;
@@ -99,12 +99,16 @@ struct TriangleQueue::Chunk {
     size_t floatCount = 0;
     std::unique_ptr<Item[]> items{new Item[kTrianglesPerChunk]};
     size_t itemCount = 0;
+    std::vector<ClearRequest> clears;
     int groupsLeft = 0; // groups yet to draw it; guarded by the queue's mutex
+
+    static constexpr uint32_t kClearItem = 1u << 31;
 
     void clear() {
         targetCount = 0;
         floatCount = 0;
         itemCount = 0;
+        clears.clear();
     }
     // Full unless any next triangle fits, whatever its state (four vertices of the most varyings).
     bool full() const {
@@ -169,6 +173,13 @@ template <class Item> void storeItem(const Item& item, bool streaming, Item* out
     }
 #endif
     *out = item;
+}
+
+void clearRows(const RasterState& state, const FramebufferView& fb, const ClearRequest& request,
+               const RowSubset& rows) {
+    if (request.color) clearColor(state, fb, request.rgba, rows);
+    if (request.depth) clearDepth(state, fb, request.depth24, rows);
+    if (request.stencil) clearStencil(state, fb, request.stencilValue, request.stencilWriteMask, rows);
 }
 
 // Non-temporal stores are weakly ordered: they must be visible before the chunk is handed over.
@@ -285,6 +296,15 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
     if (chunk.full()) submitCurrentChunk();
 }
 
+void TriangleQueue::addClear(const ClearRequest& request) {
+    if (groupNextSequence_.empty()) startThreads(1);
+    Chunk& chunk = chunkForNextTriangle();
+    const uint32_t target = uint32_t(chunk.targetCount - 1) | Chunk::kClearItem;
+    chunk.items[chunk.itemCount++] = {target, uint32_t(chunk.clears.size()), ~uint64_t(0)}; // every group
+    chunk.clears.push_back(request);
+    if (chunk.full()) submitCurrentChunk();
+}
+
 void TriangleQueue::submitCurrentChunk() {
     if (!current_ || current_->itemCount == 0) return;
     targetCopied_ = false; // the next chunk needs its own copy
@@ -320,6 +340,11 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     for (size_t i = 0; i < chunk.itemCount; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
+        if (item.target & Chunk::kClearItem) {
+            const Target& target = chunk.targets[item.target & ~Chunk::kClearItem];
+            clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
+            continue;
+        }
         const Target& target = chunk.targets[item.target];
         const float* in = chunk.vertexFloats.get() + item.firstFloat;
         for (int k = 0; k < (target.flat ? 4 : 3); ++k)

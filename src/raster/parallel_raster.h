@@ -52,6 +52,17 @@ class WorkerPool {
     bool stopping_ = false;
 };
 
+// One glClear for the queue: the buffers of the target's FramebufferView to clear, with their values and
+// masks (the target's RasterState gives the scissor box and the colour write mask).
+struct ClearRequest {
+    bool color = false;
+    uint8_t rgba[4] = {};
+    bool depth = false;
+    uint32_t depth24 = 0;
+    bool stencil = false;
+    uint8_t stencilValue = 0, stencilWriteMask = 0;
+};
+
 // Filled triangles on their way to the framebuffer, drawn in submission order by worker threads while
 // the caller goes on with the next vertices, possibly across many draw calls.
 //
@@ -60,7 +71,8 @@ class WorkerPool {
 // submission order, so every pixel sees its fragments in GL's order however the groups are shared
 // out: 1 or N threads give the same bytes. Any thread may claim any idle group: the worker threads
 // (one fewer than the thread count: the caller feeds them and must not be starved of a core) and the
-// caller itself whenever it would otherwise wait (the queue is full, or finish()).
+// caller itself whenever it would otherwise wait (the queue is full, or finish()). glClear goes
+// through the queue as well (addClear).
 //
 // Everything a queued triangle needs is copied into the queue: its vertices (only the varyings the
 // rasterizer reads), its RasterState and FramebufferView, and the block the state's per-pixel
@@ -87,6 +99,9 @@ class TriangleQueue {
     // Queues a copy of the triangle (the provoking vertex matters only for flat shading).
     void add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
              const RasterVertex& provoking);
+    // Queues a clear of the target's buffers, in order with the triangles: each group clears its own
+    // rows, so the clear runs on the workers too and overlaps the caller's next vertices.
+    void addClear(const ClearRequest& request);
     // Returns when every queued triangle is in the framebuffer.
     void finish();
 

@@ -110,7 +110,7 @@ struct RasterState {
     bool flatShading = false;
     // Interpolate varyings with 1/w (GL's perspective-correct rule) or linearly in screen space.
     bool perspectiveCorrect = true;
-    int numVaryings = 4;  // varyings actually used, starting at index 0
+    int numVaryings = 4; // varyings actually used, starting at index 0
     // Groups of four varyings (bit g: varyings 4g .. 4g+3) below numVaryings that no fragment stage
     // reads, so filled triangles neither set them up nor interpolate them (per-pixel lighting reads
     // the last of them but not the back colours in between). Flat shading still copies them.
@@ -211,10 +211,14 @@ void drawLine(const RasterState& state, const FramebufferView& fb, const RasterV
               const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter);
 void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v);
 
-// glClear's work on one buffer, restricted to the scissor rectangle when state.scissorTest is set.
-// clearColor honours state.colorWrite; clearDepth/clearStencil take the masks GL applies.
-void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4]);
-void clearDepth(const RasterState& state, const FramebufferView& fb, uint32_t depth24);
-void clearStencil(const RasterState& state, const FramebufferView& fb, uint8_t value, uint8_t writeMask);
+// glClear's work on one buffer, restricted to the scissor rectangle when state.scissorTest is set, and
+// to the rows of `rows`. clearColor honours state.colorWrite; clearDepth/clearStencil take the masks GL
+// applies.
+void clearColor(const RasterState& state, const FramebufferView& fb, const uint8_t rgba[4],
+                const RowSubset& rows = {});
+void clearDepth(const RasterState& state, const FramebufferView& fb, uint32_t depth24,
+                const RowSubset& rows = {});
+void clearStencil(const RasterState& state, const FramebufferView& fb, uint8_t value, uint8_t writeMask,
+                  const RowSubset& rows = {});
 
 } // namespace swgl::raster

@@ -174,9 +174,10 @@ TEST_F(QueuedDrawingTest, DestroyingTheContextWithQueuedTrianglesIsSafe) {
 }
 
 // Random triangles with the state changed at random between draws (blending, depth function, masks,
-// scissor, shading, polygon offset, stipple). The queue copies each draw's state, or shares the
-// previous copy when the state is unchanged; with a glFlush after every draw nothing is shared or
-// queued across draws. Both ways, on one thread and on three, must give the same bytes.
+// scissor, shading, polygon offset, stipple), and now and then a glClear of random buffers under the
+// scissor and masks of the moment (queued like the triangles). The queue copies each draw's state, or shares
+// the previous copy when the state is unchanged; with a glFlush after every draw nothing is shared or queued
+// across draws. Both ways, on one thread and on three, must give the same bytes.
 std::vector<uint8_t> drawRandomScene(const char* threads, bool flushEveryDraw) {
     setenv("SWGL_THREADS", threads, 1);
     constexpr int kSide = 96;
@@ -210,6 +211,12 @@ std::vector<uint8_t> drawRandomScene(const char* threads, bool flushEveryDraw) {
         if (coin()) (coin() ? glEnable : glDisable)(GL_POLYGON_OFFSET_FILL);
         if (coin()) glPolygonOffset(uniform(-2, 2), uniform(-2, 2));
         if (coin()) (coin() ? glEnable : glDisable)(GL_POLYGON_STIPPLE);
+        if (random() % 16 == 0) {
+            glClearColor(uniform(0.5f, 1), uniform(0, 1), uniform(0, 1), 1);
+            glClearDepth(uniform(0, 1));
+            glClear((coin() ? GL_COLOR_BUFFER_BIT : 0) | (coin() ? GL_DEPTH_BUFFER_BIT : 0) |
+                    GL_STENCIL_BUFFER_BIT);
+        }
         glBegin(GL_TRIANGLES);
         for (int vertex = 0; vertex < 3 * 4; ++vertex) {
             glColor4f(uniform(0, 1), uniform(0, 1), uniform(0, 1), uniform(0, 1));
