@@ -29,8 +29,8 @@ FULL_CASES = [
     ("fill", 1024, "pixels", True), ("fill", 2048, "pixels", False),
     ("lights", 1, "lights", True), ("lights", 2, "lights", False), ("lights", 4, "lights", False),
     ("lights", 8, "lights", True),
-    ("fog", 200_000, None, False), ("phong", 200_000, None, False), ("gears", 0, None, True),
-    ("tiny", 200_000, None, False), ("immediate", 100_000, None, True),
+    ("fog", 200_000, None, False), ("phong", 200_000, None, False), ("outlined", 50_000, None, True),
+    ("gears", 0, None, True), ("tiny", 200_000, None, False), ("immediate", 100_000, None, True),
     ("elements", 100_000, "elements", True), ("elements", 1_000_000, "elements", False),
 ]
 QUICK_CASES = [
@@ -38,7 +38,8 @@ QUICK_CASES = [
     ("lit_spheres", 200_000, "triangles", False),
     ("fill", 1024, "pixels", True), ("fill", 2048, "pixels", False),
     ("lights", 1, "lights", False), ("lights", 4, "lights", False), ("lights", 8, "lights", True),
-    ("fog", 50_000, None, False), ("phong", 50_000, None, False), ("gears", 0, None, True),
+    ("fog", 50_000, None, False), ("phong", 50_000, None, False), ("outlined", 50_000, None, False),
+    ("gears", 0, None, True),
     ("tiny", 50_000, None, False), ("immediate", 20_000, None, True),
     ("elements", 100_000, "elements", False), ("elements", 400_000, "elements", False),
 ]

@@ -8,6 +8,7 @@ Scene* makeFog(long triangles);
 Scene* makePhong(long triangles);
 Scene* makeFill(long resolution);
 Scene* makeFeatureOff(long feature);
+Scene* makeOutlined(long triangles);
 Scene* makeGears(long);
 Scene* makeTiny(long count);
 Scene* makeImmediate(long count);
@@ -21,6 +22,7 @@ const std::vector<SceneKind>& sceneKinds() {
         {"fog", "triangles", 200'000, false, makeFog},
         {"phong", "triangles", 200'000, false, makePhong},
         {"feature_off", "feature switched off (0 none .. 8, bench/README.md)", 0, false, makeFeatureOff},
+        {"outlined", "triangles", 50'000, false, makeOutlined},
         {"gears", "unused", 0, false, makeGears},
         {"tiny", "triangles", 200'000, false, makeTiny},
         {"immediate", "triangles", 100'000, false, makeImmediate},

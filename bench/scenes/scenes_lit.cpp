@@ -37,6 +37,7 @@ struct GridOptions {
     int lightCount = 3;
     bool fog = false;
     bool phong = false;
+    bool outlined = false; // each sphere's triangle edges drawn again as black lines (GL_LINE mode)
     Feature off = Feature::none;
 };
 
@@ -94,6 +95,12 @@ class SphereGrid : public Scene {
         if (options_.phong) facts.note = usePhong();
         if (options_.fog) useFog();
         switchOff(options_.off);
+        if (options_.outlined) {
+            // The filled faces pushed back a little, so the outlines on them pass the depth test.
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 1.0f);
+            facts.note = "outlined: fill + GL_LINE per sphere";
+        }
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_NORMAL_ARRAY);
         glVertexPointer(3, GL_FLOAT, 0, sphere_.positions.data());
@@ -118,7 +125,18 @@ class SphereGrid : public Scene {
         useShinyMaterial(0.35f + 0.04f * float(column), 0.3f + 0.04f * float(row), 0.6f);
         glDrawElements(GL_TRIANGLES, GLsizei(sphere_.indices.size()), GL_UNSIGNED_INT,
                        sphere_.indices.data());
+        if (options_.outlined) drawOutline();
         glPopMatrix();
+    }
+
+    void drawOutline() {
+        glDisable(GL_LIGHTING);
+        glColor3f(0.0f, 0.0f, 0.0f);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glDrawElements(GL_TRIANGLES, GLsizei(sphere_.indices.size()), GL_UNSIGNED_INT,
+                       sphere_.indices.data());
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glEnable(GL_LIGHTING);
     }
 
     // Mesa has no GL_WIN_phong_shading: there the call fails and the frame is drawn smooth, as reported.
@@ -200,6 +218,9 @@ Scene* makeFog(long triangles) {
 }
 Scene* makePhong(long triangles) {
     return new SphereGrid({.triangles = triangles, .phong = true});
+}
+Scene* makeOutlined(long triangles) {
+    return new SphereGrid({.triangles = triangles, .outlined = true});
 }
 Scene* makeFeatureOff(long feature) {
     const long index = feature >= 0 && feature < long(Feature::count) ? feature : 0;

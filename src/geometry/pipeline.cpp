@@ -228,15 +228,12 @@ class PrimitiveSink {
                              sizeof(state.perPixelLighting));
     }
 
-    // Queued triangles go to the framebuffer before anything else is drawn, keeping GL's order.
+    // Puts everything queued into the framebuffer (textured draws: the queue does not copy textures).
     void flushTriangles() { triangles_.finish(); }
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        raster::RasterVertex window =
-            toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
-        flushTriangles();
-        raster::drawPoint(state_.raster, state_.framebuffer, window);
+        triangles_.addPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
     }
 
     void line(const AssembledLine& line) {
@@ -300,8 +297,8 @@ class PrimitiveSink {
 
     void drawWindowLine(const raster::RasterVertex& a, const raster::RasterVertex& b,
                         const raster::RasterVertex& provoking) {
-        flushTriangles();
-        raster::drawLine(state_.raster, state_.framebuffer, a, b, provoking, &stippleCounter_);
+        triangles_.addLine(a, b, provoking, stippleCounter_);
+        stippleCounter_ += raster::lineStippleAdvance(state_.raster, a, b);
     }
 
     // gallium's draw module restarts the stipple of polygon outlines at every triangle of
@@ -375,10 +372,7 @@ class PrimitiveSink {
         if (mode == PolygonMode::Point) {
             offsetOutline(window, count, state_.raster.offsetPoint);
             for (int i = 0; i < count; ++i)
-                if (polygon[i].edgeFlag) {
-                    flushTriangles();
-                    raster::drawPoint(state_.raster, state_.framebuffer, window[i]);
-                }
+                if (polygon[i].edgeFlag) triangles_.addPoint(window[i]);
             return;
         }
         if (mode == PolygonMode::Line) {

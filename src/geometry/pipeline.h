@@ -110,9 +110,9 @@ struct DrawScratch {
 };
 
 // Draws `batch` as primitives of `type` (incomplete trailing primitives are ignored, GL 1.5 section 2.6.1).
-// Points and lines are in the framebuffer when it returns; filled triangles may still be in
-// scratch.triangles (textured ones never are), drawn in order with later draws' triangles: call
-// scratch.triangles.finish() before anything else reads or writes the framebuffer.
+// The primitives may still be in scratch.triangles when it returns (textured ones never are), drawn in
+// order with later draws': call scratch.triangles.finish() before anything else reads or writes the
+// framebuffer.
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch);
 

@@ -171,7 +171,7 @@ void drawLine(const RasterState& state, const FramebufferView& fb, const RasterV
 }
 
 void drawSolidLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                   const RasterVertex& v1, const RasterVertex& provoking) {
+                   const RasterVertex& v1, const RasterVertex& provoking, const RowSubset& rows) {
     if (!isUsableCoordinate(v0.x) || !isUsableCoordinate(v0.y) || !isUsableCoordinate(v1.x) ||
         !isUsableCoordinate(v1.y)) {
         return;
@@ -205,6 +205,7 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
     Fragment fragment;
     fragment.varyings = state.flatShading ? provoking.varyings : interpolated;
     for (int64_t rowDown = rowDown0; rowDown < rowDown1; ++rowDown) {
+        if (!rows.owns(int(fb.height - 1 - rowDown))) continue;
         int64_t spanX0 = x0, spanX1 = x1;
         for (const EdgeFunction& edge : edges)
             clipSpanToEdge(edge.c + edge.stepY * rowDown, edge.stepX, &spanX0, &spanX1);

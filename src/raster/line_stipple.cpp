@@ -28,20 +28,34 @@ RasterVertex pointAlong(const RasterVertex& v0, const RasterVertex& v1, float t,
 }
 
 void drawRun(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-             const RasterVertex& v1, const RasterVertex& provoking, float t0, float t1) {
+             const RasterVertex& v1, const RasterVertex& provoking, float t0, float t1,
+             const RowSubset& rows) {
     const int count = std::clamp(state.numVaryings, 0, kMaxVaryings);
-    drawSolidLine(state, fb, pointAlong(v0, v1, t0, count), pointAlong(v0, v1, t1, count), provoking);
+    drawSolidLine(state, fb, pointAlong(v0, v1, t0, count), pointAlong(v0, v1, t1, count), provoking, rows);
+}
+
+// The line's length along its longer window axis; not below 2^24 when non-finite or far beyond any
+// framebuffer (such a line is not drawn).
+float stippleLength(const RasterVertex& v0, const RasterVertex& v1) {
+    return std::max(std::fabs(v1.x - v0.x), std::fabs(v1.y - v0.y));
 }
 
 } // namespace
 
+int lineStippleAdvance(const RasterState& state, const RasterVertex& v0, const RasterVertex& v1) {
+    const float length = stippleLength(v0, v1);
+    if (!state.lineStipple || !(length < float(1 << 24))) return 0;
+    return int(std::ceil(length));
+}
+
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-              const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter) {
-    if (!state.lineStipple) return drawSolidLine(state, fb, v0, v1, provoking);
-    const float length = std::max(std::fabs(v1.x - v0.x), std::fabs(v1.y - v0.y));
+              const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter,
+              const RowSubset& rows) {
+    if (!state.lineStipple) return drawSolidLine(state, fb, v0, v1, provoking, rows);
+    const float length = stippleLength(v0, v1);
     if (!(length < float(1 << 24))) return; // non-finite or far beyond any framebuffer
     const int factor = std::max(1, state.lineStippleFactor);
-    const int steps = int(std::ceil(length));
+    const int steps = lineStippleAdvance(state, v0, v1);
     bool lit = false;
     int runStart = 0;
     for (int i = 0; i < steps; ++i) {
@@ -50,12 +64,12 @@ void drawLine(const RasterState& state, const FramebufferView& fb, const RasterV
         if (bit) {
             runStart = i;
         } else if (runStart != i) {
-            drawRun(state, fb, v0, v1, provoking, float(runStart) / length, float(i) / length);
+            drawRun(state, fb, v0, v1, provoking, float(runStart) / length, float(i) / length, rows);
         }
         lit = bit;
     }
     if (lit && float(runStart) < length)
-        drawRun(state, fb, v0, v1, provoking, float(runStart) / length, 1.0f);
+        drawRun(state, fb, v0, v1, provoking, float(runStart) / length, 1.0f, rows);
     *stippleCounter += steps;
 }
 

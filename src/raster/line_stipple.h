@@ -6,9 +6,9 @@
 
 namespace swgl::raster {
 
-// One line without stipple (line.cpp).
+// One line without stipple (line.cpp), on the rows of `rows`.
 void drawSolidLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-                   const RasterVertex& v1, const RasterVertex& provoking);
+                   const RasterVertex& v1, const RasterVertex& provoking, const RowSubset& rows);
 
 // Whether stipple counter value `counter` falls on a set bit of `pattern` repeated `factor` times.
 inline bool stippleBitSet(int counter, uint16_t pattern, int factor) {

@@ -86,7 +86,7 @@ struct TriangleQueue::Target {
 // is allocated once, uninitialised, and reused chunk after chunk.
 struct TriangleQueue::Chunk {
     struct alignas(16) Item {
-        uint32_t target;     // index into targets, with kClearItem set for a clear
+        uint32_t target;     // index into targets, or-ed with the item's kind (kKindBits)
         uint32_t firstFloat; // into vertexFloats; for a clear, into clears
         uint64_t groups;     // bit g: the triangle may cover rows of band group g
     };
@@ -102,7 +102,10 @@ struct TriangleQueue::Chunk {
     std::vector<ClearRequest> clears;
     int groupsLeft = 0; // groups yet to draw it; guarded by the queue's mutex
 
-    static constexpr uint32_t kClearItem = 1u << 31;
+    // What an item is, in the top bits of Item::target. A line's vertices are followed by four floats
+    // holding its stipple counter's bits.
+    static constexpr uint32_t kTriangleItem = 0, kLineItem = 1u << 30, kPointItem = 2u << 30,
+                              kClearItem = 3u << 30, kKindBits = 3u << 30;
 
     void clear() {
         targetCount = 0;
@@ -277,23 +280,45 @@ uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
     return mask;
 }
 
-void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                        const RasterVertex& provoking) {
+void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin,
+                            float yMax) {
     if (groupNextSequence_.empty()) startThreads(1);
     Chunk& chunk = chunkForNextTriangle();
     const Target& target = chunk.targets[chunk.targetCount - 1];
     const size_t first = chunk.floatCount;
     float* out = chunk.vertexFloats.get() + first;
     const bool streaming = !threads_.empty();
-    out = appendVertex(v0, target.floatsPerVertex, streaming, out);
-    out = appendVertex(v1, target.floatsPerVertex, streaming, out);
-    out = appendVertex(v2, target.floatsPerVertex, streaming, out);
-    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, streaming, out);
+    for (int k = 0; k < count; ++k)
+        out = appendVertex(*vertices[k], target.floatsPerVertex, streaming, out);
     chunk.floatCount = size_t(out - chunk.vertexFloats.get());
-    const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
-    storeItem({uint32_t(chunk.targetCount - 1), uint32_t(first), groupMaskOf(yMin, yMax)}, streaming,
+    storeItem({uint32_t(chunk.targetCount - 1) | kind, uint32_t(first), groupMaskOf(yMin, yMax)}, streaming,
               &chunk.items[chunk.itemCount++]);
     if (chunk.full()) submitCurrentChunk();
+}
+
+void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                        const RasterVertex& provoking) {
+    const RasterVertex* vertices[4] = {&v0, &v1, &v2, &provoking};
+    const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
+    addItem(Chunk::kTriangleItem, vertices, targetState_->flatShading ? 4 : 3, yMin, yMax);
+}
+
+void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+                            int stippleCounter) {
+    // The counter rides in the x of a fourth vertex.
+    RasterVertex counter{};
+    std::memcpy(&counter.x, &stippleCounter, sizeof(float));
+    const RasterVertex* vertices[4] = {&v0, &v1, &counter, &provoking};
+    // A wide line reaches half its width beyond its ends across them (a pixel of margin besides).
+    const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
+    addItem(Chunk::kLineItem, vertices, targetState_->flatShading ? 4 : 3, std::min(v0.y, v1.y) - reach,
+            std::max(v0.y, v1.y) + reach);
+}
+
+void TriangleQueue::addPoint(const RasterVertex& v) {
+    const RasterVertex* vertices[1] = {&v};
+    const float reach = std::min(targetState_->pointSize, 1.0e6f) / 2 + 1;
+    addItem(Chunk::kPointItem, vertices, 1, v.y - reach, v.y + reach);
 }
 
 void TriangleQueue::addClear(const ClearRequest& request) {
@@ -340,17 +365,26 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     for (size_t i = 0; i < chunk.itemCount; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
-        if (item.target & Chunk::kClearItem) {
-            const Target& target = chunk.targets[item.target & ~Chunk::kClearItem];
+        const uint32_t kind = item.target & Chunk::kKindBits;
+        const Target& target = chunk.targets[item.target & ~Chunk::kKindBits];
+        if (kind == Chunk::kClearItem) {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
             continue;
         }
-        const Target& target = chunk.targets[item.target];
         const float* in = chunk.vertexFloats.get() + item.firstFloat;
-        for (int k = 0; k < (target.flat ? 4 : 3); ++k)
+        const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
+        for (int k = 0; k < count; ++k)
             in = readVertex(in, target.floatsPerVertex, &corners[k]);
-        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2],
-                     target.flat ? corners[3] : corners[0], rows);
+        const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
+        if (kind == Chunk::kTriangleItem) {
+            drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
+        } else if (kind == Chunk::kLineItem) {
+            int stippleCounter;
+            std::memcpy(&stippleCounter, &corners[2].x, sizeof(int));
+            drawLine(target.state, target.fb, corners[0], corners[1], provoking, &stippleCounter, rows);
+        } else {
+            drawPoint(target.state, target.fb, corners[0], rows);
+        }
     }
 }
 

@@ -63,8 +63,9 @@ struct ClearRequest {
     uint8_t stencilValue = 0, stencilWriteMask = 0;
 };
 
-// Filled triangles on their way to the framebuffer, drawn in submission order by worker threads while
-// the caller goes on with the next vertices, possibly across many draw calls.
+// Filled triangles (and lines, points, clears) on their way to the framebuffer, drawn in submission
+// order by worker threads while the caller goes on with the next vertices, possibly across many draw
+// calls.
 //
 // The framebuffer's bands of rows (bandShiftFor) are dealt round-robin into G groups. Whoever draws a
 // queued chunk of triangles draws it for one group at a time, and each group takes the chunks in
@@ -99,6 +100,11 @@ class TriangleQueue {
     // Queues a copy of the triangle (the provoking vertex matters only for flat shading).
     void add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
              const RasterVertex& provoking);
+    // Queues a line, the stipple counter at its start given (drawLine's), and a point; drawn in order
+    // with the triangles.
+    void addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+                 int stippleCounter);
+    void addPoint(const RasterVertex& v);
     // Queues a clear of the target's buffers, in order with the triangles: each group clears its own
     // rows, so the clear runs on the workers too and overlaps the caller's next vertices.
     void addClear(const ClearRequest& request);
@@ -112,6 +118,9 @@ class TriangleQueue {
     static constexpr size_t kMaxChunksInFlight = 32; // bounds the queue's memory
 
     Chunk& chunkForNextTriangle();
+    // Copies the vertices into the current chunk and queues them as one item of `kind` covering rows
+    // [yMin, yMax] (give or take two).
+    void addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin, float yMax);
     void submitCurrentChunk();
     uint64_t groupMaskOf(float yMin, float yMax) const;
     void drawChunk(const Chunk& chunk, int group) const;

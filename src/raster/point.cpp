@@ -38,7 +38,8 @@ int64_t firstPixel(int64_t snapped, int64_t width) {
 
 } // namespace
 
-void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v) {
+void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v,
+               const RowSubset& rows) {
     if (!isUsableCoordinate(v.x) || !isUsableCoordinate(v.y)) return;
     if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return;
     const int64_t snappedX = int64_t(std::round(v.x * float(kSubpixelOne)));       // half away from zero
@@ -52,6 +53,7 @@ void drawPoint(const RasterState& state, const FramebufferView& fb, const Raster
     fragment.depth24 = depthToUnorm24(v.z);
     fragment.varyings = v.varyings;
     for (int64_t y = yBegin; y < yEnd; ++y) {
+        if (!rows.owns(int(y))) continue;
         for (int64_t x = xBegin; x < xEnd; ++x) {
             fragment.x = int(x);
             fragment.y = int(y);

@@ -180,6 +180,7 @@ struct RowSubset {
             y = bandEnd;
         }
     }
+    bool owns(int y) const { return workerCount == 1 || ((y >> bandShift) % workerCount) == worker; }
     // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
     bool intersects(int y0, int y1) const {
         if (workerCount == 1) return y0 < y1;
@@ -201,15 +202,20 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
                   const RowSubset& rows = {});
 
-// One-pixel-wide line and one-pixel point (full line/point rules come later).
+// A line of state.lineWidth (line.cpp) and a point of state.pointSize (point.cpp), writing only the
+// rows of `rows`.
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
               const RasterVertex& v1, const RasterVertex& provoking);
 // The same, continuing the line stipple (GL 1.5 section 3.4.2) from *stippleCounter and advancing
-// it, as along a line strip or loop; the caller sets it to 0 where GL resets the pattern
-// (line_stipple.cpp). The overload above starts every line at 0.
+// it by lineStippleAdvance, as along a line strip or loop; the caller sets it to 0 where GL resets
+// the pattern (line_stipple.cpp). The overload above starts every line at 0.
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-              const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter);
-void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v);
+              const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter,
+              const RowSubset& rows = {});
+// How far drawLine moves the stipple counter for this line (0 without stipple).
+int lineStippleAdvance(const RasterState& state, const RasterVertex& v0, const RasterVertex& v1);
+void drawPoint(const RasterState& state, const FramebufferView& fb, const RasterVertex& v,
+               const RowSubset& rows = {});
 
 // glClear's work on one buffer, restricted to the scissor rectangle when state.scissorTest is set, and
 // to the rows of `rows`. clearColor honours state.colorWrite; clearDepth/clearStencil take the masks GL

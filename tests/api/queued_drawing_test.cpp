@@ -174,8 +174,9 @@ TEST_F(QueuedDrawingTest, DestroyingTheContextWithQueuedTrianglesIsSafe) {
 }
 
 // Random triangles with the state changed at random between draws (blending, depth function, masks,
-// scissor, shading, polygon offset, stipple), and now and then a glClear of random buffers under the
-// scissor and masks of the moment (queued like the triangles). The queue copies each draw's state, or shares
+// scissor, shading, polygon offset, stipple), with lines (wide, stippled, in strips) and points (large)
+// among them, and now and then a glClear of random buffers under the scissor and masks of the moment
+// (all queued like the triangles). The queue copies each draw's state, or shares
 // the previous copy when the state is unchanged; with a glFlush after every draw nothing is shared or queued
 // across draws. Both ways, on one thread and on three, must give the same bytes.
 std::vector<uint8_t> drawRandomScene(const char* threads, bool flushEveryDraw) {
@@ -217,7 +218,13 @@ std::vector<uint8_t> drawRandomScene(const char* threads, bool flushEveryDraw) {
             glClear((coin() ? GL_COLOR_BUFFER_BIT : 0) | (coin() ? GL_DEPTH_BUFFER_BIT : 0) |
                     GL_STENCIL_BUFFER_BIT);
         }
-        glBegin(GL_TRIANGLES);
+        if (coin()) (coin() ? glEnable : glDisable)(GL_LINE_STIPPLE);
+        if (coin()) glLineStipple(1 + int(random() % 3), GLushort(random()));
+        if (coin()) glLineWidth(uniform(1, 6));
+        if (coin()) glPointSize(uniform(1, 9));
+        const GLenum primitives[] = {GL_TRIANGLES, GL_TRIANGLES,  GL_TRIANGLES,
+                                     GL_LINES,     GL_LINE_STRIP, GL_POINTS};
+        glBegin(primitives[random() % 6]);
         for (int vertex = 0; vertex < 3 * 4; ++vertex) {
             glColor4f(uniform(0, 1), uniform(0, 1), uniform(0, 1), uniform(0, 1));
             glVertex3f(uniform(-10, kSide + 10), uniform(-10, kSide + 10), uniform(-1, 1));
