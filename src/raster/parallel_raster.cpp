@@ -156,12 +156,19 @@ float* appendVertex(const RasterVertex& vertex, int floatsPerVertex, bool stream
     return out + floatsPerVertex;
 }
 
+// Four floats at a time (floatsPerVertex is a multiple of 4): a few vectors, where a call to memmove
+// for 16 or 32 bytes cost more than the copy (2-4 % of a lit frame).
 const float* readVertex(const float* in, int floatsPerVertex, RasterVertex* vertex) {
     vertex->x = in[0];
     vertex->y = in[1];
     vertex->z = in[2];
     vertex->invW = in[3];
+#if defined(__SSE2__)
+    for (int i = 0; i + 4 < floatsPerVertex; i += 4)
+        _mm_storeu_ps(vertex->varyings + i, _mm_load_ps(in + 4 + i));
+#else
     std::copy_n(in + 4, floatsPerVertex - 4, vertex->varyings);
+#endif
     return in + floatsPerVertex;
 }
 
@@ -290,17 +297,33 @@ void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, 
     const bool streaming = !threads_.empty();
     for (int k = 0; k < count; ++k)
         out = appendVertex(*vertices[k], target.floatsPerVertex, streaming, out);
-    chunk.floatCount = size_t(out - chunk.vertexFloats.get());
-    storeItem({uint32_t(chunk.targetCount - 1) | kind, uint32_t(first), groupMaskOf(yMin, yMax)}, streaming,
-              &chunk.items[chunk.itemCount++]);
+    endItem(chunk, kind, first, out, yMin, yMax);
+}
+
+void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin,
+                            float yMax) {
+    chunk.floatCount = size_t(end - chunk.vertexFloats.get());
+    storeItem({uint32_t(chunk.targetCount - 1) | kind, uint32_t(firstFloat), groupMaskOf(yMin, yMax)},
+              !threads_.empty(), &chunk.items[chunk.itemCount++]);
     if (chunk.full()) submitCurrentChunk();
 }
 
+// The hot path, written out for three or four vertices (a loop over vertex pointers cost lit_spheres
+// 200k 1.2 % more instructions).
 void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                         const RasterVertex& provoking) {
-    const RasterVertex* vertices[4] = {&v0, &v1, &v2, &provoking};
-    const float yMin = std::min({v0.y, v1.y, v2.y}), yMax = std::max({v0.y, v1.y, v2.y});
-    addItem(Chunk::kTriangleItem, vertices, targetState_->flatShading ? 4 : 3, yMin, yMax);
+    if (groupNextSequence_.empty()) startThreads(1);
+    Chunk& chunk = chunkForNextTriangle();
+    const Target& target = chunk.targets[chunk.targetCount - 1];
+    const size_t first = chunk.floatCount;
+    float* out = chunk.vertexFloats.get() + first;
+    const bool streaming = !threads_.empty();
+    out = appendVertex(v0, target.floatsPerVertex, streaming, out);
+    out = appendVertex(v1, target.floatsPerVertex, streaming, out);
+    out = appendVertex(v2, target.floatsPerVertex, streaming, out);
+    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, streaming, out);
+    endItem(chunk, Chunk::kTriangleItem, first, out, std::min({v0.y, v1.y, v2.y}),
+            std::max({v0.y, v1.y, v2.y}));
 }
 
 void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
