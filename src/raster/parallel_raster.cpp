@@ -102,8 +102,8 @@ struct TriangleQueue::Chunk {
     std::vector<ClearRequest> clears;
     int groupsLeft = 0; // groups yet to draw it; guarded by the queue's mutex
 
-    // What an item is, in the top bits of Item::target. A line's vertices are followed by four floats
-    // holding its stipple counter's bits.
+    // What an item is, in the top bits of Item::target. A line's third vertex slot carries its stipple
+    // counter's bits in x (the provoking vertex, when flat shading wants one, is the fourth).
     static constexpr uint32_t kTriangleItem = 0, kLineItem = 1u << 30, kPointItem = 2u << 30,
                               kClearItem = 3u << 30, kKindBits = 3u << 30;
 
@@ -287,17 +287,20 @@ uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
     return mask;
 }
 
-void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin,
-                            float yMax) {
+TriangleQueue::ItemStart TriangleQueue::beginItem() {
     if (groupNextSequence_.empty()) startThreads(1);
     Chunk& chunk = chunkForNextTriangle();
     const Target& target = chunk.targets[chunk.targetCount - 1];
-    const size_t first = chunk.floatCount;
-    float* out = chunk.vertexFloats.get() + first;
-    const bool streaming = !threads_.empty();
+    return {chunk, target.floatsPerVertex, target.flat, chunk.floatCount, !threads_.empty()};
+}
+
+void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin,
+                            float yMax) {
+    const ItemStart start = beginItem();
+    float* out = start.chunk.vertexFloats.get() + start.firstFloat;
     for (int k = 0; k < count; ++k)
-        out = appendVertex(*vertices[k], target.floatsPerVertex, streaming, out);
-    endItem(chunk, kind, first, out, yMin, yMax);
+        out = appendVertex(*vertices[k], start.floatsPerVertex, start.streaming, out);
+    endItem(start.chunk, kind, start.firstFloat, out, yMin, yMax);
 }
 
 void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin,
@@ -312,23 +315,19 @@ void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, cons
 // 200k 1.2 % more instructions).
 void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                         const RasterVertex& provoking) {
-    if (groupNextSequence_.empty()) startThreads(1);
-    Chunk& chunk = chunkForNextTriangle();
-    const Target& target = chunk.targets[chunk.targetCount - 1];
-    const size_t first = chunk.floatCount;
-    float* out = chunk.vertexFloats.get() + first;
-    const bool streaming = !threads_.empty();
-    out = appendVertex(v0, target.floatsPerVertex, streaming, out);
-    out = appendVertex(v1, target.floatsPerVertex, streaming, out);
-    out = appendVertex(v2, target.floatsPerVertex, streaming, out);
-    if (target.flat) out = appendVertex(provoking, target.floatsPerVertex, streaming, out);
-    endItem(chunk, Chunk::kTriangleItem, first, out, std::min({v0.y, v1.y, v2.y}),
+    const ItemStart start = beginItem();
+    float* out = start.chunk.vertexFloats.get() + start.firstFloat;
+    out = appendVertex(v0, start.floatsPerVertex, start.streaming, out);
+    out = appendVertex(v1, start.floatsPerVertex, start.streaming, out);
+    out = appendVertex(v2, start.floatsPerVertex, start.streaming, out);
+    if (start.flat) out = appendVertex(provoking, start.floatsPerVertex, start.streaming, out);
+    endItem(start.chunk, Chunk::kTriangleItem, start.firstFloat, out, std::min({v0.y, v1.y, v2.y}),
             std::max({v0.y, v1.y, v2.y}));
 }
 
 void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
                             int stippleCounter) {
-    // The counter rides in the x of a fourth vertex.
+    // The counter rides in the x of the third vertex slot.
     RasterVertex counter{};
     std::memcpy(&counter.x, &stippleCounter, sizeof(float));
     const RasterVertex* vertices[4] = {&v0, &v1, &counter, &provoking};

@@ -118,6 +118,16 @@ class TriangleQueue {
     static constexpr size_t kMaxChunksInFlight = 32; // bounds the queue's memory
 
     Chunk& chunkForNextTriangle();
+    // The current chunk (with room for one more item), its target's vertex layout, and where the next
+    // item's vertices go.
+    struct ItemStart {
+        Chunk& chunk;
+        int floatsPerVertex;
+        bool flat; // a provoking vertex follows
+        size_t firstFloat;
+        bool streaming; // non-temporal stores (worker threads read the chunk)
+    };
+    ItemStart beginItem();
     // Copies the vertices into the current chunk and queues them as one item of `kind` covering rows
     // [yMin, yMax] (give or take two).
     void addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin, float yMax);
