@@ -1,13 +1,15 @@
 // The accuracy modes GL's hints choose (src/context/validate.cpp): GL_FASTEST on
 // GL_PERSPECTIVE_CORRECTION_HINT interpolates screen-linearly, on GL_PHONG_HINT_WIN lights per vertex,
 // on GL_FOG_HINT fogs per vertex. Each must give the default's pixels where the two agree in exact
-// arithmetic, and differ where they do not.
+// arithmetic, and differ where they do not. Last, the reference mode of SWGL_ACCURACY.
 
 #include "gl_context_fixture.h"
 
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 #include <vector>
 
@@ -142,3 +144,51 @@ TEST_F(AccuracyHintsTest, FastestFogIsPerVertex) {
 
 } // namespace
 } // namespace swgl::test
+
+// SWGL_ACCURACY=reference (read when the context is made) applies modelview and projection in double.
+// Points at object x = 10^7 + k seen through a translation by -10^7 and a projection whose scale is not a
+// power of two: exactly, point k lands at window x = k + 0.5, the middle of pixel column k. The float
+// product matrix rounds its entries near 10^7 / 30 and its sums near 3 * 10^5, half a pixel or more;
+// the reference rounds only the final position, so every point lights its own column.
+std::vector<int> columnsLitByFarPoints(const char* accuracy) {
+    if (accuracy) setenv("SWGL_ACCURACY", accuracy, 1);
+    constexpr int kColumns = 60;
+    std::vector<uint8_t> pixels(kColumns * 4 * 4);
+    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    EXPECT_TRUE(OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, kColumns, 4));
+    unsetenv("SWGL_ACCURACY");
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(-0.5, kColumns - 0.5, 0, 4, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(-1.0e7f, 0, 0);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    std::vector<int> litColumns;
+    for (int k = 0; k < kColumns; ++k) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(GL_POINTS);
+        glVertex2f(1.0e7f + float(k), 2.5f);
+        glEnd();
+        std::vector<uint8_t> row(kColumns * 4);
+        glReadPixels(0, 2, kColumns, 1, GL_RGBA, GL_UNSIGNED_BYTE, row.data());
+        int lit = -1;
+        for (int x = 0; x < kColumns; ++x)
+            if (row[x * 4] != 0) lit = x;
+        litColumns.push_back(lit);
+    }
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context);
+    return litColumns;
+}
+
+TEST(ReferenceAccuracy, FarPointsLandOnTheirExactPixelsOnlyInTheReferenceMode) {
+    const std::vector<int> reference = columnsLitByFarPoints("reference");
+    const std::vector<int> usual = columnsLitByFarPoints(nullptr);
+    int usualMisplaced = 0;
+    for (int k = 0; k < int(reference.size()); ++k) {
+        EXPECT_EQ(reference[k], k) << "point " << k;
+        usualMisplaced += usual[k] != k;
+    }
+    std::printf("[far points] the float path misplaces %d of %zu\n", usualMisplaced, usual.size());
+    EXPECT_GT(usualMisplaced, 0); // the float path's error is what the reference mode removes
+}
