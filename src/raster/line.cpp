@@ -204,6 +204,9 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
     float interpolated[kMaxVaryings];
     Fragment fragment;
     fragment.varyings = state.flatShading ? provoking.varyings : interpolated;
+    // Hidden fragments skip interpolation when the order of operations allows it (as triangles do).
+    const bool earlyDepth = earlyDepthTest(state, fb);
+    fragment.depthTestPassed = earlyDepth;
     for (int64_t rowDown = rowDown0; rowDown < rowDown1; ++rowDown) {
         if (!rows.owns(int(fb.height - 1 - rowDown))) continue;
         int64_t spanX0 = x0, spanX1 = x1;
@@ -215,6 +218,7 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
             const float centre = xMajor ? float(px) + 0.5f : float(fragment.y) + 0.5f;
             const float t = std::clamp((centre - majorStart) / majorDelta, 0.0f, 1.0f);
             fragment.depth24 = depthToUnorm24(v0.z + (v1.z - v0.z) * t);
+            if (earlyDepth && !depthTestPasses(state, fb, fragment.x, fragment.y, fragment.depth24)) continue;
             if (!state.flatShading) interpolateLine(state, v0, v1, t, count, interpolated);
             writeFragment(state, fb, fragment);
         }
