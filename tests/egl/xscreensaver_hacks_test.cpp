@@ -45,7 +45,10 @@ struct HackRun {
 };
 
 // Starts the hack in a window smaller than the screen (XGetImage needs it all on screen), captures
-// its window after `seconds`, then stops it.
+// its window after `seconds`, then stops it. A capture of fewer than kDrawnColours colours is taken
+// again a second later, up to two more times: under a loaded test run (piglit beside it, LD_DEBUG
+// output) a hack has been seen to show its first frame later than three seconds in.
+constexpr size_t kDrawnColours = 9;
 HackRun runHack(const std::string& hack, double seconds) {
     swgl::test::XvfbServer server(640, 480);
     HackRun run;
@@ -56,10 +59,13 @@ HackRun runHack(const std::string& hack, double seconds) {
     Display* display = XOpenDisplay(server.display().c_str());
     if (display) {
         std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-        if (Window window = hackWindow(display); window != None) {
-            const std::vector<uint32_t> pixels =
-                swgl::test::captureWindow(display, window, &run.width, &run.height);
-            run.distinctColours = std::set<uint32_t>(pixels.begin(), pixels.end()).size();
+        for (int capture = 0; capture < 3 && run.distinctColours < kDrawnColours; ++capture) {
+            if (capture > 0) std::this_thread::sleep_for(std::chrono::seconds(1));
+            if (Window window = hackWindow(display); window != None) {
+                const std::vector<uint32_t> pixels =
+                    swgl::test::captureWindow(display, window, &run.width, &run.height);
+                run.distinctColours = std::set<uint32_t>(pixels.begin(), pixels.end()).size();
+            }
         }
         XCloseDisplay(display);
     }
@@ -83,7 +89,7 @@ TEST_P(XscreensaverHack, RunsOnOursAndDraws) {
         << hack << " status " << run.status << "\n"
         << run.log.substr(run.log.size() > 4000 ? run.log.size() - 4000 : 0);
     EXPECT_EQ(run.width, 320);
-    EXPECT_GT(run.distinctColours, 8u) << hack << " window is blank";
+    EXPECT_GE(run.distinctColours, kDrawnColours) << hack << " window is blank";
     std::printf("%s: %zu distinct colours in its %dx%d window\n", hack.c_str(), run.distinctColours,
                 run.width, run.height);
 }
