@@ -43,15 +43,8 @@ void storeVec3(float* varyings, const Vec3& value) {
     varyings[2] = value.z;
 }
 
-// The vertex stage's arithmetic in Real: float, or double in the reference accuracy mode, where the
+// The vertex stage's arithmetic is in Real: float, or double in the reference accuracy mode, where the
 // matrices (GL state, float as in Mesa) are applied in double and results rounded to float once.
-template <class Real> Vector4<Real> transformed(const Mat4& matrix, const Vector4<Real>& v) {
-    if constexpr (std::is_same_v<Real, double>)
-        return matrix.transformInDouble(v);
-    else
-        return matrix.transform(v);
-}
-
 template <class Real>
 const lighting::BasicPreparedLighting<Real>& preparedFor(const VertexLighting& lighting) {
     if constexpr (std::is_same_v<Real, double>)
@@ -64,7 +57,7 @@ const lighting::BasicPreparedLighting<Real>& preparedFor(const VertexLighting& l
 // GL_NORMALIZE or else GL_RESCALE_NORMAL.
 template <class Real> Vector3<Real> eyeNormalOf(const VertexLighting& lighting, const Vec3& objectNormal) {
     const Vector4<Real> transformedNormal =
-        transformed(lighting.normalMatrix, Vector4<Real>{objectNormal.x, objectNormal.y, objectNormal.z, 0});
+        lighting.normalMatrix.transformIn(Vector4<Real>{objectNormal.x, objectNormal.y, objectNormal.z, 0});
     Vector3<Real> normal{transformedNormal.x, transformedNormal.y, transformedNormal.z};
     if (lighting.normalize) return normalize(normal);
     if (lighting.rescaleNormal) return normal * Real(lighting.rescaleFactor);
@@ -114,8 +107,8 @@ template <class Real>
 void positionVertex(const PipelineState& state, const Vec4& objectPos, bool needEyePos, ClipVertex& vertex,
                     Vector3<Real>& eyePos) {
     if constexpr (std::is_same_v<Real, double>) {
-        const Vector4<double> eye = state.modelview.transformInDouble(convertVector<double>(objectPos));
-        vertex.clipPos = convertVector<float>(state.projection.transformInDouble(eye));
+        const Vector4<double> eye = state.modelview.transformIn(convertVector<double>(objectPos));
+        vertex.clipPos = convertVector<float>(state.projection.transformIn(eye));
         vertex.eyePos = convertVector<float>(eye);
         eyePos = toVec3(eye);
     } else {

@@ -21,19 +21,15 @@ struct Mat4 {
     static Mat4 ortho(double left, double right, double bottom, double top, double zNear, double zFar);
 
     float at(int row, int col) const { return m[col * 4 + row]; }
-    // M * v, each row summed left to right (column 0 first). Inline: the vertex stage's inner loop.
-    Vec4 transform(const Vec4& v) const {
-        auto row = [&](int r) { return at(r, 0) * v.x + at(r, 1) * v.y + at(r, 2) * v.z + at(r, 3) * v.w; };
-        return {row(0), row(1), row(2), row(3)};
-    }
-    // The same product in double, for the reference accuracy mode.
-    Vector4<double> transformInDouble(const Vector4<double>& v) const {
+    // M * v in Real (float for the pipeline, double for the reference accuracy mode), each row summed
+    // left to right (column 0 first). Inline: the vertex stage's inner loop.
+    template <class Real> Vector4<Real> transformIn(const Vector4<Real>& v) const {
         auto row = [&](int r) {
-            return double(at(r, 0)) * v.x + double(at(r, 1)) * v.y + double(at(r, 2)) * v.z +
-                   double(at(r, 3)) * v.w;
+            return Real(at(r, 0)) * v.x + Real(at(r, 1)) * v.y + Real(at(r, 2)) * v.z + Real(at(r, 3)) * v.w;
         };
         return {row(0), row(1), row(2), row(3)};
     }
+    Vec4 transform(const Vec4& v) const { return transformIn<float>(v); }
     // v^T * M: transforms a plane (or a normal, with w = 0) given the inverse of the point transform, as
     // glClipPlane (GL 1.5 section 2.12) and the normal transform (section 2.11.3) do. Each component
     // sums v.x*M(0,c) + v.y*M(1,c) + v.z*M(2,c) + v.w*M(3,c), Mesa's _mesa_transform_vector order.
