@@ -344,8 +344,7 @@ void TriangleQueue::addPoint(const RasterVertex& v) {
 }
 
 void TriangleQueue::addClear(const ClearRequest& request) {
-    if (groupNextSequence_.empty()) startThreads(1);
-    Chunk& chunk = chunkForNextTriangle();
+    Chunk& chunk = beginItem().chunk;
     const uint32_t target = uint32_t(chunk.targetCount - 1) | Chunk::kClearItem;
     chunk.items[chunk.itemCount++] = {target, uint32_t(chunk.clears.size()), ~uint64_t(0)}; // every group
     chunk.clears.push_back(request);
