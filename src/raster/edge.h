@@ -8,9 +8,11 @@
 // edges with dcdx < 0 or (dcdx == 0 and dcdy < 0), which after the y flip is "left or bottom" here.
 
 #include "raster/fixed_point.h"
+#include "raster/fragment_ops.h"
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 
 namespace swgl::raster {
 
@@ -61,6 +63,49 @@ inline void clipSpanToEdge(int64_t rowValue, int64_t stepX, int64_t* x0, int64_t
     } else {
         *x1 = std::min(*x1, floorDiv(rowValue, -stepX) + 1);
     }
+}
+
+// Twice the signed area of the snapped triangle: > 0 counter-clockwise (y up).
+inline int64_t snappedArea(SnappedPoint p0, SnappedPoint p1, SnappedPoint p2) {
+    return (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
+}
+
+// Pixels whose centres lie inside the snapped bounding box, clipped to the scissor bounds.
+inline PixelBounds coverageBounds(const SnappedPoint p[3], const PixelBounds& clip) {
+    const int64_t minX = std::min({p[0].x, p[1].x, p[2].x}), maxX = std::max({p[0].x, p[1].x, p[2].x});
+    const int64_t minY = std::min({p[0].y, p[1].y, p[2].y}), maxY = std::max({p[0].y, p[1].y, p[2].y});
+    PixelBounds b;
+    b.x0 = int(std::max<int64_t>(clip.x0, -floorDiv(-minX, kSubpixelOne)));
+    b.y0 = int(std::max<int64_t>(clip.y0, -floorDiv(-minY, kSubpixelOne)));
+    b.x1 = int(std::min<int64_t>(clip.x1, floorDiv(maxX, kSubpixelOne) + 1));
+    b.y1 = int(std::min<int64_t>(clip.y1, floorDiv(maxY, kSubpixelOne) + 1));
+    return b;
+}
+
+// A small triangle's three edge functions relative to the lower-left pixel of its bounding box, when
+// every value over the box and eight pixels either side of it fits in 32 bits.
+struct SmallTriangleEdges {
+    int32_t atOrigin[3], stepX[3], stepY[3];
+};
+
+// The edges as 32-bit values relative to the box's lower-left pixel, when every value over the box and
+// eight pixels either side fits (small triangles, the common case): then rows need no division
+// (shadeSmallTriangleEightWide).
+inline bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds,
+                                 SmallTriangleEdges* out) {
+    constexpr int64_t kLimit = INT32_MAX;
+    const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
+    if (width > 1024 || height > 1024) return false; // keeps the products below far from overflow
+    for (int e = 0; e < 3; ++e) {
+        const int64_t atOrigin = edges[e].c + edges[e].stepX * bounds.x0 + edges[e].stepY * bounds.y0;
+        const int64_t reach =
+            std::abs(atOrigin) + std::abs(edges[e].stepX) * width + std::abs(edges[e].stepY) * height;
+        if (reach > kLimit) return false;
+        out->atOrigin[e] = int32_t(atOrigin);
+        out->stepX[e] = int32_t(edges[e].stepX);
+        out->stepY[e] = int32_t(edges[e].stepY);
+    }
+    return true;
 }
 
 } // namespace swgl::raster

@@ -1,5 +1,7 @@
 #include "raster/parallel_raster.h"
 
+#include "raster/simple_span.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -80,6 +82,7 @@ struct TriangleQueue::Target {
     std::vector<unsigned char> shadingBlock; // state.shading.lighting points here when not empty
     int floatsPerVertex = 4; // x, y, z, 1/w, the varyings the rasterizer reads, padding to a multiple of 4
     bool flat = false;       // a fourth vertex, the provoking one, follows each triangle
+    SimpleTriangleTarget simple; // its triangles' fast path, when usable
 };
 
 // Up to kTrianglesPerChunk triangles with their targets; the unit handed to the workers. The storage
@@ -269,6 +272,7 @@ TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
     if (!target.shadingBlock.empty()) target.state.shading.lighting = target.shadingBlock.data();
     target.floatsPerVertex = 4 + (triangleVaryingCount(target.state) + 3) / 4 * 4;
     target.flat = target.state.flatShading;
+    target.simple = simpleTriangleTargetOf(target.state, target.fb);
     targetCopied_ = true;
     return chunk;
 }
@@ -393,6 +397,11 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
             continue;
         }
         const float* in = chunk.vertexFloats.get() + item.firstFloat;
+        if (kind == Chunk::kTriangleItem && target.simple.usable) {
+            const int stride = target.floatsPerVertex;
+            const float* const corner[3] = {in, in + stride, in + 2 * stride};
+            if (drawSimpleTriangleEightWide(target.simple, corner, in + 3 * stride, rows)) continue;
+        }
         const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
         for (int k = 0; k < count; ++k)
             in = readVertex(in, target.floatsPerVertex, &corners[k]);

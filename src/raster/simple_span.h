@@ -5,6 +5,7 @@
 // to nearest even), so the pixels are identical whichever path runs. SWGL_SIMD=sse2 in the
 // environment keeps a CPU with AVX2 on the SSE2 path (to compare them, in tests and benchmarks).
 
+#include "raster/edge.h"
 #include "raster/fragment_ops.h"
 #include "raster/plane.h"
 #include "raster/raster.h"
@@ -35,12 +36,6 @@ int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1);
 
-// A small triangle's three edge functions (edge.h) relative to the lower-left pixel of its bounding
-// box, when every value over the box and eight pixels either side of it fits in 32 bits.
-struct SmallTriangleEdges {
-    int32_t atOrigin[3], stepX[3], stepY[3];
-};
-
 // Whether the eight-wide AVX2 code runs here (shadeSimpleSpanWide, shadeSmallTriangleEightWide): the
 // CPU has AVX2 and SWGL_SIMD does not say sse2.
 bool hasEightWidePath();
@@ -49,5 +44,31 @@ bool hasEightWidePath();
 // division). `span` refers to row 0 of the buffers. Returns false, doing nothing, without AVX2.
 bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
                                  const PixelBounds& box, const RowSubset& rows);
+
+// What the simple path needs of a queued target (parallel_raster.h), decided once per target rather
+// than per triangle: whether its triangles can take drawSimpleTriangleEightWide, and the state that
+// reads.
+struct SimpleTriangleTarget {
+    bool usable = false; // the simple fragment path on the eight-wide code, the colour in varyings 0..3
+    PixelBounds clip;    // scissorBounds
+    uint8_t* color = nullptr;
+    uint32_t* depth = nullptr; // null: no depth test
+    int rowWidth = 0;
+    CompareFunc depthFunc = CompareFunc::Always;
+    bool depthWrite = false;
+    bool perspectiveCorrect = false;
+    bool flat = false;
+    bool offsetFill = false;
+    float offsetFactor = 0.0f, offsetUnits = 0.0f;
+};
+
+SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const FramebufferView& fb);
+
+// drawTriangle for a usable target, reading the queue's vertex layout (x, y, z, 1/w, then the
+// varyings) straight from `corner` (and the flat colour from `provoking`): the same pixels, with the
+// three plane equations' setup done eight attributes at a time. Returns false, having drawn nothing,
+// for a triangle too large for shadeSmallTriangleEightWide, which drawTriangle then draws.
+bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
+                                 const float* provoking, const RowSubset& rows);
 
 } // namespace swgl::raster

@@ -8,8 +8,11 @@
 #include "raster/simple_span.h"
 
 #include "raster/fixed_point.h"
+#include "raster/polygon_offset.h"
 
+#include <cstring>
 #include <type_traits>
+#include <utility>
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -233,6 +236,103 @@ void shadeSmallTriangle(const SimpleSpan& span, const SmallTriangleEdges& edges,
     });
 }
 
+// The depth, 1/w and colour planes of one triangle, as setupAttributes and simpleSpanOf make them
+// (triangle.cpp), computed eight attributes at a time: lane k of a vertex is its queued float k
+// (x, y, z, 1/w, R, G, B, A), so lane 2 becomes the depth plane, 3 the 1/w plane, 4..7 the colour
+// planes. Each lane does makePlane's arithmetic in makePlane's order, so the planes are the same bits.
+struct SimpleTrianglePlanes {
+    Plane depth, invW, color[4];
+    bool perspective;
+};
+
+SimpleTrianglePlanes simpleTrianglePlanes(const SimpleTriangleTarget& target, const float* a, const float* b,
+                                          const float* c, float depthOffset) {
+    SimpleTrianglePlanes planes;
+    planes.perspective =
+        target.perspectiveCorrect && !target.flat && !(a[3] == 1.0f && b[3] == 1.0f && c[3] == 1.0f);
+    // Polygon offset goes to the z lane only (blending keeps a -0 elsewhere as it is).
+    const __m256 offset = _mm256_set1_ps(depthOffset);
+    auto cornerOf = [&](const float* vertex) {
+        __m256 values = _mm256_loadu_ps(vertex);
+        if (target.offsetFill) values = _mm256_blend_ps(values, _mm256_add_ps(values, offset), 0x04);
+        // Perspective-correct: the colour planes are those of colour / w.
+        if (planes.perspective)
+            values = _mm256_blend_ps(values, _mm256_mul_ps(values, _mm256_set1_ps(vertex[3])), 0xF0);
+        return values;
+    };
+    const __m256 cornerA = cornerOf(a), cornerB = cornerOf(b), cornerC = cornerOf(c);
+    const float dx01 = a[0] - b[0], dy01 = a[1] - b[1];
+    const float dx20 = c[0] - a[0], dy20 = c[1] - a[1];
+    const float invArea = 1.0f / (dx01 * dy20 - dx20 * dy01);
+    const __m256 da01 = _mm256_sub_ps(cornerA, cornerB);
+    const __m256 da20 = _mm256_sub_ps(cornerC, cornerA);
+    const __m256 dadx = _mm256_mul_ps(
+        _mm256_sub_ps(_mm256_mul_ps(da01, _mm256_set1_ps(dy20)), _mm256_mul_ps(_mm256_set1_ps(dy01), da20)),
+        _mm256_set1_ps(invArea));
+    const __m256 dady = _mm256_mul_ps(
+        _mm256_sub_ps(_mm256_mul_ps(da20, _mm256_set1_ps(dx01)), _mm256_mul_ps(_mm256_set1_ps(dx20), da01)),
+        _mm256_set1_ps(invArea));
+    const __m256 atOrigin =
+        _mm256_sub_ps(cornerA, _mm256_add_ps(_mm256_mul_ps(dadx, _mm256_set1_ps(a[0] - 0.5f)),
+                                             _mm256_mul_ps(dady, _mm256_set1_ps(a[1] - 0.5f))));
+    alignas(32) float origins[8], stepsX[8], stepsY[8];
+    _mm256_store_ps(origins, atOrigin);
+    _mm256_store_ps(stepsX, dadx);
+    _mm256_store_ps(stepsY, dady);
+    planes.depth = Plane{origins[2], stepsX[2], stepsY[2]};
+    planes.invW = Plane{origins[3], stepsX[3], stepsY[3]};
+    for (int i = 0; i < 4; ++i)
+        planes.color[i] = Plane{origins[4 + i], stepsX[4 + i], stepsY[4 + i]};
+    return planes;
+}
+
+// The window z offset of polygon offset, from the queued vertices (only x, y and z are read).
+float depthOffsetOf(const SimpleTriangleTarget& target, const float* const corner[3]) {
+    RasterVertex vertices[3];
+    for (int k = 0; k < 3; ++k) {
+        vertices[k].x = corner[k][0];
+        vertices[k].y = corner[k][1];
+        vertices[k].z = corner[k][2];
+    }
+    return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
+}
+
+// drawTriangle's steps for a simple target, in its order (triangle.cpp), with the same rejections.
+template <CompareFunc DepthFunc>
+bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const corner[3],
+                        const float* provoking, const RowSubset& rows) {
+    SnappedPoint p[3];
+    for (int k = 0; k < 3; ++k)
+        if (!snapPoint(corner[k][0], corner[k][1], &p[k])) return true; // dropped, as drawTriangle does
+    const int64_t area = snappedArea(p[0], p[1], p[2]);
+    if (area == 0) return true;
+    const PixelBounds bounds = coverageBounds(p, target.clip);
+    if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return true;
+    const bool counterClockwise = area > 0;
+    if (!counterClockwise) std::swap(p[1], p[2]);
+    const EdgeFunction edges[3] = {makeEdge(p[0], p[1]), makeEdge(p[1], p[2]), makeEdge(p[2], p[0])};
+    SmallTriangleEdges small;
+    if (!toSmallTriangleEdges(edges, bounds, &small)) return false;
+
+    const float depthOffset = target.offsetFill ? depthOffsetOf(target, corner) : 0.0f;
+    // drawTriangle sets a counter-clockwise triangle up from (v1, v0, v2), as llvmpipe does.
+    const SimpleTrianglePlanes planes =
+        counterClockwise ? simpleTrianglePlanes(target, corner[1], corner[0], corner[2], depthOffset)
+                         : simpleTrianglePlanes(target, corner[0], corner[1], corner[2], depthOffset);
+    uint32_t flatColor = 0;
+    if (target.flat) {
+        uint8_t channels[4];
+        for (int c = 0; c < 4; ++c)
+            channels[c] = floatToUnorm8(provoking[4 + c]);
+        std::memcpy(&flatColor, channels, 4);
+    }
+    const SimpleSpan span{&planes.depth,      &planes.invW, planes.color,     target.flat,
+                          planes.perspective, flatColor,    target.color,     target.depth,
+                          target.rowWidth,    DepthFunc,    target.depthWrite};
+    shadeSmallTriangle<DepthFunc>(span, small, bounds, rows);
+    return true;
+}
+
 } // namespace
 
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
@@ -247,6 +347,13 @@ bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdge
     return true;
 }
 
+bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
+                                 const float* provoking, const RowSubset& rows) {
+    return withDepthFunc(target.depthFunc, [&](auto func) {
+        return drawSimpleTriangle<decltype(func)::value>(target, corner, provoking, rows);
+    });
+}
+
 #else
 
 int shadeSimpleSpanEightWide(const SimpleSpan&, int, int x0, int) {
@@ -254,6 +361,11 @@ int shadeSimpleSpanEightWide(const SimpleSpan&, int, int x0, int) {
 }
 
 bool shadeSmallTriangleEightWide(const SimpleSpan&, const SmallTriangleEdges&, const PixelBounds&,
+                                 const RowSubset&) {
+    return false;
+}
+
+bool drawSimpleTriangleEightWide(const SimpleTriangleTarget&, const float* const[3], const float*,
                                  const RowSubset&) {
     return false;
 }

@@ -20,10 +20,6 @@ namespace swgl::raster {
 
 namespace {
 
-int64_t areaOf(SnappedPoint p0, SnappedPoint p1, SnappedPoint p2) {
-    return (p1.x - p0.x) * (p2.y - p0.y) - (p2.x - p0.x) * (p1.y - p0.y);
-}
-
 // Everything interpolated over one triangle.
 struct TriangleSetup {
     Plane depth;
@@ -147,25 +143,6 @@ void shadeSimpleSpan(const RasterState& state, const TriangleSetup& setup, const
     }
 }
 
-// The edges of a triangle as 32-bit values relative to its bounding box's lower-left pixel, when
-// every value over the box and eight pixels either side fits (small triangles, the common case):
-// then rows need no division (shadeSmallTriangleEightWide).
-bool toSmallTriangleEdges(const EdgeFunction edges[3], const PixelBounds& bounds, SmallTriangleEdges* out) {
-    constexpr int64_t kLimit = INT32_MAX;
-    const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
-    if (width > 1024 || height > 1024) return false; // keeps the products below far from overflow
-    for (int e = 0; e < 3; ++e) {
-        const int64_t atOrigin = edges[e].c + edges[e].stepX * bounds.x0 + edges[e].stepY * bounds.y0;
-        const int64_t reach =
-            std::abs(atOrigin) + std::abs(edges[e].stepX) * width + std::abs(edges[e].stepY) * height;
-        if (reach > kLimit) return false;
-        out->atOrigin[e] = int32_t(atOrigin);
-        out->stepX[e] = int32_t(edges[e].stepX);
-        out->stepY[e] = int32_t(edges[e].stepY);
-    }
-    return true;
-}
-
 // The varyings at pixel (px, py) into out[], but for the unread groups (left as they are), the way
 // setupAttributes grouped them.
 void interpolateVaryings(const TriangleSetup& setup, uint32_t unreadGroups, int px, int py, float* out) {
@@ -205,18 +182,6 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
     }
 }
 
-// Pixels whose centres lie inside the snapped bounding box, clipped to the scissor bounds.
-PixelBounds coverageBounds(const SnappedPoint p[3], const PixelBounds& clip) {
-    const int64_t minX = std::min({p[0].x, p[1].x, p[2].x}), maxX = std::max({p[0].x, p[1].x, p[2].x});
-    const int64_t minY = std::min({p[0].y, p[1].y, p[2].y}), maxY = std::max({p[0].y, p[1].y, p[2].y});
-    PixelBounds b;
-    b.x0 = int(std::max<int64_t>(clip.x0, -floorDiv(-minX, kSubpixelOne)));
-    b.y0 = int(std::max<int64_t>(clip.y0, -floorDiv(-minY, kSubpixelOne)));
-    b.x1 = int(std::min<int64_t>(clip.x1, floorDiv(maxX, kSubpixelOne) + 1));
-    b.y1 = int(std::min<int64_t>(clip.y1, floorDiv(maxY, kSubpixelOne) + 1));
-    return b;
-}
-
 } // namespace
 
 int triangleVaryingCount(const RasterState& state) {
@@ -227,7 +192,25 @@ int triangleVaryingCount(const RasterState& state) {
 int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
     SnappedPoint p0, p1, p2;
     if (!snapPoint(v0.x, v0.y, &p0) || !snapPoint(v1.x, v1.y, &p1) || !snapPoint(v2.x, v2.y, &p2)) return 0;
-    return areaOf(p0, p1, p2);
+    return snappedArea(p0, p1, p2);
+}
+
+SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const FramebufferView& fb) {
+    SimpleTriangleTarget target;
+    target.usable = isSimpleFragmentPath(state, fb) && hasEightWidePath() && state.colorVarying == 0 &&
+                    triangleVaryingCount(state) > 0;
+    target.clip = scissorBounds(state, fb);
+    target.color = fb.color;
+    target.depth = (state.depthTest && fb.depth) ? fb.depth : nullptr;
+    target.rowWidth = fb.width;
+    target.depthFunc = state.depthFunc;
+    target.depthWrite = state.depthWrite;
+    target.perspectiveCorrect = state.perspectiveCorrect;
+    target.flat = state.flatShading;
+    target.offsetFill = state.offsetFill;
+    target.offsetFactor = state.offsetFactor;
+    target.offsetUnits = state.offsetUnits;
+    return target;
 }
 
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
@@ -237,7 +220,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     if (!snapPoint(v0.x, v0.y, &p[0]) || !snapPoint(v1.x, v1.y, &p[1]) || !snapPoint(v2.x, v2.y, &p[2])) {
         return;
     }
-    const int64_t area = areaOf(p[0], p[1], p[2]);
+    const int64_t area = snappedArea(p[0], p[1], p[2]);
     if (area == 0 || triangleVaryingCount(state) == 0) return;
     const PixelBounds bounds = coverageBounds(p, scissorBounds(state, fb));
     if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return;

@@ -6,6 +6,7 @@ add_executable(raster_unit_test
   texture_test.cpp
   wide_primitive_test.cpp
   polygon_offset_test.cpp
-  line_stipple_test.cpp)
+  line_stipple_test.cpp
+  simple_triangle_test.cpp)
 target_link_libraries(raster_unit_test PRIVATE swgl_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_test)

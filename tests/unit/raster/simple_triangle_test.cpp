@@ -1,0 +1,106 @@
+// The queue's fast path for simple targets (drawSimpleTriangleEightWide) against drawTriangle: random
+// triangles under random simple states must leave the same bytes in colour and depth.
+
+#include "raster/simple_span.h"
+#include "test_framebuffer.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace swgl::raster {
+namespace {
+
+using test::TestFramebuffer;
+
+// A vertex in the queue's layout: x, y, z, 1/w, then R, G, B, A (and four floats of padding the
+// fast path must not read as colour).
+struct QueuedVertex {
+    float floats[12];
+};
+
+QueuedVertex queued(const RasterVertex& v) {
+    QueuedVertex out{{v.x, v.y, v.z, v.invW, v.varyings[0], v.varyings[1], v.varyings[2], v.varyings[3], 7.0f,
+                      -3.0f, 0.25f, 9.0f}};
+    return out;
+}
+
+RasterState randomSimpleState(std::mt19937& random, int width, int height) {
+    RasterState state;
+    state.depthTest = random() % 4 != 0;
+    state.depthFunc = CompareFunc(random() % 8);
+    state.depthWrite = random() % 3 != 0;
+    state.flatShading = random() % 4 == 0;
+    state.perspectiveCorrect = random() % 3 != 0;
+    state.numVaryings = 4 + 4 * int(random() % 2);
+    state.offsetFill = random() % 3 == 0;
+    state.offsetFactor = float(int(random() % 5) - 2);
+    state.offsetUnits = float(int(random() % 200) - 100);
+    state.scissorTest = random() % 3 == 0;
+    state.scissor = {int(random() % width) - 4, int(random() % height) - 4, int(random() % width),
+                     int(random() % height)};
+    return state;
+}
+
+RasterVertex randomVertex(std::mt19937& random, float centreX, float centreY, float reach) {
+    std::uniform_real_distribution<float> offset(-reach, reach), unit(0.0f, 1.0f), colour(-0.2f, 1.2f);
+    RasterVertex v{};
+    v.x = centreX + offset(random);
+    v.y = centreY + offset(random);
+    v.z = unit(random) * 1.1f - 0.05f;
+    // 1/w of 1 on every corner sometimes: drawTriangle then interpolates linearly.
+    v.invW = random() % 3 == 0 ? 1.0f : 0.05f + unit(random) * 2.0f;
+    for (int c = 0; c < 4; ++c)
+        v.varyings[c] = colour(random);
+    return v;
+}
+
+TEST(SimpleTriangle, MatchesDrawTriangleOnRandomTrianglesAndStates) {
+    if (!hasEightWidePath()) GTEST_SKIP() << "no AVX2 here: the fast path does not exist";
+    constexpr int kWidth = 67, kHeight = 53;
+    std::mt19937 random(20261213);
+    std::uniform_real_distribution<float> centreX(-4.0f, kWidth + 4.0f), centreY(-4.0f, kHeight + 4.0f);
+    int fastDraws = 0;
+    for (int round = 0; round < 300; ++round) {
+        const RasterState state = randomSimpleState(random, kWidth, kHeight);
+        TestFramebuffer expected(kWidth, kHeight), actual(kWidth, kHeight);
+        const SimpleTriangleTarget target = simpleTriangleTargetOf(state, actual.view());
+        ASSERT_TRUE(target.usable);
+        // Sub-pixel, small and large triangles, overlapping so that the depth test decides.
+        const float reach = round % 3 == 0 ? 1.5f : round % 3 == 1 ? 6.0f : 40.0f;
+        for (int i = 0; i < 40; ++i) {
+            const float x = centreX(random), y = centreY(random);
+            const RasterVertex v[4] = {randomVertex(random, x, y, reach), randomVertex(random, x, y, reach),
+                                       randomVertex(random, x, y, reach), randomVertex(random, x, y, reach)};
+            const RasterVertex& provoking = state.flatShading ? v[3] : v[0];
+            drawTriangle(state, expected.view(), v[0], v[1], v[2], provoking);
+            const QueuedVertex corners[4] = {queued(v[0]), queued(v[1]), queued(v[2]), queued(v[3])};
+            const float* const cornerFloats[3] = {corners[0].floats, corners[1].floats, corners[2].floats};
+            if (drawSimpleTriangleEightWide(target, cornerFloats, corners[3].floats, {})) {
+                ++fastDraws;
+            } else {
+                drawTriangle(state, actual.view(), v[0], v[1], v[2], provoking);
+            }
+        }
+        ASSERT_EQ(expected.color, actual.color) << "round " << round;
+        ASSERT_EQ(expected.depth, actual.depth) << "round " << round;
+    }
+    EXPECT_GT(fastDraws, 300 * 40 / 2); // most triangles are small enough for the fast path
+}
+
+TEST(SimpleTriangle, TargetsOutsideTheSimplePathAreNotUsable) {
+    TestFramebuffer fb(8, 8);
+    RasterState blended;
+    blended.blend.enabled = true;
+    EXPECT_FALSE(simpleTriangleTargetOf(blended, fb.view()).usable);
+    RasterState colourElsewhere;
+    colourElsewhere.colorVarying = 4;
+    colourElsewhere.numVaryings = 8;
+    EXPECT_FALSE(simpleTriangleTargetOf(colourElsewhere, fb.view()).usable);
+    RasterState maskedRed;
+    maskedRed.colorWrite[0] = false;
+    EXPECT_FALSE(simpleTriangleTargetOf(maskedRed, fb.view()).usable);
+}
+
+} // namespace
+} // namespace swgl::raster
