@@ -143,6 +143,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
         (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
     MaterialCursor materials(batch, lighting);
+    const ViewportTransform viewport = viewportTransform(state.viewport);
     for (int i = begin; i < end; ++i) {
         ClipVertex& vertex = out.vertices[i];
         Vector3<Real> eyePos;
@@ -184,7 +185,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
         }
         out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
         if (out.clipCodes[i] == 0)
-            out.windowVertices[i] = toWindow(vertex, state.viewport, state.clipVaryingCount);
+            toWindowInto(vertex, viewport, state.viewport, state.clipVaryingCount, &out.windowVertices[i]);
     }
 }
 

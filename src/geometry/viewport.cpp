@@ -4,6 +4,7 @@
 
 #include "geometry/viewport.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swgl::geometry {
@@ -39,18 +40,25 @@ float mapAxis(float clipCoord, float invW, float scale, float translate, bool fu
 
 } // namespace
 
-raster::RasterVertex toWindow(const ClipVertex& v, const Viewport& viewport, int numVaryings) {
-    const ViewportTransform transform = viewportTransform(viewport);
+void toWindowInto(const ClipVertex& v, const ViewportTransform& transform, const Viewport& viewport,
+                  int numVaryings, raster::RasterVertex* out) {
     // gallium's clipper (C, compiled without FMA) rounds the product and the sum separately.
     const bool fused = viewport.fusedMultiplyAdd && !v.clipGenerated;
-    raster::RasterVertex out{};
-    out.invW = 1.0f / v.clipPos.w;
-    out.x = mapAxis(v.clipPos.x, out.invW, transform.scale[0], transform.translate[0], fused);
-    out.y = mapAxis(v.clipPos.y, out.invW, transform.scale[1], transform.translate[1], fused);
-    out.z = mapAxis(v.clipPos.z, out.invW, transform.scale[2], transform.translate[2], fused);
-    if (viewport.surfaceHeight > 0) out.y = static_cast<float>(viewport.surfaceHeight) - out.y;
+    out->invW = 1.0f / v.clipPos.w;
+    out->x = mapAxis(v.clipPos.x, out->invW, transform.scale[0], transform.translate[0], fused);
+    out->y = mapAxis(v.clipPos.y, out->invW, transform.scale[1], transform.translate[1], fused);
+    out->z = mapAxis(v.clipPos.z, out->invW, transform.scale[2], transform.translate[2], fused);
+    if (viewport.surfaceHeight > 0) out->y = static_cast<float>(viewport.surfaceHeight) - out->y;
+    const int paddedCount = std::min((numVaryings + 3) / 4 * 4, raster::kMaxVaryings);
     for (int i = 0; i < numVaryings; ++i)
-        out.varyings[i] = v.varyings[i];
+        out->varyings[i] = v.varyings[i];
+    for (int i = numVaryings; i < paddedCount; ++i)
+        out->varyings[i] = 0.0f;
+}
+
+raster::RasterVertex toWindow(const ClipVertex& v, const Viewport& viewport, int numVaryings) {
+    raster::RasterVertex out{};
+    toWindowInto(v, viewportTransform(viewport), viewport, numVaryings, &out);
     return out;
 }
 

@@ -35,5 +35,9 @@ ViewportTransform viewportTransform(const Viewport& viewport);
 // copies the first `numVaryings` varyings (the rest are zero). The vertex must be inside the view volume
 // with w > 0, as clipping leaves it.
 raster::RasterVertex toWindow(const ClipVertex& v, const Viewport& viewport, int numVaryings);
+// The same into *out with the viewport's transform given, for many vertices under one viewport: the
+// varyings from numVaryings to the next multiple of four are zeroed, those beyond left as they are.
+void toWindowInto(const ClipVertex& v, const ViewportTransform& transform, const Viewport& viewport,
+                  int numVaryings, raster::RasterVertex* out);
 
 } // namespace swgl::geometry

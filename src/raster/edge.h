@@ -74,11 +74,14 @@ inline int64_t snappedArea(SnappedPoint p0, SnappedPoint p1, SnappedPoint p2) {
 inline PixelBounds coverageBounds(const SnappedPoint p[3], const PixelBounds& clip) {
     const int64_t minX = std::min({p[0].x, p[1].x, p[2].x}), maxX = std::max({p[0].x, p[1].x, p[2].x});
     const int64_t minY = std::min({p[0].y, p[1].y, p[2].y}), maxY = std::max({p[0].y, p[1].y, p[2].y});
+    // Pixel centres are the multiples of kSubpixelOne; >> rounds towards minus infinity (C++20).
+    const auto ceilToPixel = [](int64_t v) { return -((-v) >> kSubpixelBits); };
+    const auto floorToPixel = [](int64_t v) { return v >> kSubpixelBits; };
     PixelBounds b;
-    b.x0 = int(std::max<int64_t>(clip.x0, -floorDiv(-minX, kSubpixelOne)));
-    b.y0 = int(std::max<int64_t>(clip.y0, -floorDiv(-minY, kSubpixelOne)));
-    b.x1 = int(std::min<int64_t>(clip.x1, floorDiv(maxX, kSubpixelOne) + 1));
-    b.y1 = int(std::min<int64_t>(clip.y1, floorDiv(maxY, kSubpixelOne) + 1));
+    b.x0 = int(std::max<int64_t>(clip.x0, ceilToPixel(minX)));
+    b.y0 = int(std::max<int64_t>(clip.y0, ceilToPixel(minY)));
+    b.x1 = int(std::min<int64_t>(clip.x1, floorToPixel(maxX) + 1));
+    b.y1 = int(std::min<int64_t>(clip.y1, floorToPixel(maxY) + 1));
     return b;
 }
 
