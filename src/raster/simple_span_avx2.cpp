@@ -10,6 +10,9 @@
 #include "raster/fixed_point.h"
 #include "raster/polygon_offset.h"
 
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
 #include <type_traits>
 #include <utility>
@@ -297,22 +300,80 @@ float depthOffsetOf(const SimpleTriangleTarget& target, const float* const corne
     return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
 }
 
-// drawTriangle's steps for a simple target, in its order (triangle.cpp), with the same rejections.
+// A triangle's corners on the sub-pixel grid, in 32 bits (usable coordinates snap below 2^30).
+struct SnappedCorners {
+    int32_t x[3], y[3];
+};
+
+// snapPoint (edge.h) for the three corners at once, in four lanes; false when any coordinate is not
+// usable.
+bool snapCorners(const float* const corner[3], SnappedCorners* out) {
+    const __m128 xy01 = _mm_setr_ps(corner[0][0], corner[0][1], corner[1][0], corner[1][1]);
+    const __m128 xy22 = _mm_setr_ps(corner[2][0], corner[2][1], corner[2][0], corner[2][1]);
+    const __m128 magnitudeBits = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+    const __m128 limit = _mm_set1_ps(kMaxWindowCoordinate);
+    // |v| <= limit, false for NaN, as isUsableCoordinate.
+    const __m128 usable = _mm_and_ps(_mm_cmple_ps(_mm_and_ps(xy01, magnitudeBits), limit),
+                                     _mm_cmple_ps(_mm_and_ps(xy22, magnitudeBits), limit));
+    if (_mm_movemask_ps(usable) != 0xF) return false;
+    const __m128 half = _mm_set1_ps(0.5f), scale = _mm_set1_ps(float(kSubpixelOne));
+    alignas(16) int32_t snapped01[4], snapped22[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(snapped01),
+                    _mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(xy01, half), scale)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(snapped22),
+                    _mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(xy22, half), scale)));
+    *out = {{snapped01[0], snapped01[2], snapped22[0]}, {snapped01[1], snapped01[3], snapped22[1]}};
+    return true;
+}
+
+// One edge from a to b of a counter-clockwise triangle as toSmallTriangleEdges gives it (makeEdge's
+// function moved to the box's lower-left pixel, whose centre is (originX, originY) on the grid): the same
+// integers, from 32-bit deltas. False when its values over the box do not fit in 32 bits.
+bool smallEdge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int32_t originX, int32_t originY,
+               int64_t width, int64_t height, int e, SmallTriangleEdges* out) {
+    const int32_t dx = bx - ax, dy = by - ay;
+    const bool inclusive = dy < 0 || (dy == 0 && dx > 0);
+    const int64_t atOrigin =
+        int64_t(dy) * (ax - originX) - int64_t(dx) * (ay - originY) - (inclusive ? 0 : 1);
+    const int64_t stepX = -int64_t(dy) * kSubpixelOne, stepY = int64_t(dx) * kSubpixelOne;
+    if (std::abs(atOrigin) + std::abs(stepX) * width + std::abs(stepY) * height > INT32_MAX) return false;
+    out->atOrigin[e] = int32_t(atOrigin);
+    out->stepX[e] = int32_t(stepX);
+    out->stepY[e] = int32_t(stepY);
+    return true;
+}
+
+// drawTriangle's steps for a simple target, in its order (triangle.cpp), with the same rejections and
+// the same integers as edge.h's 64-bit setup.
 template <CompareFunc DepthFunc>
 bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const corner[3],
                         const float* provoking, const RowSubset& rows) {
-    SnappedPoint p[3];
-    for (int k = 0; k < 3; ++k)
-        if (!snapPoint(corner[k][0], corner[k][1], &p[k])) return true; // dropped, as drawTriangle does
-    const int64_t area = snappedArea(p[0], p[1], p[2]);
+    SnappedCorners p;
+    if (!snapCorners(corner, &p)) return true; // dropped, as drawTriangle does
+    const int64_t area =
+        int64_t(p.x[1] - p.x[0]) * (p.y[2] - p.y[0]) - int64_t(p.x[2] - p.x[0]) * (p.y[1] - p.y[0]);
     if (area == 0) return true;
-    const PixelBounds bounds = coverageBounds(p, target.clip);
+    // coverageBounds: centres are the multiples of kSubpixelOne; >> rounds towards minus infinity.
+    PixelBounds bounds;
+    bounds.x0 = std::max(target.clip.x0, -(-std::min({p.x[0], p.x[1], p.x[2]}) >> kSubpixelBits));
+    bounds.y0 = std::max(target.clip.y0, -(-std::min({p.y[0], p.y[1], p.y[2]}) >> kSubpixelBits));
+    bounds.x1 = std::min(target.clip.x1, (std::max({p.x[0], p.x[1], p.x[2]}) >> kSubpixelBits) + 1);
+    bounds.y1 = std::min(target.clip.y1, (std::max({p.y[0], p.y[1], p.y[2]}) >> kSubpixelBits) + 1);
     if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return true;
     const bool counterClockwise = area > 0;
-    if (!counterClockwise) std::swap(p[1], p[2]);
-    const EdgeFunction edges[3] = {makeEdge(p[0], p[1]), makeEdge(p[1], p[2]), makeEdge(p[2], p[0])};
+    if (!counterClockwise) {
+        std::swap(p.x[1], p.x[2]);
+        std::swap(p.y[1], p.y[2]);
+    }
+    const int64_t width = bounds.x1 - bounds.x0 + 16, height = bounds.y1 - bounds.y0;
+    if (width > 1024 || height > 1024) return false;
+    const int32_t originX = bounds.x0 * kSubpixelOne, originY = bounds.y0 * kSubpixelOne;
     SmallTriangleEdges small;
-    if (!toSmallTriangleEdges(edges, bounds, &small)) return false;
+    for (int e = 0; e < 3; ++e) {
+        const int next = e == 2 ? 0 : e + 1;
+        if (!smallEdge(p.x[e], p.y[e], p.x[next], p.y[next], originX, originY, width, height, e, &small))
+            return false;
+    }
 
     const float depthOffset = target.offsetFill ? depthOffsetOf(target, corner) : 0.0f;
     // drawTriangle sets a counter-clockwise triangle up from (v1, v0, v2), as llvmpipe does.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace swgl::raster {
@@ -52,6 +53,9 @@ RasterVertex randomVertex(std::mt19937& random, float centreX, float centreY, fl
     v.invW = random() % 3 == 0 ? 1.0f : 0.05f + unit(random) * 2.0f;
     for (int c = 0; c < 4; ++c)
         v.varyings[c] = colour(random);
+    // Now and then a corner far out (usable, or beyond kMaxWindowCoordinate) or not a number.
+    const float farOut[3] = {2.0e6f, -3.0e6f, std::numeric_limits<float>::quiet_NaN()};
+    if (random() % 64 == 0) (random() % 2 ? v.x : v.y) = farOut[random() % 3];
     return v;
 }
 
