@@ -169,8 +169,8 @@ RowTarget rowTarget(const SimpleSpan& span, int py) {
 
 // Pixels px .. px+7 of the row (px a multiple of 8), those in `covered` and in [x0, x1).
 template <CompareFunc DepthFunc>
-void shadeGroup(const SimpleSpan& span, const RowConstants& row, RowTarget target, int px, int x0, int x1,
-                __m256i covered) {
+[[gnu::always_inline]] inline void shadeGroup(const SimpleSpan& span, const RowConstants& row,
+                                              RowTarget target, int px, int x0, int x1, __m256i covered) {
     const __m256i laneIndex = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
     const __m256i depthMask = _mm256_set1_epi32(int(kDepthMax));
     const bool plainAccess = px + 8 <= span.rowWidth;
