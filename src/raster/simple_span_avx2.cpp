@@ -219,20 +219,28 @@ void shadeSmallTriangle(const SimpleSpan& span, const SmallTriangleEdges& edges,
         groupStep[e] = _mm256_slli_epi32(stepX, 3);
     }
     rows.forEachOwnedRow(box.y0, box.y1, [&](int py) {
-        const RowConstants row = rowConstants(span, py);
-        const RowTarget target = rowTarget(span, py);
         __m256i edgeValue[3];
         for (int e = 0; e < 3; ++e) {
             const int32_t atRowStart = edges.atOrigin[e] + edges.stepY[e] * (py - box.y0);
             edgeValue[e] = _mm256_add_epi32(_mm256_set1_epi32(atRowStart), laneOffset[e]);
         }
+        // A small triangle's box has rows that cover no pixel centre: they skip the row's set-up.
+        RowConstants row;
+        RowTarget target{};
+        bool rowReady = false;
         for (int px = firstGroup; px < box.x1; px += 8) {
             // Covered where no edge value is negative: the sign bit of their bitwise or.
             const __m256i anyNegative =
                 _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
             const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
-            if (!_mm256_testz_si256(covered, covered))
+            if (!_mm256_testz_si256(covered, covered)) {
+                if (!rowReady) {
+                    row = rowConstants(span, py);
+                    target = rowTarget(span, py);
+                    rowReady = true;
+                }
                 shadeGroup<DepthFunc>(span, row, target, px, box.x0, box.x1, covered);
+            }
             for (int e = 0; e < 3; ++e)
                 edgeValue[e] = _mm256_add_epi32(edgeValue[e], groupStep[e]);
         }
