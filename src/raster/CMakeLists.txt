@@ -10,14 +10,19 @@ add_library(swgl_raster STATIC
   point.cpp
   simple_span.cpp
   simple_span_avx2.cpp
+  simple_span_avx512.cpp
   polygon_offset.cpp
   line_stipple.cpp
   stencil.cpp
   triangle.cpp)
-# The AVX2 span is the only code built for more than the baseline; it runs only where the CPU has AVX2.
-# No FMA and no contraction: every lane must round exactly as the scalar path does.
+# The AVX2 and AVX-512 kernels are the only code built for more than the baseline; each runs only where
+# the CPU has its instruction set. No FMA and no contraction: every lane must round exactly as the
+# scalar path does. GCC 12's own AVX-512 intrinsics trip -Wmaybe-uninitialized inside its headers
+# (their _mm512_undefined_* placeholders; GCC bug 105593), hence the switch for that file.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   set_source_files_properties(simple_span_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(simple_span_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(swgl_raster PUBLIC swgl_math Threads::Threads)

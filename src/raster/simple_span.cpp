@@ -124,23 +124,44 @@ bool cpuHasAvx2() {
 #endif
 }
 
-bool useEightWide() {
+bool cpuHasAvx512() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __builtin_cpu_supports("avx512f");
+#else
+    return false;
+#endif
+}
+
+// SWGL_SIMD=sse2 or avx2 keeps a CPU on a narrower path than it has (to compare them; same pixels).
+bool simdChoiceIs(const char* name) {
     const char* choice = std::getenv("SWGL_SIMD");
-    if (choice && std::strcmp(choice, "sse2") == 0) return false;
-    return cpuHasAvx2();
+    return choice && std::strcmp(choice, name) == 0;
 }
 
 } // namespace
 
 bool hasEightWidePath() {
     // Decided once per process: the CPU does not change, and the variable is read at start-up only.
-    static const bool eightWide = useEightWide();
+    static const bool eightWide = cpuHasAvx2() && !simdChoiceIs("sse2");
     return eightWide;
 }
 
+bool hasSixteenWidePath() {
+    static const bool sixteenWide = hasEightWidePath() && cpuHasAvx512() && !simdChoiceIs("avx2");
+    return sixteenWide;
+}
+
 int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1) {
-    return hasEightWidePath() ? shadeSimpleSpanEightWide(span, py, x0, x1)
-                              : shadeSimpleSpanFourWide(span, py, x0, x1);
+    if (hasSixteenWidePath()) return shadeSimpleSpanSixteenWide(span, py, x0, x1);
+    if (hasEightWidePath()) return shadeSimpleSpanEightWide(span, py, x0, x1);
+    return shadeSimpleSpanFourWide(span, py, x0, x1);
+}
+
+bool shadeSmallTriangleWide(const SimpleSpan& span, const SmallTriangleEdges& edges, const PixelBounds& box,
+                            const RowSubset& rows) {
+    if (hasSixteenWidePath()) return shadeSmallTriangleSixteenWide(span, edges, box, rows);
+    if (hasEightWidePath()) return shadeSmallTriangleEightWide(span, edges, box, rows);
+    return false;
 }
 
 } // namespace swgl::raster

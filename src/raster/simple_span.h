@@ -29,21 +29,29 @@ struct SimpleSpan {
 };
 
 // Shades pixels from x0 on, as many as the CPU's widest path can; returns the first pixel it left for
-// the scalar loop (x1 with AVX2, the end of the last whole group of four with SSE2, else x0).
+// the scalar loop (x1 with AVX2 or AVX-512, the end of the last whole group of four with SSE2, else x0).
 int shadeSimpleSpanWide(const SimpleSpan& span, int py, int x0, int x1);
 
-// The two paths themselves; each returns x0 when the build lacks its instruction set.
+// The paths themselves; each returns x0 when the build lacks its instruction set. Call the eight- and
+// sixteen-wide ones only where hasEightWidePath() / hasSixteenWidePath() say so.
 int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1);
+int shadeSimpleSpanSixteenWide(const SimpleSpan& span, int py, int x0, int x1);
 
-// Whether the eight-wide AVX2 code runs here (shadeSimpleSpanWide, shadeSmallTriangleEightWide): the
-// CPU has AVX2 and SWGL_SIMD does not say sse2.
+// Whether the eight-wide AVX2 code runs here: the CPU has AVX2 and SWGL_SIMD does not say sse2. And
+// the sixteen-wide AVX-512 code: the CPU has AVX-512F and SWGL_SIMD says neither sse2 nor avx2.
 bool hasEightWidePath();
+bool hasSixteenWidePath();
 
-// The rows of `box` that `rows` owns: the pixels the edges cover, eight at a time, without spans (no
-// division). `span` refers to row 0 of the buffers. Returns false, doing nothing, without AVX2.
+// The rows of `box` that `rows` owns: the pixels the edges cover, a group of eight or sixteen at a
+// time, without spans (no division). `span` refers to row 0 of the buffers. Returns false, doing
+// nothing, without AVX2 (the widest path runs: shadeSmallTriangleWide).
+bool shadeSmallTriangleWide(const SimpleSpan& span, const SmallTriangleEdges& edges, const PixelBounds& box,
+                            const RowSubset& rows);
 bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
                                  const PixelBounds& box, const RowSubset& rows);
+bool shadeSmallTriangleSixteenWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
+                                   const PixelBounds& box, const RowSubset& rows);
 
 // What the simple path needs of a queued target (parallel_raster.h), decided once per target rather
 // than per triangle: whether its triangles can take drawSimpleTriangleEightWide, and the state that
@@ -67,7 +75,7 @@ SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const Fram
 // drawTriangle for a usable target, reading the queue's vertex layout (x, y, z, 1/w, then the
 // varyings) straight from `corner` (and the flat colour from `provoking`): the same pixels, with the
 // three plane equations' setup done eight attributes at a time. Returns false, having drawn nothing,
-// for a triangle too large for shadeSmallTriangleEightWide, which drawTriangle then draws.
+// for a triangle too large for shadeSmallTriangleWide, which drawTriangle then draws.
 bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
                                  const float* provoking, const RowSubset& rows);
 

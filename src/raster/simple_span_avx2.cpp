@@ -9,6 +9,7 @@
 
 #include "raster/fixed_point.h"
 #include "raster/polygon_offset.h"
+#include "raster/simple_span_kernel.h"
 
 #include <algorithm>
 #include <climits>
@@ -27,225 +28,85 @@ namespace swgl::raster {
 
 namespace {
 
-// (a0 + dadx * x) + dady * y, as Plane::at rounds it.
-__m256 evaluate(const Plane& plane, __m256 x, __m256 dadyTimesY) {
-    return _mm256_add_ps(
-        _mm256_add_ps(_mm256_set1_ps(plane.a0), _mm256_mul_ps(_mm256_set1_ps(plane.dadx), x)), dadyTimesY);
-}
+// Eight lanes of AVX2 for simple_span_kernel.h. Masks are lanes of all ones or zeros.
+struct Avx2Lanes {
+    using Float = __m256;
+    using Int = __m256i;
+    using Mask = __m256i;
+    static constexpr int kWidthBits = 3, kWidth = 1 << kWidthBits;
 
-// clamp to [0, 1] with NaN -> 0 (max returns its second operand for NaN), scale, round to even.
-__m256i toUnorm(__m256 value, __m256 scale) {
-    const __m256 clamped = _mm256_min_ps(_mm256_max_ps(value, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
-    return _mm256_cvtps_epi32(_mm256_mul_ps(clamped, scale));
-}
+    static Float set1(float value) { return _mm256_set1_ps(value); }
+    static Float zero() { return _mm256_setzero_ps(); }
+    static Float add(Float a, Float b) { return _mm256_add_ps(a, b); }
+    static Float mul(Float a, Float b) { return _mm256_mul_ps(a, b); }
+    static Float div(Float a, Float b) { return _mm256_div_ps(a, b); }
+    static Float min(Float a, Float b) { return _mm256_min_ps(a, b); }
+    static Float max(Float a, Float b) { return _mm256_max_ps(a, b); }
+    static Int roundToInt(Float value) { return _mm256_cvtps_epi32(value); } // to nearest even
+    static Float laneOffsets() { return _mm256_set_ps(7, 6, 5, 4, 3, 2, 1, 0); }
 
-// Lanes where the depth test passes; depths are below 2^24, so signed 32-bit compares are exact.
-// The function is a template argument: each kernel below is built once per depth function, chosen
-// once per span or triangle (withDepthFunc), so no group pays for the choice.
-template <CompareFunc Func> __m256i depthPasses(__m256i fragment, __m256i stored) {
-    const __m256i all = _mm256_set1_epi32(-1);
-    if constexpr (Func == CompareFunc::Never) return _mm256_setzero_si256();
-    if constexpr (Func == CompareFunc::Less) return _mm256_cmpgt_epi32(stored, fragment);
-    if constexpr (Func == CompareFunc::Equal) return _mm256_cmpeq_epi32(fragment, stored);
-    if constexpr (Func == CompareFunc::LessEqual)
-        return _mm256_andnot_si256(_mm256_cmpgt_epi32(fragment, stored), all);
-    if constexpr (Func == CompareFunc::Greater) return _mm256_cmpgt_epi32(fragment, stored);
-    if constexpr (Func == CompareFunc::NotEqual)
-        return _mm256_andnot_si256(_mm256_cmpeq_epi32(fragment, stored), all);
-    if constexpr (Func == CompareFunc::GreaterEqual)
-        return _mm256_andnot_si256(_mm256_cmpgt_epi32(stored, fragment), all);
-    return all; // Always
-}
+    static Int setInt(int value) { return _mm256_set1_epi32(value); }
+    static Int addInt(Int a, Int b) { return _mm256_add_epi32(a, b); }
+    static Int mulInt(Int a, Int b) { return _mm256_mullo_epi32(a, b); }
+    template <int Bits> static Int shiftLeftInt(Int value) { return _mm256_slli_epi32(value, Bits); }
+    static Int orInt(Int a, Int b) { return _mm256_or_si256(a, b); }
+    static Int andInt(Int a, Int b) { return _mm256_and_si256(a, b); }
+    static Int andNotInt(Int a, Int b) { return _mm256_andnot_si256(a, b); } // ~a & b
+    static Int laneIndices() { return _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0); }
 
-// Calls call(std::integral_constant<CompareFunc, func>{}): the run-time function as a template argument.
-template <class Call> auto withDepthFunc(CompareFunc func, const Call& call) {
-    using F = CompareFunc;
-    switch (func) {
-    case F::Never:
-        return call(std::integral_constant<F, F::Never>{});
-    case F::Less:
-        return call(std::integral_constant<F, F::Less>{});
-    case F::Equal:
-        return call(std::integral_constant<F, F::Equal>{});
-    case F::LessEqual:
-        return call(std::integral_constant<F, F::LessEqual>{});
-    case F::Greater:
-        return call(std::integral_constant<F, F::Greater>{});
-    case F::NotEqual:
-        return call(std::integral_constant<F, F::NotEqual>{});
-    case F::GreaterEqual:
-        return call(std::integral_constant<F, F::GreaterEqual>{});
-    case F::Always:
-        break;
+    static Mask notNegative(Int value) { return _mm256_cmpgt_epi32(value, _mm256_set1_epi32(-1)); }
+    // Lanes i with begin <= i < end.
+    static Mask inRange(int begin, int end) {
+        return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(begin), laneIndices()),
+                                   _mm256_cmpgt_epi32(_mm256_set1_epi32(end), laneIndices()));
     }
-    return call(std::integral_constant<F, F::Always>{});
-}
+    static Mask both(Mask a, Mask b) { return _mm256_and_si256(a, b); }
+    static bool none(Mask mask) { return _mm256_testz_si256(mask, mask); }
 
-__m256i packPixels(const __m256i channel[4]) {
-    const __m256i rg = _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8));
-    const __m256i ba = _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24));
-    return _mm256_or_si256(rg, ba);
-}
-
-// Eight 32-bit words at `address`. With plainAccess (all eight lie in the framebuffer row) one plain
-// load; else only the lanes of `inSpan` are touched (the others read as 0). Masked loads and stores
-// are slow on some CPUs, so they are kept for the last pixels of a row.
-__m256i loadWords(const uint32_t* address, __m256i inSpan, bool plainAccess) {
-    if (plainAccess) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(address));
-    return _mm256_maskload_epi32(reinterpret_cast<const int*>(address), inSpan);
-}
-
-// Writes `values` where `write` is set and `old` elsewhere. A plain store rewrites the words of the row
-// beside the span with the values they had: the row belongs to this thread (parallel_raster.h), so no
-// one else can change them meanwhile. Without plainAccess nothing outside `inSpan` is stored.
-void storeMerged(uint32_t* address, __m256i values, __m256i old, __m256i write, __m256i inSpan,
-                 bool plainAccess) {
-    const __m256i merged = _mm256_blendv_epi8(old, values, write);
-    if (plainAccess)
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), merged);
-    else
-        _mm256_maskstore_epi32(reinterpret_cast<int*>(address), inSpan, merged);
-}
-
-// The colour write: a group that passed everywhere (the usual case when filling) needs no read.
-void storeColors(uint32_t* address, __m256i values, __m256i write, __m256i inSpan, bool plainAccess) {
-    if (plainAccess && _mm256_movemask_epi8(write) == -1) {
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), values);
-        return;
+    // Lanes where the depth test passes; depths are below 2^24, so signed 32-bit compares are exact.
+    template <CompareFunc Func> static Mask depthPasses(Int fragment, Int stored) {
+        const __m256i all = _mm256_set1_epi32(-1);
+        if constexpr (Func == CompareFunc::Never) return _mm256_setzero_si256();
+        if constexpr (Func == CompareFunc::Less) return _mm256_cmpgt_epi32(stored, fragment);
+        if constexpr (Func == CompareFunc::Equal) return _mm256_cmpeq_epi32(fragment, stored);
+        if constexpr (Func == CompareFunc::LessEqual)
+            return _mm256_andnot_si256(_mm256_cmpgt_epi32(fragment, stored), all);
+        if constexpr (Func == CompareFunc::Greater) return _mm256_cmpgt_epi32(fragment, stored);
+        if constexpr (Func == CompareFunc::NotEqual)
+            return _mm256_andnot_si256(_mm256_cmpeq_epi32(fragment, stored), all);
+        if constexpr (Func == CompareFunc::GreaterEqual)
+            return _mm256_andnot_si256(_mm256_cmpgt_epi32(stored, fragment), all);
+        return all; // Always
     }
-    storeMerged(address, values, loadWords(address, inSpan, plainAccess), write, inSpan, plainAccess);
-}
 
-// The colour of eight pixels: interpolated through 1/w or linearly, or the flat colour.
-__m256i shadeColors(const SimpleSpan& span, __m256 x, __m256 invWDadyY, const __m256 colorDadyY[4]) {
-    if (span.flat) return _mm256_set1_epi32(int(span.flatColor));
-    const __m256 scale = _mm256_set1_ps(255.0f);
-    __m256i channel[4];
-    if (!span.perspective) {
-        for (int c = 0; c < 4; ++c)
-            channel[c] = toUnorm(evaluate(span.color[c], x, colorDadyY[c]), scale);
-        return packPixels(channel);
+    // Eight 32-bit words at `address`. With plainAccess (all eight lie in the framebuffer row) one
+    // plain load; else only the lanes of `inSpan` are touched (the others read as 0). Masked loads and
+    // stores are slow on some CPUs, so they are kept for the last pixels of a row.
+    static Int loadWords(const uint32_t* address, Mask inSpan, bool plainAccess) {
+        if (plainAccess) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(address));
+        return _mm256_maskload_epi32(reinterpret_cast<const int*>(address), inSpan);
     }
-    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), evaluate(*span.invW, x, invWDadyY));
-    for (int c = 0; c < 4; ++c)
-        channel[c] = toUnorm(_mm256_mul_ps(evaluate(span.color[c], x, colorDadyY[c]), w), scale);
-    return packPixels(channel);
-}
-
-// What is the same on the whole row: dady * y of each plane (Plane::at computes it as one product too).
-struct RowConstants {
-    __m256 depthDadyY, invWDadyY, colorDadyY[4];
+    // Writes `values` where `write` is set and `old` elsewhere. A plain store rewrites the words of the
+    // row beside the span with the values they had: the row belongs to this thread
+    // (parallel_raster.h), so no one else can change them meanwhile. Without plainAccess nothing
+    // outside `inSpan` is stored.
+    static void storeWhere(uint32_t* address, Int values, Int old, Mask write, Mask inSpan,
+                           bool plainAccess) {
+        const __m256i merged = _mm256_blendv_epi8(old, values, write);
+        if (plainAccess)
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), merged);
+        else
+            _mm256_maskstore_epi32(reinterpret_cast<int*>(address), inSpan, merged);
+    }
+    // The colour write: a group that passed everywhere (the usual case when filling) needs no read.
+    static void storeColorsWhere(uint32_t* address, Int values, Mask write, Mask inSpan, bool plainAccess) {
+        if (plainAccess && _mm256_movemask_epi8(write) == -1) {
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(address), values);
+            return;
+        }
+        storeWhere(address, values, loadWords(address, inSpan, plainAccess), write, inSpan, plainAccess);
+    }
 };
-
-RowConstants rowConstants(const SimpleSpan& span, int py) {
-    const float y = float(py);
-    RowConstants row;
-    row.depthDadyY = _mm256_set1_ps(span.depth->dady * y);
-    row.invWDadyY =
-        (span.flat || !span.perspective) ? _mm256_setzero_ps() : _mm256_set1_ps(span.invW->dady * y);
-    for (int c = 0; c < 4; ++c)
-        row.colorDadyY[c] = span.flat ? _mm256_setzero_ps() : _mm256_set1_ps(span.color[c].dady * y);
-    return row;
-}
-
-// Groups start at multiples of eight pixels: consecutive triangles on a row then load and store the
-// very words the previous one stored, which the CPU forwards from its store buffer; overlapping
-// unaligned groups would stall on every load.
-int groupStart(int x) {
-    return x & ~7;
-}
-
-// Where one row's pixels and depths lie (depth null: no depth test).
-struct RowTarget {
-    uint32_t* color;
-    uint32_t* depth;
-};
-
-RowTarget rowTarget(const SimpleSpan& span, int py) {
-    const size_t rowStart = size_t(py) * size_t(span.rowWidth);
-    return {reinterpret_cast<uint32_t*>(span.colorRow) + rowStart,
-            span.depthRow ? span.depthRow + rowStart : nullptr};
-}
-
-// Pixels px .. px+7 of the row (px a multiple of 8), those in `covered` and in [x0, x1).
-template <CompareFunc DepthFunc>
-[[gnu::always_inline]] inline void shadeGroup(const SimpleSpan& span, const RowConstants& row,
-                                              RowTarget target, int px, int x0, int x1, __m256i covered) {
-    const __m256i laneIndex = _mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0);
-    const __m256i depthMask = _mm256_set1_epi32(int(kDepthMax));
-    const bool plainAccess = px + 8 <= span.rowWidth;
-    const __m256i inSpan = _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(x0 - px), laneIndex),
-                                               _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - px), laneIndex));
-    const __m256 x = _mm256_add_ps(_mm256_set1_ps(float(px)), _mm256_set_ps(7, 6, 5, 4, 3, 2, 1, 0));
-    __m256i write = _mm256_and_si256(inSpan, covered);
-    if (target.depth) {
-        const __m256i depth24 =
-            toUnorm(evaluate(*span.depth, x, row.depthDadyY), _mm256_set1_ps(float(kDepthMax)));
-        const __m256i storedWords = loadWords(target.depth + px, inSpan, plainAccess);
-        write = _mm256_and_si256(write,
-                                 depthPasses<DepthFunc>(depth24, _mm256_and_si256(storedWords, depthMask)));
-        if (_mm256_testz_si256(write, write)) return;
-        if (span.depthWrite) {
-            const __m256i written = _mm256_or_si256(_mm256_andnot_si256(depthMask, storedWords), depth24);
-            storeMerged(target.depth + px, written, storedWords, write, inSpan, plainAccess);
-        }
-    } else if (_mm256_testz_si256(write, write)) {
-        return;
-    }
-    storeColors(target.color + px, shadeColors(span, x, row.invWDadyY, row.colorDadyY), write, inSpan,
-                plainAccess);
-}
-
-template <CompareFunc DepthFunc> void shadeSpan(const SimpleSpan& span, int py, int x0, int x1) {
-    const RowConstants row = rowConstants(span, py);
-    const RowTarget target{reinterpret_cast<uint32_t*>(span.colorRow), span.depthRow};
-    const __m256i everyLane = _mm256_set1_epi32(-1);
-    for (int px = groupStart(x0); px < x1; px += 8)
-        shadeGroup<DepthFunc>(span, row, target, px, x0, x1, everyLane);
-}
-
-template <CompareFunc DepthFunc>
-void shadeSmallTriangle(const SimpleSpan& span, const SmallTriangleEdges& edges, const PixelBounds& box,
-                        const RowSubset& rows) {
-    const int firstGroup = groupStart(box.x0);
-    // Lane i of a row's first group is pixel firstGroup + i, up to 7 pixels left of the box (the
-    // caller's 32-bit bound allows for that); these per-lane offsets are the same on every row.
-    const __m256i laneFromX0 =
-        _mm256_sub_epi32(_mm256_set_epi32(7, 6, 5, 4, 3, 2, 1, 0), _mm256_set1_epi32(box.x0 - firstGroup));
-    __m256i laneOffset[3], groupStep[3];
-    for (int e = 0; e < 3; ++e) {
-        const __m256i stepX = _mm256_set1_epi32(edges.stepX[e]);
-        laneOffset[e] = _mm256_mullo_epi32(stepX, laneFromX0);
-        groupStep[e] = _mm256_slli_epi32(stepX, 3);
-    }
-    rows.forEachOwnedRow(box.y0, box.y1, [&](int py) {
-        __m256i edgeValue[3];
-        for (int e = 0; e < 3; ++e) {
-            const int32_t atRowStart = edges.atOrigin[e] + edges.stepY[e] * (py - box.y0);
-            edgeValue[e] = _mm256_add_epi32(_mm256_set1_epi32(atRowStart), laneOffset[e]);
-        }
-        // A small triangle's box has rows that cover no pixel centre: they skip the row's set-up.
-        RowConstants row;
-        RowTarget target{};
-        bool rowReady = false;
-        for (int px = firstGroup; px < box.x1; px += 8) {
-            // Covered where no edge value is negative: the sign bit of their bitwise or.
-            const __m256i anyNegative =
-                _mm256_or_si256(_mm256_or_si256(edgeValue[0], edgeValue[1]), edgeValue[2]);
-            const __m256i covered = _mm256_cmpgt_epi32(anyNegative, _mm256_set1_epi32(-1));
-            if (!_mm256_testz_si256(covered, covered)) {
-                if (!rowReady) {
-                    row = rowConstants(span, py);
-                    target = rowTarget(span, py);
-                    rowReady = true;
-                }
-                shadeGroup<DepthFunc>(span, row, target, px, box.x0, box.x1, covered);
-            }
-            for (int e = 0; e < 3; ++e)
-                edgeValue[e] = _mm256_add_epi32(edgeValue[e], groupStep[e]);
-        }
-    });
-}
 
 // The depth, 1/w and colour planes of one triangle, as setupAttributes and simpleSpanOf make them
 // (triangle.cpp), computed eight attributes at a time: lane k of a vertex is its queued float k
@@ -398,21 +259,26 @@ bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const c
     const SimpleSpan span{&planes.depth,      &planes.invW, planes.color,     target.flat,
                           planes.perspective, flatColor,    target.color,     target.depth,
                           target.rowWidth,    DepthFunc,    target.depthWrite};
-    shadeSmallTriangle<DepthFunc>(span, small, bounds, rows);
+    if (hasSixteenWidePath())
+        shadeSmallTriangleSixteenWide(span, small, bounds, rows);
+    else
+        shadeSmallTriangle<Avx2Lanes, DepthFunc>(span, small, bounds, rows);
     return true;
 }
 
 } // namespace
 
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
-    withDepthFunc(span.depthFunc, [&](auto func) { shadeSpan<decltype(func)::value>(span, py, x0, x1); });
+    withDepthFunc(span.depthFunc,
+                  [&](auto func) { shadeSpan<Avx2Lanes, decltype(func)::value>(span, py, x0, x1); });
     return x1;
 }
 
 bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdges& edges,
                                  const PixelBounds& box, const RowSubset& rows) {
-    withDepthFunc(span.depthFunc,
-                  [&](auto func) { shadeSmallTriangle<decltype(func)::value>(span, edges, box, rows); });
+    withDepthFunc(span.depthFunc, [&](auto func) {
+        shadeSmallTriangle<Avx2Lanes, decltype(func)::value>(span, edges, box, rows);
+    });
     return true;
 }
 

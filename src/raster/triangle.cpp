@@ -252,7 +252,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     const SimpleSpan triangleSpan = simple ? simpleSpanOf(state, fb, setup) : SimpleSpan{};
     SmallTriangleEdges small;
     if (simple && hasEightWidePath() && toSmallTriangleEdges(edges, bounds, &small)) {
-        shadeSmallTriangleEightWide(triangleSpan, small, bounds, rows);
+        shadeSmallTriangleWide(triangleSpan, small, bounds, rows);
         return;
     }
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {

@@ -10,5 +10,5 @@ add_test(NAME stress.threads_identical
 # without AVX2 both renders take the SSE2 path and the test checks nothing more than determinism.
 add_test(NAME stress.simd_identical
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:swgl_bench> -DLIB_DIR=${SWGL_LIB_DIR}
-          -DVARIABLE=SWGL_SIMD "-DVALUES=sse2;auto"
+          -DVARIABLE=SWGL_SIMD "-DVALUES=sse2;avx2;auto"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/simd -P ${CMAKE_CURRENT_SOURCE_DIR}/renders_identical.cmake)

@@ -108,3 +108,76 @@ TEST(SimpleTriangle, TargetsOutsideTheSimplePathAreNotUsable) {
 
 } // namespace
 } // namespace swgl::raster
+
+namespace swgl::raster {
+namespace {
+
+// A random triangle's small-triangle edges and box over a framebuffer (false: not small, or empty).
+bool randomSmallTriangle(std::mt19937& random, int width, int height, SmallTriangleEdges* edges,
+                         PixelBounds* box) {
+    std::uniform_real_distribution<float> centre(-3.0f, float(width) + 3.0f), offset(-9.0f, 9.0f);
+    const float x = centre(random), y = centre(random) * float(height) / float(width);
+    SnappedPoint p[3];
+    for (SnappedPoint& corner : p)
+        if (!snapPoint(x + offset(random), y + offset(random), &corner)) return false;
+    const int64_t area = snappedArea(p[0], p[1], p[2]);
+    if (area == 0) return false;
+    if (area < 0) std::swap(p[1], p[2]);
+    *box = coverageBounds(p, PixelBounds{0, 0, width, height});
+    const EdgeFunction edge[3] = {makeEdge(p[0], p[1]), makeEdge(p[1], p[2]), makeEdge(p[2], p[0])};
+    return !box->empty() && toSmallTriangleEdges(edge, *box, edges);
+}
+
+Plane randomPlane(std::mt19937& random, float scale) {
+    std::uniform_real_distribution<float> value(-scale, scale);
+    return Plane{value(random), value(random) * 0.05f, value(random) * 0.05f};
+}
+
+// The eight- and sixteen-wide kernels draw the same bytes, also at the row's end (a width that is no
+// multiple of sixteen) and under every depth function, flat or not, perspective or not.
+TEST(SimpleTriangle, SixteenWideKernelsMatchEightWide) {
+    if (!hasSixteenWidePath()) GTEST_SKIP() << "no AVX-512 here";
+    constexpr int kWidth = 45, kHeight = 31;
+    std::mt19937 random(1213);
+    for (int round = 0; round < 200; ++round) {
+        TestFramebuffer eight(kWidth, kHeight), sixteen(kWidth, kHeight);
+        Plane planes[6] = {randomPlane(random, 1.2f), randomPlane(random, 2.0f), randomPlane(random, 1.2f),
+                           randomPlane(random, 1.2f), randomPlane(random, 1.2f), randomPlane(random, 1.2f)};
+        planes[1].a0 += 2.5f; // 1/w mostly positive
+        const bool flat = random() % 4 == 0, perspective = random() % 2 == 0, depthTest = random() % 4 != 0;
+        const CompareFunc func = CompareFunc(random() % 8);
+        const bool depthWrite = random() % 3 != 0;
+        auto spanOver = [&](TestFramebuffer& fb) {
+            return SimpleSpan{
+                &planes[0],  &planes[1],  &planes[2],      flat,
+                perspective, 0x80402010u, fb.color.data(), depthTest ? fb.depth.data() : nullptr,
+                kWidth,      func,        depthWrite};
+        };
+        for (int i = 0; i < 30; ++i) {
+            SmallTriangleEdges edges;
+            PixelBounds box;
+            if (random() % 4 == 0) {
+                // A span, through the span kernels.
+                const int py = int(random() % kHeight), x0 = int(random() % kWidth);
+                const int x1 = std::min(kWidth, x0 + 1 + int(random() % 40));
+                SimpleSpan rowSpan = spanOver(eight);
+                rowSpan.colorRow += size_t(py) * kWidth * 4;
+                if (rowSpan.depthRow) rowSpan.depthRow += size_t(py) * kWidth;
+                shadeSimpleSpanEightWide(rowSpan, py, x0, x1);
+                rowSpan = spanOver(sixteen);
+                rowSpan.colorRow += size_t(py) * kWidth * 4;
+                if (rowSpan.depthRow) rowSpan.depthRow += size_t(py) * kWidth;
+                shadeSimpleSpanSixteenWide(rowSpan, py, x0, x1);
+                continue;
+            }
+            if (!randomSmallTriangle(random, kWidth, kHeight, &edges, &box)) continue;
+            shadeSmallTriangleEightWide(spanOver(eight), edges, box, {});
+            shadeSmallTriangleSixteenWide(spanOver(sixteen), edges, box, {});
+        }
+        ASSERT_EQ(eight.color, sixteen.color) << "round " << round;
+        ASSERT_EQ(eight.depth, sixteen.depth) << "round " << round;
+    }
+}
+
+} // namespace
+} // namespace swgl::raster
