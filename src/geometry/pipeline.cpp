@@ -2,6 +2,7 @@
 
 #include "geometry/primitive_assembly.h"
 #include "geometry/texgen.h"
+#include "lighting/lighting_eight_wide.h"
 #include "raster/polygon_offset.h"
 
 #include <algorithm>
@@ -133,24 +134,116 @@ void storeTexCoord(const PipelineState& state, const VertexBatch& batch, int i, 
     out[3] = texCoord.w;
 }
 
+// A vertex's first steps: its clip (and eye) position, edge flag and cleared varyings; returns the eye
+// position lighting reads.
+template <class Real>
+Vector3<Real> startVertex(const VertexBatch& batch, const PipelineState& state, bool needEyePos, int i,
+                          ClipVertex& vertex) {
+    Vector3<Real> eyePos;
+    positionVertex(state, batch.objectPos[i], needEyePos, vertex, eyePos);
+    vertex.edgeFlag = true;
+    std::fill_n(vertex.varyings, state.clipVaryingCount, 0.0f);
+    return eyePos;
+}
+
+// A vertex's steps after its colours: per-pixel lighting's inputs, texture coordinates, fog, clip codes
+// and window position.
+template <class Real>
+void finishVertex(const VertexBatch& batch, const PipelineState& state, const ViewportTransform& viewport,
+                  int i, const Vector3<Real>& eyePos, TransformedBatch& out) {
+    const VertexLighting& lighting = state.lighting;
+    ClipVertex& vertex = out.vertices[i];
+    float* varyings = vertex.varyings;
+    if (lighting.enabled && lighting.perPixel) {
+        storeVec3(varyings + kEyePositionVarying, convertVector<float>(eyePos));
+        storeVec3(varyings + kEyeNormalVarying,
+                  convertVector<float>(eyeNormalOf<Real>(lighting, batch.normal[i])));
+    }
+    // Texture coordinates matter only to texturing (they stay 0 otherwise).
+    if (state.raster.shading.texture.enabled)
+        storeTexCoord(state, batch, i, vertex.eyePos, varyings + kTexCoordVarying);
+    // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
+    // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
+    const bool fogDistanceNeeded = state.fog || state.fogPerVertex;
+    const float fogDistance =
+        fogDistanceNeeded ? std::fabs(state.fogFromCoordinate ? batch.fogCoord[i] : vertex.eyePos.z) : 0.0f;
+    if (state.fog) varyings[kFogDistanceVarying] = fogDistance;
+    if (state.fogPerVertex) {
+        // The rasterizer's fog parameters, its fog switched off (fogFactor does not read the switch).
+        const raster::FogParams& fog = state.raster.shading.fog;
+        const float factor = raster::fogFactor(fog, fogDistance);
+        blendFog(varyings + kColorVarying, factor, fog.color);
+        if (lighting.enabled && !lighting.perPixel && lighting.prepared.twoSide)
+            blendFog(varyings + kBackColorVarying, factor, fog.color);
+    }
+    out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
+    if (out.clipCodes[i] == 0)
+        toWindowInto(vertex, viewport, state.viewport, state.clipVaryingCount, &out.windowVertices[i]);
+}
+
+bool needsEyePosition(const PipelineState& state) {
+    return state.lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
+           (state.clipPlanes.enabledUserPlanes != 0 &&
+            state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
+}
+
+// Whether a range is lit eight vertices at a time (lighting_eight_wide.h): float arithmetic, lighting
+// per vertex with one material for the whole batch, and a lighting state the eight-wide code covers.
+bool litEightWide(const VertexBatch& batch, const PipelineState& state) {
+    const VertexLighting& lighting = state.lighting;
+    return !state.referenceArithmetic && lighting.enabled && !lighting.perPixel &&
+           batch.materialChanges.empty() && lighting::hasEightWideLighting(lighting.prepared);
+}
+
+// transformRange for litEightWide batches: the vertices' positions and normals a block of eight at a
+// time, their colours from one eight-wide evaluation, then the rest one by one. A short last block
+// repeats its last vertex in the spare lanes (lanes are independent, so every vertex gets the colours
+// it gets in any block).
+void transformRangeLitEightWide(const VertexBatch& batch, const PipelineState& state, int begin, int end,
+                                TransformedBatch& out) {
+    constexpr int kLanes = lighting::kLightingLanes;
+    const VertexLighting& lighting = state.lighting;
+    const ViewportTransform viewport = viewportTransform(state.viewport);
+    for (int first = begin; first < end; first += kLanes) {
+        const int count = std::min(kLanes, end - first);
+        Vec3 eyePos[kLanes];
+        lighting::EightVertices lanes;
+        for (int k = 0; k < kLanes; ++k) {
+            const int i = first + std::min(k, count - 1);
+            eyePos[k] =
+                k < count ? startVertex<float>(batch, state, true, i, out.vertices[i]) : eyePos[count - 1];
+            const Vec3 normal = eyeNormalOf<float>(lighting, batch.normal[i]);
+            lanes.eyeX[k] = eyePos[k].x, lanes.eyeY[k] = eyePos[k].y, lanes.eyeZ[k] = eyePos[k].z;
+            lanes.normalX[k] = normal.x, lanes.normalY[k] = normal.y, lanes.normalZ[k] = normal.z;
+        }
+        lighting::EightLitColors lit;
+        lighting::evaluateLightingEightWide(lighting.prepared, lighting.material[0], lanes, &lit);
+        for (int k = 0; k < count; ++k) {
+            float* varyings = out.vertices[first + k].varyings;
+            storeColor(varyings + kColorVarying,
+                       {lit.primary[0][k], lit.primary[1][k], lit.primary[2][k], lit.primary[3][k]});
+            storeColor(varyings + kSecondaryColorVarying,
+                       {lit.secondary[0][k], lit.secondary[1][k], lit.secondary[2][k], lit.secondary[3][k]});
+            finishVertex<float>(batch, state, viewport, first + k, eyePos[k], out);
+        }
+    }
+}
+
 // Per-vertex work: object space to clip space, clip codes, lighting, varyings.
 template <class Real>
 void transformRange(const VertexBatch& batch, const PipelineState& state, int begin, int end,
                     TransformedBatch& out) {
+    if constexpr (std::is_same_v<Real, float>) {
+        if (litEightWide(batch, state)) return transformRangeLitEightWide(batch, state, begin, end, out);
+    }
     const VertexLighting& lighting = state.lighting;
     const bool perVertexLighting = lighting.enabled && !lighting.perPixel;
-    const bool needEyePos =
-        lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
-        (state.clipPlanes.enabledUserPlanes != 0 && state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
+    const bool needEyePos = needsEyePosition(state);
     MaterialCursor materials(batch, lighting);
     const ViewportTransform viewport = viewportTransform(state.viewport);
     for (int i = begin; i < end; ++i) {
-        ClipVertex& vertex = out.vertices[i];
-        Vector3<Real> eyePos;
-        positionVertex(state, batch.objectPos[i], needEyePos, vertex, eyePos);
-        vertex.edgeFlag = true;
-        float* varyings = vertex.varyings;
-        std::fill_n(varyings, state.clipVaryingCount, 0.0f);
+        const Vector3<Real> eyePos = startVertex<Real>(batch, state, needEyePos, i, out.vertices[i]);
+        float* varyings = out.vertices[i].varyings;
         if (perVertexLighting) {
             lightVertex(lighting, materials.material(i, 0), materials.material(i, 1), eyePos,
                         eyeNormalOf<Real>(lighting, batch.normal[i]), batch.color[i], varyings);
@@ -160,32 +253,7 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
             if (state.unlitSecondaryColor)
                 storeColor(varyings + kSecondaryColorVarying, batch.secondaryColor[i]);
         }
-        if (lighting.enabled && lighting.perPixel) {
-            storeVec3(varyings + kEyePositionVarying, convertVector<float>(eyePos));
-            storeVec3(varyings + kEyeNormalVarying,
-                      convertVector<float>(eyeNormalOf<Real>(lighting, batch.normal[i])));
-        }
-        // Texture coordinates matter only to texturing (they stay 0 otherwise).
-        if (state.raster.shading.texture.enabled)
-            storeTexCoord(state, batch, i, vertex.eyePos, varyings + kTexCoordVarying);
-        // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
-        // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
-        const bool fogDistanceNeeded = state.fog || state.fogPerVertex;
-        const float fogDistance =
-            fogDistanceNeeded ? std::fabs(state.fogFromCoordinate ? batch.fogCoord[i] : vertex.eyePos.z)
-                              : 0.0f;
-        if (state.fog) varyings[kFogDistanceVarying] = fogDistance;
-        if (state.fogPerVertex) {
-            // The rasterizer's fog parameters, its fog switched off (fogFactor does not read the switch).
-            const raster::FogParams& fog = state.raster.shading.fog;
-            const float factor = raster::fogFactor(fog, fogDistance);
-            blendFog(varyings + kColorVarying, factor, fog.color);
-            if (perVertexLighting && lighting.prepared.twoSide)
-                blendFog(varyings + kBackColorVarying, factor, fog.color);
-        }
-        out.clipCodes[i] = clipCodes(vertex, state.clipPlanes);
-        if (out.clipCodes[i] == 0)
-            toWindowInto(vertex, viewport, state.viewport, state.clipVaryingCount, &out.windowVertices[i]);
+        finishVertex<Real>(batch, state, viewport, i, eyePos, out);
     }
 }
 

@@ -215,6 +215,10 @@ BasicLitColor<Real> evaluateLighting(const BasicPreparedLighting<Real>& lighting
     return result;
 }
 
+float powerOf(const PreparedLighting& lighting, float base, float exponent) {
+    return power(lighting, base, exponent);
+}
+
 template PreparedLighting prepareLighting<float>(const Light*, const bool*, const LightModel&, bool,
                                                  const ColorMaterial&);
 template ReferenceLighting prepareLighting<double>(const Light*, const bool*, const LightModel&, bool,

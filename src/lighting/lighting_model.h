@@ -67,6 +67,10 @@ template <class Real>
 BasicLitColor<Real> evaluateLighting(const BasicPreparedLighting<Real>& lighting, const Material& material,
                                      const Vector3<Real>& eyePos, const Vector3<Real>& eyeNormal);
 
+// x^n as evaluateLighting raises the highlight and spot cosines (pow as llvmpipe evaluates it, or the
+// fast mode's repeated squaring), for code that evaluates the equation in other ways.
+float powerOf(const PreparedLighting& lighting, float base, float exponent);
+
 // The effective material for one vertex: `material` with the colour-material properties replaced by
 // the vertex colour when colour material applies to this face.
 template <class Real>

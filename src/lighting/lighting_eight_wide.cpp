@@ -1,0 +1,238 @@
+// evaluateLighting<float> (lighting_model.cpp) for eight vertices at once. This file alone in the
+// lighting module is compiled with -mavx2 (without FMA contraction) and only called where
+// hasEightWideLighting() says the CPU has AVX2. Each lane does the scalar code's float operations in
+// its order: its branches become selects (a skipped term leaves the sum as it was, not + 0), its
+// unusual-range paths send the lane back to the scalar code, and pow is the scalar powerOf per lane.
+
+#include "lighting/lighting_eight_wide.h"
+
+#include <cfloat>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace swgl::lighting {
+
+#if defined(__AVX2__)
+
+namespace {
+
+using Lanes = __m256;
+
+struct Vec3Lanes {
+    Lanes x, y, z;
+};
+
+Lanes broadcast(float value) {
+    return _mm256_set1_ps(value);
+}
+Vec3Lanes broadcast(const Vec3& v) {
+    return {broadcast(v.x), broadcast(v.y), broadcast(v.z)};
+}
+Lanes add(Lanes a, Lanes b) {
+    return _mm256_add_ps(a, b);
+}
+Lanes mul(Lanes a, Lanes b) {
+    return _mm256_mul_ps(a, b);
+}
+Vec3Lanes add(const Vec3Lanes& a, const Vec3Lanes& b) {
+    return {add(a.x, b.x), add(a.y, b.y), add(a.z, b.z)};
+}
+Vec3Lanes subtract(const Vec3Lanes& a, const Vec3Lanes& b) {
+    return {_mm256_sub_ps(a.x, b.x), _mm256_sub_ps(a.y, b.y), _mm256_sub_ps(a.z, b.z)};
+}
+Vec3Lanes scale(const Vec3Lanes& v, Lanes s) {
+    return {mul(v.x, s), mul(v.y, s), mul(v.z, s)};
+}
+// a.x * b.x + a.y * b.y + a.z * b.z, summed left to right as vec.h's dot.
+Lanes dot(const Vec3Lanes& a, const Vec3Lanes& b) {
+    return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
+}
+Lanes reciprocal(Lanes value) {
+    return _mm256_div_ps(broadcast(1.0f), value);
+}
+// where ? a : b, lane by lane.
+Lanes select(Lanes where, Lanes a, Lanes b) {
+    return _mm256_blendv_ps(b, a, where);
+}
+Vec3Lanes select(Lanes where, const Vec3Lanes& a, const Vec3Lanes& b) {
+    return {select(where, a.x, b.x), select(where, a.y, b.y), select(where, a.z, b.z)};
+}
+Lanes greaterThan(Lanes a, Lanes b) {
+    return _mm256_cmp_ps(a, b, _CMP_GT_OQ);
+}
+bool noLane(Lanes mask) {
+    return _mm256_movemask_ps(mask) == 0;
+}
+
+// Lanes whose squared length is a normal float (lighting_model.cpp's isNormalSquare): the usual case,
+// where the scalar code takes its short path.
+Lanes isNormalSquare(Lanes lengthSquared) {
+    return _mm256_and_ps(_mm256_cmp_ps(lengthSquared, broadcast(FLT_MIN), _CMP_GE_OQ),
+                         _mm256_cmp_ps(lengthSquared, broadcast(FLT_MAX), _CMP_LE_OQ));
+}
+
+// The vertices' state while the lights are summed, and the lanes the scalar code must redo.
+struct LaneState {
+    Vec3Lanes eyePos, normal;
+    Vec3Lanes color, specular;
+    int scalarLanes = 0; // bit per lane
+};
+
+// safeNormalize's usual case; lanes outside it are marked for the scalar code.
+Vec3Lanes normalizeUsual(const Vec3Lanes& v, LaneState& state) {
+    const Lanes lengthSquared = dot(v, v);
+    state.scalarLanes |= _mm256_movemask_ps(isNormalSquare(lengthSquared)) ^ 0xFF;
+    return scale(v, reciprocal(_mm256_sqrt_ps(lengthSquared)));
+}
+
+// powerOf(base) in the lanes of `wanted`, 0 elsewhere.
+Lanes powerWhere(const PreparedLighting& lighting, Lanes wanted, Lanes base, float exponent) {
+    alignas(32) float bases[kLightingLanes], results[kLightingLanes];
+    _mm256_store_ps(bases, base);
+    const int lanes = _mm256_movemask_ps(wanted);
+    for (int lane = 0; lane < kLightingLanes; ++lane)
+        results[lane] = (lanes >> lane) & 1 ? powerOf(lighting, bases[lane], exponent) : 0.0f;
+    return _mm256_load_ps(results);
+}
+
+// lighting_model.cpp's incidence(): the unit vector to the light and the attenuation times spot factor.
+struct IncidenceLanes {
+    Vec3Lanes toLight;
+    Lanes factor;
+};
+
+IncidenceLanes incidence(const PreparedLighting& lighting, const PreparedLight& light, LaneState& state) {
+    IncidenceLanes result{broadcast(light.direction), broadcast(1.0f)};
+    if (light.positional) {
+        const Vec3Lanes offset = subtract(broadcast(light.position), state.eyePos);
+        const Lanes lengthSquared = dot(offset, offset);
+        state.scalarLanes |= _mm256_movemask_ps(isNormalSquare(lengthSquared)) ^ 0xFF;
+        const Lanes distance = _mm256_sqrt_ps(lengthSquared);
+        result.toLight = scale(offset, reciprocal(distance));
+        if (light.attenuated) {
+            const Lanes denominator = add(
+                add(broadcast(light.constantAttenuation), mul(broadcast(light.linearAttenuation), distance)),
+                mul(mul(broadcast(light.quadraticAttenuation), distance), distance));
+            result.factor = select(greaterThan(denominator, _mm256_setzero_ps()), reciprocal(denominator),
+                                   _mm256_setzero_ps());
+        }
+    }
+    if (light.spot) {
+        const Lanes negativeZero = broadcast(-0.0f);
+        const Lanes spotCos =
+            _mm256_xor_ps(dot(result.toLight, broadcast(light.spotDirection)), negativeZero);
+        const Lanes inCone = greaterThan(spotCos, broadcast(light.spotCosCutoff));
+        result.factor = mul(result.factor, powerWhere(lighting, inCone, spotCos, light.spotExponent));
+    }
+    return result;
+}
+
+Vec3 product(const Vec3& a, const Vec3& b) {
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+Vec3 rgbOf(const Vec4& color) {
+    return {color.x, color.y, color.z};
+}
+
+// One light's terms added to the lanes' colour and specular sums, as evaluateLighting's loop body.
+void addLight(const PreparedLighting& lighting, const PreparedLight& light, const Material& material,
+              bool materialSpecular, LaneState& state) {
+    const IncidenceLanes lit = incidence(lighting, light, state);
+    const Lanes active = _mm256_cmp_ps(lit.factor, _mm256_setzero_ps(), _CMP_NEQ_UQ); // factor != 0
+    const Vec3Lanes ambient = broadcast(product(light.ambient, rgbOf(material.ambient)));
+    const Lanes normalDotLight = dot(state.normal, lit.toLight);
+    const Lanes facing = greaterThan(normalDotLight, _mm256_setzero_ps());
+    const Vec3Lanes diffuse = broadcast(product(light.diffuse, rgbOf(material.diffuse)));
+    const Vec3Lanes contribution = select(facing, add(ambient, scale(diffuse, normalDotLight)), ambient);
+    const Lanes highlighted = _mm256_and_ps(active, facing);
+    if (light.hasSpecular && materialSpecular && !noLane(highlighted)) {
+        const Vec3Lanes toViewer =
+            lighting.localViewer ? normalizeUsual(subtract(broadcast(Vec3{0, 0, 0}), state.eyePos), state)
+                                 : broadcast(Vec3{0, 0, 1});
+        const Vec3Lanes half = (!light.positional && !lighting.localViewer)
+                                   ? broadcast(light.infiniteHalf)
+                                   : normalizeUsual(add(lit.toLight, toViewer), state);
+        const Lanes cosine = dot(state.normal, half);
+        const Lanes highlight = powerWhere(lighting, highlighted, cosine, material.shininess);
+        const Vec3Lanes specular = broadcast(product(light.specular, rgbOf(material.specular)));
+        state.specular = select(highlighted, add(state.specular, scale(specular, mul(highlight, lit.factor))),
+                                state.specular);
+    }
+    state.color = select(active, add(state.color, scale(contribution, lit.factor)), state.color);
+}
+
+Vec3Lanes loadLanes(const float* x, const float* y, const float* z) {
+    return {_mm256_loadu_ps(x), _mm256_loadu_ps(y), _mm256_loadu_ps(z)};
+}
+
+void storeLanes(const Vec3Lanes& v, float alpha, float (*out)[kLightingLanes]) {
+    _mm256_storeu_ps(out[0], v.x);
+    _mm256_storeu_ps(out[1], v.y);
+    _mm256_storeu_ps(out[2], v.z);
+    _mm256_storeu_ps(out[3], broadcast(alpha));
+}
+
+void storeLitColor(const LitColor& color, int lane, EightLitColors* out) {
+    const float primary[4] = {color.primary.x, color.primary.y, color.primary.z, color.primary.w};
+    const float secondary[4] = {color.secondary.x, color.secondary.y, color.secondary.z, color.secondary.w};
+    for (int c = 0; c < 4; ++c) {
+        out->primary[c][lane] = primary[c];
+        out->secondary[c][lane] = secondary[c];
+    }
+}
+
+bool cpuHasAvx2() {
+    return __builtin_cpu_supports("avx2");
+}
+
+} // namespace
+
+bool hasEightWideLighting(const PreparedLighting& lighting) {
+    static const bool avx2 = cpuHasAvx2();
+    return avx2 && !lighting.twoSide && !lighting.colorMaterial &&
+           lighting.specularModel == SpecularModel::HalfVector;
+}
+
+void evaluateLightingEightWide(const PreparedLighting& lighting, const Material& material,
+                               const EightVertices& vertices, EightLitColors* out) {
+    LaneState state;
+    state.eyePos = loadLanes(vertices.eyeX, vertices.eyeY, vertices.eyeZ);
+    state.normal = loadLanes(vertices.normalX, vertices.normalY, vertices.normalZ);
+    const Vec3 base = rgbOf(material.emission) + product(lighting.modelAmbient, rgbOf(material.ambient));
+    state.color = broadcast(base);
+    state.specular = broadcast(Vec3{0, 0, 0});
+    const bool materialSpecular =
+        material.specular.x != 0.0f || material.specular.y != 0.0f || material.specular.z != 0.0f;
+    for (int i = 0; i < lighting.lightCount; ++i)
+        addLight(lighting, lighting.lights[i], material, materialSpecular, state);
+
+    const float alpha = material.diffuse.w; // the lit alpha is the material's diffuse alpha
+    if (lighting.separateSpecular) {
+        storeLanes(state.color, alpha, out->primary);
+        storeLanes(state.specular, 0.0f, out->secondary);
+    } else {
+        storeLanes(add(state.color, state.specular), alpha, out->primary);
+        storeLanes(broadcast(Vec3{0, 0, 0}), 0.0f, out->secondary);
+    }
+    for (int lane = 0; lane < kLightingLanes; ++lane) {
+        if (!((state.scalarLanes >> lane) & 1)) continue;
+        const Vec3 eyePos{vertices.eyeX[lane], vertices.eyeY[lane], vertices.eyeZ[lane]};
+        const Vec3 normal{vertices.normalX[lane], vertices.normalY[lane], vertices.normalZ[lane]};
+        storeLitColor(evaluateLighting(lighting, material, eyePos, normal), lane, out);
+    }
+}
+
+#else
+
+bool hasEightWideLighting(const PreparedLighting&) {
+    return false;
+}
+
+void evaluateLightingEightWide(const PreparedLighting&, const Material&, const EightVertices&,
+                               EightLitColors*) {}
+
+#endif
+
+} // namespace swgl::lighting

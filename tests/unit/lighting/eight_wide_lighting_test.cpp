@@ -1,0 +1,126 @@
+// evaluateLightingEightWide against evaluateLighting, lane by lane, bit for bit: random one-sided
+// scenes (local viewer or not, separate specular or not, spots, attenuation, the fast mode's powers)
+// at random vertices, among them the scalar code's unusual cases (a zero normal, a vertex at a
+// positional light, lengths whose squares overflow, NaN).
+
+#include "lighting/lighting_eight_wide.h"
+#include "scene_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace swgl::lighting_test {
+namespace {
+
+uint32_t bitsOf(float value) {
+    uint32_t bits;
+    std::memcpy(&bits, &value, sizeof(bits));
+    return bits;
+}
+
+// A vertex position and normal, now and then one the eight-wide code hands back to the scalar code.
+struct TestVertex {
+    Vec3 eyePos, normal;
+};
+
+TestVertex randomVertex(SceneGenerator& generator, const LightingScene& scene) {
+    TestVertex vertex{generator.point(8), generator.unitVector() * generator.uniform(0.5f, 1.5f)};
+    switch (int(generator.uniform(0, 16))) {
+    case 0:
+        vertex.normal = {0, 0, 0};
+        break;
+    case 1:
+        for (int i = 0; i < lighting::kMaxLights; ++i) {
+            const Vec4& position = scene.lights[i].eyePosition;
+            if (scene.lightEnabled[i] && position.w != 0.0f)
+                vertex.eyePos = {position.x / position.w, position.y / position.w, position.z / position.w};
+        }
+        break;
+    case 2:
+        vertex.eyePos = vertex.eyePos * 1.0e20f;
+        break;
+    case 3:
+        vertex.normal.y = std::numeric_limits<float>::quiet_NaN();
+        break;
+    case 4:
+        vertex.eyePos = vertex.eyePos * 1.0e-22f;
+        break;
+    default:
+        break;
+    }
+    return vertex;
+}
+
+void expectSameBits(const lighting::LitColor& expected, const lighting::EightLitColors& actual, int lane) {
+    const float primary[4] = {expected.primary.x, expected.primary.y, expected.primary.z, expected.primary.w};
+    const float secondary[4] = {expected.secondary.x, expected.secondary.y, expected.secondary.z,
+                                expected.secondary.w};
+    for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(bitsOf(actual.primary[c][lane]), bitsOf(primary[c]))
+            << "primary " << c << ": " << actual.primary[c][lane] << " vs " << primary[c];
+        EXPECT_EQ(bitsOf(actual.secondary[c][lane]), bitsOf(secondary[c]))
+            << "secondary " << c << ": " << actual.secondary[c][lane] << " vs " << secondary[c];
+    }
+}
+
+TEST(EightWideLighting, MatchesEvaluateLightingBitForBit) {
+    SceneGenerator generator(20261213);
+    int compared = 0;
+    for (int sceneIndex = 0; sceneIndex < 400; ++sceneIndex) {
+        LightingScene scene = generator.scene();
+        scene.model.twoSide = false;
+        scene.colorMaterial = false;
+        scene.model.specularModel = lighting::SpecularModel::HalfVector;
+        lighting::PreparedLighting prepared = prepare(scene);
+        prepared.powersBySquaring = generator.coin();
+        if (!lighting::hasEightWideLighting(prepared)) GTEST_SKIP() << "no AVX2 here";
+        for (int round = 0; round < 4; ++round) {
+            lighting::EightVertices lanes;
+            TestVertex vertices[lighting::kLightingLanes];
+            for (int lane = 0; lane < lighting::kLightingLanes; ++lane) {
+                vertices[lane] = randomVertex(generator, scene);
+                lanes.eyeX[lane] = vertices[lane].eyePos.x;
+                lanes.eyeY[lane] = vertices[lane].eyePos.y;
+                lanes.eyeZ[lane] = vertices[lane].eyePos.z;
+                lanes.normalX[lane] = vertices[lane].normal.x;
+                lanes.normalY[lane] = vertices[lane].normal.y;
+                lanes.normalZ[lane] = vertices[lane].normal.z;
+            }
+            lighting::EightLitColors lit;
+            lighting::evaluateLightingEightWide(prepared, scene.material[0], lanes, &lit);
+            for (int lane = 0; lane < lighting::kLightingLanes; ++lane) {
+                SCOPED_TRACE(testing::Message() << "scene " << sceneIndex << " lane " << lane);
+                expectSameBits(lighting::evaluateLighting(prepared, scene.material[0], vertices[lane].eyePos,
+                                                          vertices[lane].normal),
+                               lit, lane);
+                ++compared;
+            }
+            if (HasFailure()) return;
+        }
+    }
+    EXPECT_EQ(compared, 400 * 4 * lighting::kLightingLanes);
+}
+
+TEST(EightWideLighting, LeavesTwoSidedColourMaterialAndReflectionModelToTheScalarCode) {
+    SceneGenerator generator(7);
+    LightingScene scene = generator.scene();
+    scene.model.twoSide = false;
+    scene.colorMaterial = false;
+    scene.model.specularModel = lighting::SpecularModel::HalfVector;
+    if (!lighting::hasEightWideLighting(prepare(scene))) GTEST_SKIP() << "no AVX2 here";
+    LightingScene twoSided = scene;
+    twoSided.model.twoSide = true;
+    EXPECT_FALSE(lighting::hasEightWideLighting(prepare(twoSided)));
+    LightingScene colourMaterial = scene;
+    colourMaterial.colorMaterial = true;
+    EXPECT_FALSE(lighting::hasEightWideLighting(prepare(colourMaterial)));
+    LightingScene reflection = scene;
+    reflection.model.specularModel = lighting::SpecularModel::ReflectionVector;
+    EXPECT_FALSE(lighting::hasEightWideLighting(prepare(reflection)));
+}
+
+} // namespace
+} // namespace swgl::lighting_test
