@@ -10,6 +10,7 @@
 #include "raster/fixed_point.h"
 #include "raster/polygon_offset.h"
 #include "raster/simple_span_kernel.h"
+#include "raster/snap_corners.h"
 
 #include <algorithm>
 #include <climits>
@@ -169,32 +170,6 @@ float depthOffsetOf(const SimpleTriangleTarget& target, const float* const corne
     return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
 }
 
-// A triangle's corners on the sub-pixel grid, in 32 bits (usable coordinates snap below 2^30).
-struct SnappedCorners {
-    int32_t x[3], y[3];
-};
-
-// snapPoint (edge.h) for the three corners at once, in four lanes; false when any coordinate is not
-// usable.
-bool snapCorners(const float* const corner[3], SnappedCorners* out) {
-    const __m128 xy01 = _mm_setr_ps(corner[0][0], corner[0][1], corner[1][0], corner[1][1]);
-    const __m128 xy22 = _mm_setr_ps(corner[2][0], corner[2][1], corner[2][0], corner[2][1]);
-    const __m128 magnitudeBits = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
-    const __m128 limit = _mm_set1_ps(kMaxWindowCoordinate);
-    // |v| <= limit, false for NaN, as isUsableCoordinate.
-    const __m128 usable = _mm_and_ps(_mm_cmple_ps(_mm_and_ps(xy01, magnitudeBits), limit),
-                                     _mm_cmple_ps(_mm_and_ps(xy22, magnitudeBits), limit));
-    if (_mm_movemask_ps(usable) != 0xF) return false;
-    const __m128 half = _mm_set1_ps(0.5f), scale = _mm_set1_ps(float(kSubpixelOne));
-    alignas(16) int32_t snapped01[4], snapped22[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(snapped01),
-                    _mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(xy01, half), scale)));
-    _mm_store_si128(reinterpret_cast<__m128i*>(snapped22),
-                    _mm_cvtps_epi32(_mm_mul_ps(_mm_sub_ps(xy22, half), scale)));
-    *out = {{snapped01[0], snapped01[2], snapped22[0]}, {snapped01[1], snapped01[3], snapped22[1]}};
-    return true;
-}
-
 // One edge from a to b of a counter-clockwise triangle as toSmallTriangleEdges gives it (makeEdge's
 // function moved to the box's lower-left pixel, whose centre is (originX, originY) on the grid): the same
 // integers, from 32-bit deltas. False when its values over the box do not fit in 32 bits.
@@ -219,8 +194,7 @@ bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const c
                         const float* provoking, const RowSubset& rows) {
     SnappedCorners p;
     if (!snapCorners(corner, &p)) return true; // dropped, as drawTriangle does
-    const int64_t area =
-        int64_t(p.x[1] - p.x[0]) * (p.y[2] - p.y[0]) - int64_t(p.x[2] - p.x[0]) * (p.y[1] - p.y[0]);
+    const int64_t area = snappedArea(p);
     if (area == 0) return true;
     // coverageBounds: centres are the multiples of kSubpixelOne; >> rounds towards minus infinity.
     PixelBounds bounds;

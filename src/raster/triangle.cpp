@@ -10,6 +10,7 @@
 #include "raster/polygon_offset.h"
 #include "raster/raster.h"
 #include "raster/simple_span.h"
+#include "raster/snap_corners.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -190,9 +191,9 @@ int triangleVaryingCount(const RasterState& state) {
 }
 
 int64_t snappedTriangleArea(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
-    SnappedPoint p0, p1, p2;
-    if (!snapPoint(v0.x, v0.y, &p0) || !snapPoint(v1.x, v1.y, &p1) || !snapPoint(v2.x, v2.y, &p2)) return 0;
-    return snappedArea(p0, p1, p2);
+    const float* const corner[3] = {&v0.x, &v1.x, &v2.x}; // x, y lie side by side
+    SnappedCorners p;
+    return snapCorners(corner, &p) ? snappedArea(p) : 0;
 }
 
 SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const FramebufferView& fb) {
