@@ -178,6 +178,7 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     shading.fogDistanceVarying = geometry::kFogDistanceVarying;
     shading.secondaryVarying = colorSum ? geometry::kSecondaryColorVarying : -1;
     shading.lightFragment = perPixel ? lighting::lightFragment : nullptr;
+    shading.lightFragments = perPixel ? lighting::lightFragments : nullptr;
     shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
     shading.enabled = fogPerFragment || colorSum || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;

@@ -24,5 +24,9 @@ struct PerPixelLighting {
 // A raster::PerPixelLightingFn; `lighting` points to a PerPixelLighting.
 void lightFragment(const void* lighting, const raster::FragmentInput& input, float primary[4],
                    float secondary[4]);
+// A raster::PerPixelLightingBatchFn: lightFragment for several fragments, eight at a time where
+// evaluateLightingEightWide covers the state and the fragments share a face.
+void lightFragments(const void* lighting, const raster::FragmentInput* input, int count, float (*primary)[4],
+                    float (*secondary)[4]);
 
 } // namespace swgl::lighting

@@ -105,6 +105,11 @@ void writeFragment(const RasterState& state, const FramebufferView& fb, const Fr
         shadeFragment(state.shading, {fragment.x, fragment.y, fragment.varyings}, shaded);
         rgba = shaded;
     }
+    writeShadedFragment(state, fb, fragment, rgba);
+}
+
+void writeShadedFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment,
+                         const float rgba[4]) {
     if (!alphaTestPasses(state, rgba)) return;
     if (!stencilAndDepthPass(state, fb, fragment)) return;
     writeColor(state, fb, fragment, rgba);

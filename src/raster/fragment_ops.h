@@ -44,4 +44,8 @@ bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth
 // between the depth test and the colour write. The fragment must lie inside scissorBounds().
 void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment);
 
+// writeFragment's steps after the shading, for a fragment whose shaded colour is `rgba`.
+void writeShadedFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment,
+                         const float rgba[4]);
+
 } // namespace swgl::raster

@@ -24,14 +24,21 @@ float fogFactor(const FogParams& fog, float z) {
 }
 
 void shadeFragment(const FragmentShading& shading, const FragmentInput& input, float rgbaOut[4]) {
-    const float* varyings = input.varyings;
-    float secondary[4] = {0, 0, 0, 0};
+    float primary[4], secondary[4] = {0, 0, 0, 0};
     if (shading.lightFragment) {
-        shading.lightFragment(shading.lighting, input, rgbaOut, secondary);
+        shading.lightFragment(shading.lighting, input, primary, secondary);
     } else {
-        std::copy_n(varyings + shading.primaryVarying, 4, rgbaOut);
-        if (shading.secondaryVarying >= 0) std::copy_n(varyings + shading.secondaryVarying, 3, secondary);
+        std::copy_n(input.varyings + shading.primaryVarying, 4, primary);
+        if (shading.secondaryVarying >= 0)
+            std::copy_n(input.varyings + shading.secondaryVarying, 3, secondary);
     }
+    shadeLitFragment(shading, input, primary, secondary, rgbaOut);
+}
+
+void shadeLitFragment(const FragmentShading& shading, const FragmentInput& input, const float primary[4],
+                      const float secondary[4], float rgbaOut[4]) {
+    const float* varyings = input.varyings;
+    std::copy_n(primary, 4, rgbaOut);
     if (shading.texture.enabled && shading.texCoordVarying >= 0) {
         const float* stpq = varyings + shading.texCoordVarying;
         const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;

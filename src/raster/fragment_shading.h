@@ -21,6 +21,12 @@ struct FragmentInput {
 using PerPixelLightingFn = void (*)(const void* lighting, const FragmentInput& input, float primary[4],
                                     float secondary[4]);
 
+// The same for `count` (at most kFragmentBatch) fragments of one primitive at once: primary[k] and
+// secondary[k] get exactly what the single-fragment function gives input[k].
+constexpr int kFragmentBatch = 8;
+using PerPixelLightingBatchFn = void (*)(const void* lighting, const FragmentInput* input, int count,
+                                         float (*primary)[4], float (*secondary)[4]);
+
 enum class FogMode : uint8_t { Linear, Exp, Exp2 };
 
 struct FogParams {
@@ -42,6 +48,7 @@ struct FragmentShading {
 
     // Per-pixel lighting replaces the interpolated primary/secondary colours when set.
     PerPixelLightingFn lightFragment = nullptr;
+    PerPixelLightingBatchFn lightFragments = nullptr; // set with lightFragment
     const void* lighting = nullptr;
 
     TextureStage texture; // texture unit 0 (texture.h)
@@ -50,5 +57,10 @@ struct FragmentShading {
 
 // Shades one fragment: writes the final RGBA (before the fragment operations) to rgbaOut.
 void shadeFragment(const FragmentShading& shading, const FragmentInput& input, float rgbaOut[4]);
+
+// shadeFragment for a fragment whose per-pixel lighting is done (lightFragments): texturing, colour sum
+// and fog on the lit colours.
+void shadeLitFragment(const FragmentShading& shading, const FragmentInput& input, const float primary[4],
+                      const float secondary[4], float rgbaOut[4]);
 
 } // namespace swgl::raster

@@ -183,6 +183,70 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
     }
 }
 
+// Fragments of one triangle waiting for per-pixel lighting: lit kFragmentBatch at a time
+// (FragmentShading::lightFragments, the same colours as one at a time), then shaded on and written one
+// by one, each as shadeSpan would. Tiny triangles have spans of a pixel or two, so the batch runs over
+// the triangle's rows; it is written out before the triangle ends, as each fragment depends only on
+// its own pixel.
+class LitFragmentBatch {
+  public:
+    LitFragmentBatch(const RasterState& state, const FramebufferView& fb) : state_(state), fb_(fb) {}
+    ~LitFragmentBatch() { write(); }
+
+    // The next fragment's slot; add() queues it.
+    Fragment& next() { return pending_[count_].fragment; }
+    float* nextVaryings() { return pending_[count_].varyings; }
+    void add() {
+        if (++count_ == kFragmentBatch) write();
+    }
+
+    void write() {
+        if (count_ == 0) return;
+        const FragmentShading& shading = state_.shading;
+        FragmentInput inputs[kFragmentBatch];
+        float primary[kFragmentBatch][4], secondary[kFragmentBatch][4];
+        for (int k = 0; k < count_; ++k)
+            inputs[k] = {pending_[k].fragment.x, pending_[k].fragment.y, pending_[k].fragment.varyings};
+        shading.lightFragments(shading.lighting, inputs, count_, primary, secondary);
+        for (int k = 0; k < count_; ++k) {
+            float rgba[4];
+            shadeLitFragment(shading, inputs[k], primary[k], secondary[k], rgba);
+            writeShadedFragment(state_, fb_, pending_[k].fragment, rgba);
+        }
+        count_ = 0;
+    }
+
+  private:
+    struct PendingFragment {
+        Fragment fragment;
+        float varyings[kMaxVaryings];
+    };
+    const RasterState& state_;
+    const FramebufferView& fb_;
+    PendingFragment pending_[kFragmentBatch];
+    int count_ = 0;
+};
+
+// shadeSpan with per-pixel lighting, through `batch`.
+void shadeLitSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup, int py,
+                  int x0, int x1, LitFragmentBatch& batch) {
+    const bool earlyDepth = earlyDepthTest(state, fb);
+    const uint32_t stippleRow = state.polygonStipple ? state.polygonStipplePattern[py & 31] : ~0u;
+    for (int px = x0; px < x1; ++px) {
+        if (!((stippleRow >> (px & 31)) & 1u)) continue;
+        const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
+        if (earlyDepth && !depthTestPasses(state, fb, px, py, depth24)) continue;
+        Fragment& fragment = batch.next();
+        fragment.x = px;
+        fragment.y = py;
+        fragment.depth24 = depth24;
+        fragment.depthTestPassed = earlyDepth;
+        fragment.varyings = setup.flat ? setup.flatVaryings : batch.nextVaryings();
+        if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, batch.nextVaryings());
+        batch.add();
+    }
+}
+
 } // namespace
 
 int triangleVaryingCount(const RasterState& state) {
@@ -256,6 +320,8 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         shadeSmallTriangleWide(triangleSpan, small, bounds, rows);
         return;
     }
+    const bool litPerPixel = !simple && state.shading.enabled && state.shading.lightFragments;
+    LitFragmentBatch litFragments(state, fb); // written out when drawTriangle returns
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
         int64_t x0 = bounds.x0, x1 = bounds.x1;
         for (const EdgeFunction& edge : edges)
@@ -263,6 +329,8 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         if (x0 >= x1) return;
         if (simple)
             shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, int(x0), int(x1));
+        else if (litPerPixel)
+            shadeLitSpan(state, fb, setup, py, int(x0), int(x1), litFragments);
         else
             shadeSpan(state, fb, setup, py, int(x0), int(x1));
     });

@@ -1,9 +1,11 @@
-// evaluateLightingEightWide against evaluateLighting, lane by lane, bit for bit: random one-sided
-// scenes (local viewer or not, separate specular or not, spots, attenuation, the fast mode's powers)
-// at random vertices, among them the scalar code's unusual cases (a zero normal, a vertex at a
-// positional light, lengths whose squares overflow, NaN).
+// evaluateLightingEightWide against evaluateLighting, lane by lane, bit for bit, and the per-pixel
+// lighting's fragment batches against one fragment at a time: random one-sided scenes (local viewer or
+// not, separate specular or not, spots, attenuation, the fast mode's powers) at random vertices, among
+// them the scalar code's unusual cases (a zero normal, a vertex at a positional light, lengths whose
+// squares overflow, NaN).
 
 #include "lighting/lighting_eight_wide.h"
+#include "lighting/per_pixel_lighting.h"
 #include "scene_generator.h"
 
 #include <gtest/gtest.h>
@@ -120,6 +122,53 @@ TEST(EightWideLighting, LeavesTwoSidedColourMaterialAndReflectionModelToTheScala
     LightingScene reflection = scene;
     reflection.model.specularModel = lighting::SpecularModel::ReflectionVector;
     EXPECT_FALSE(lighting::hasEightWideLighting(prepare(reflection)));
+}
+
+// The per-pixel lighting of GL_PHONG_WIN fragments in batches (lightFragments) against one at a time
+// (lightFragment): the same clamped colours, bit for bit, front and back faces, batches of 1 to 8.
+TEST(EightWideLighting, FragmentBatchesMatchOneFragmentAtATime) {
+    SceneGenerator generator(1213);
+    constexpr int kColor = 0, kEyePosition = 4, kEyeNormal = 8, kBackFace = 11, kVaryings = 12;
+    for (int sceneIndex = 0; sceneIndex < 200; ++sceneIndex) {
+        LightingScene scene = generator.scene();
+        scene.colorMaterial = generator.coin() && generator.coin(); // mostly off: the eight-wide case
+        lighting::PerPixelLighting data;
+        data.prepared = prepare(scene);
+        data.material[0] = scene.material[0];
+        data.material[1] = scene.material[1];
+        data.colorVarying = kColor;
+        data.eyePositionVarying = kEyePosition;
+        data.eyeNormalVarying = kEyeNormal;
+        data.backFaceVarying = kBackFace;
+        const int count = 1 + sceneIndex % raster::kFragmentBatch;
+        const bool backFace = generator.coin();
+        float varyings[raster::kFragmentBatch][kVaryings];
+        raster::FragmentInput inputs[raster::kFragmentBatch];
+        for (int k = 0; k < count; ++k) {
+            const Vec4 color = generator.color();
+            const TestVertex vertex = randomVertex(generator, scene);
+            // Interpolated normals are shorter than unit length; a few fragments of another face.
+            const Vec3 normal = vertex.normal * generator.uniform(0.2f, 1.0f);
+            const float face = (generator.uniform(0, 10) < 1) != backFace ? 1.0f : 0.0f;
+            const float values[kVaryings] = {color.x,         color.y,         color.z,         color.w,
+                                             vertex.eyePos.x, vertex.eyePos.y, vertex.eyePos.z, 0,
+                                             normal.x,        normal.y,        normal.z,        face};
+            std::memcpy(varyings[k], values, sizeof(values));
+            inputs[k] = {k, 0, varyings[k]};
+        }
+        float primary[raster::kFragmentBatch][4], secondary[raster::kFragmentBatch][4];
+        lighting::lightFragments(&data, inputs, count, primary, secondary);
+        for (int k = 0; k < count; ++k) {
+            float expectedPrimary[4], expectedSecondary[4];
+            lighting::lightFragment(&data, inputs[k], expectedPrimary, expectedSecondary);
+            for (int c = 0; c < 4; ++c) {
+                ASSERT_EQ(bitsOf(primary[k][c]), bitsOf(expectedPrimary[c]))
+                    << "scene " << sceneIndex << " fragment " << k;
+                ASSERT_EQ(bitsOf(secondary[k][c]), bitsOf(expectedSecondary[c]))
+                    << "scene " << sceneIndex << " fragment " << k;
+            }
+        }
+    }
 }
 
 } // namespace
