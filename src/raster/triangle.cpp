@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 namespace swgl::raster {
 
@@ -321,7 +322,8 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         return;
     }
     const bool litPerPixel = !simple && state.shading.enabled && state.shading.lightFragments;
-    LitFragmentBatch litFragments(state, fb); // written out when drawTriangle returns
+    std::optional<LitFragmentBatch> litFragments; // written out when drawTriangle returns
+    if (litPerPixel) litFragments.emplace(state, fb);
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
         int64_t x0 = bounds.x0, x1 = bounds.x1;
         for (const EdgeFunction& edge : edges)
@@ -330,7 +332,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         if (simple)
             shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, int(x0), int(x1));
         else if (litPerPixel)
-            shadeLitSpan(state, fb, setup, py, int(x0), int(x1), litFragments);
+            shadeLitSpan(state, fb, setup, py, int(x0), int(x1), *litFragments);
         else
             shadeSpan(state, fb, setup, py, int(x0), int(x1));
     });
