@@ -1,9 +1,11 @@
-// The simple span eight pixels at a time with AVX2. This file alone is compiled with -mavx2 (and
-// without FMA contraction), and only called when the CPU has AVX2 (simple_span.cpp dispatches). The
-// arithmetic is lane for lane the scalar loop's, so the pixels are the same bytes as the SSE2 and
-// scalar paths give. Groups of eight start at multiples of eight pixels; lanes outside the span are
-// written back with the values they had (the row is this thread's), and at the end of a row, where
-// eight words would run past it, masked loads and stores touch nothing outside the span.
+// The simple path with AVX2: the eight-lane policy for simple_span_kernel.h's pixel kernels, and the
+// queue's set-up of simple targets' triangles (drawSimpleTriangleEightWide), which hands each to the
+// widest kernel. This file alone is compiled with -mavx2 (and without FMA contraction), and only called
+// when the CPU has AVX2 (simple_span.cpp dispatches). The arithmetic is lane for lane the scalar code's,
+// so the pixels are the same bytes as the SSE2 and scalar paths give. Groups of eight start at multiples
+// of eight pixels; lanes outside the span are written back with the values they had (the row is this
+// thread's), and at the end of a row, where eight words would run past it, masked loads and stores
+// touch nothing outside the span.
 
 #include "raster/simple_span.h"
 
