@@ -1,9 +1,10 @@
 #pragma once
 // The common fragment path (depth test, plain colour write; see isSimpleFragmentPath in triangle.cpp)
-// several pixels at a time: eight with AVX2 (simple_span_avx2.cpp), four with SSE2. Every lane computes
+// several pixels at a time: sixteen with AVX-512 (simple_span_avx512.cpp), eight with AVX2
+// (simple_span_avx2.cpp; both kernels are simple_span_kernel.h's), four with SSE2. Every lane computes
 // exactly what the scalar loop computes, in the same order (plane evaluation, 1/w, clamp, *255, round
-// to nearest even), so the pixels are identical whichever path runs. SWGL_SIMD=sse2 in the
-// environment keeps a CPU with AVX2 on the SSE2 path (to compare them, in tests and benchmarks).
+// to nearest even), so the pixels are identical whichever path runs. SWGL_SIMD=sse2 or avx2 in the
+// environment keeps a CPU on a narrower path (to compare them, in tests and benchmarks).
 
 #include "raster/edge.h"
 #include "raster/fragment_ops.h"
