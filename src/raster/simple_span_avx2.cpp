@@ -189,21 +189,18 @@ bool smallEdge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int32_t originX, 
     return true;
 }
 
+} // namespace
+
 // drawTriangle's steps for a simple target, in its order (triangle.cpp), with the same rejections and
-// the same integers as edge.h's 64-bit setup.
-template <CompareFunc DepthFunc>
-bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const corner[3],
-                        const float* provoking, const RowSubset& rows) {
+// the same integers as edge.h's 64-bit setup; the pixels go to the widest kernel.
+bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
+                                 const float* provoking, const RowSubset& rows) {
     SnappedCorners p;
     if (!snapCorners(corner, &p)) return true; // dropped, as drawTriangle does
     const int64_t area = snappedArea(p);
     if (area == 0) return true;
-    // coverageBounds: centres are the multiples of kSubpixelOne; >> rounds towards minus infinity.
-    PixelBounds bounds;
-    bounds.x0 = std::max(target.clip.x0, -(-std::min({p.x[0], p.x[1], p.x[2]}) >> kSubpixelBits));
-    bounds.y0 = std::max(target.clip.y0, -(-std::min({p.y[0], p.y[1], p.y[2]}) >> kSubpixelBits));
-    bounds.x1 = std::min(target.clip.x1, (std::max({p.x[0], p.x[1], p.x[2]}) >> kSubpixelBits) + 1);
-    bounds.y1 = std::min(target.clip.y1, (std::max({p.y[0], p.y[1], p.y[2]}) >> kSubpixelBits) + 1);
+    const SnappedPoint points[3] = {{p.x[0], p.y[0]}, {p.x[1], p.y[1]}, {p.x[2], p.y[2]}};
+    const PixelBounds bounds = coverageBounds(points, target.clip);
     if (bounds.empty() || !rows.intersects(bounds.y0, bounds.y1)) return true;
     const bool counterClockwise = area > 0;
     if (!counterClockwise) {
@@ -232,17 +229,11 @@ bool drawSimpleTriangle(const SimpleTriangleTarget& target, const float* const c
             channels[c] = floatToUnorm8(provoking[4 + c]);
         std::memcpy(&flatColor, channels, 4);
     }
-    const SimpleSpan span{&planes.depth,      &planes.invW, planes.color,     target.flat,
-                          planes.perspective, flatColor,    target.color,     target.depth,
-                          target.rowWidth,    DepthFunc,    target.depthWrite};
-    if (hasSixteenWidePath())
-        shadeSmallTriangleSixteenWide(span, small, bounds, rows);
-    else
-        shadeSmallTriangle<Avx2Lanes, DepthFunc>(span, small, bounds, rows);
-    return true;
+    const SimpleSpan span{&planes.depth,      &planes.invW,     planes.color,     target.flat,
+                          planes.perspective, flatColor,        target.color,     target.depth,
+                          target.rowWidth,    target.depthFunc, target.depthWrite};
+    return shadeSmallTriangleWide(span, small, bounds, rows);
 }
-
-} // namespace
 
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1) {
     withDepthFunc(span.depthFunc,
@@ -256,13 +247,6 @@ bool shadeSmallTriangleEightWide(const SimpleSpan& span, const SmallTriangleEdge
         shadeSmallTriangle<Avx2Lanes, decltype(func)::value>(span, edges, box, rows);
     });
     return true;
-}
-
-bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
-                                 const float* provoking, const RowSubset& rows) {
-    return withDepthFunc(target.depthFunc, [&](auto func) {
-        return drawSimpleTriangle<decltype(func)::value>(target, corner, provoking, rows);
-    });
 }
 
 #else
