@@ -1,10 +1,13 @@
 // evaluateLighting<float> (lighting_model.cpp) for eight vertices at once. This file alone in the
 // lighting module is compiled with -mavx2 (without FMA contraction) and only called where
-// hasEightWideLighting() says the CPU has AVX2. Each lane does the scalar code's float operations in
+// hasEightWideLighting() says the CPU has AVX2 (raster::hasEightWidePath(), which SWGL_SIMD=sse2 turns
+// off too). Each lane does the scalar code's float operations in
 // its order: its branches become selects (a skipped term leaves the sum as it was, not + 0), its
 // unusual-range paths send the lane back to the scalar code, and pow is the scalar powerOf per lane.
 
 #include "lighting/lighting_eight_wide.h"
+
+#include "raster/simple_span.h"
 
 #include <cfloat>
 
@@ -183,15 +186,10 @@ void storeLitColor(const LitColor& color, int lane, EightLitColors* out) {
     }
 }
 
-bool cpuHasAvx2() {
-    return __builtin_cpu_supports("avx2");
-}
-
 } // namespace
 
 bool hasEightWideLighting(const PreparedLighting& lighting) {
-    static const bool avx2 = cpuHasAvx2();
-    return avx2 && !lighting.twoSide && !lighting.colorMaterial &&
+    return raster::hasEightWidePath() && !lighting.twoSide && !lighting.colorMaterial &&
            lighting.specularModel == SpecularModel::HalfVector;
 }
 

@@ -22,7 +22,8 @@ struct EightLitColors {
     float secondary[4][kLightingLanes];
 };
 
-// Whether evaluateLightingEightWide runs here for this state: the CPU has AVX2, and the lighting is
+// Whether evaluateLightingEightWide runs here for this state: the CPU's AVX2 code is on
+// (raster::hasEightWidePath(): AVX2, and SWGL_SIMD does not say sse2), and the lighting is
 // one-sided, without colour material, with the half-vector highlight (the rest stays one vertex at a
 // time).
 bool hasEightWideLighting(const PreparedLighting& lighting);

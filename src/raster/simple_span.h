@@ -39,8 +39,9 @@ int shadeSimpleSpanFourWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanEightWide(const SimpleSpan& span, int py, int x0, int x1);
 int shadeSimpleSpanSixteenWide(const SimpleSpan& span, int py, int x0, int x1);
 
-// Whether the eight-wide AVX2 code runs here: the CPU has AVX2 and SWGL_SIMD does not say sse2. And
-// the sixteen-wide AVX-512 code: the CPU has AVX-512F and SWGL_SIMD says neither sse2 nor avx2.
+// Whether the eight-wide AVX2 code (here and in the lighting) runs: the CPU has AVX2 and SWGL_SIMD does
+// not say sse2. And the sixteen-wide AVX-512 code: the CPU has AVX-512F and SWGL_SIMD says neither sse2
+// nor avx2.
 bool hasEightWidePath();
 bool hasSixteenWidePath();
 
