@@ -40,9 +40,9 @@ void clearColorBuffers(Context& ctx) {
     raster::ClearRequest request;
     request.color = true;
     // The same float-to-8-bit rounding as drawn fragments (round half to even in float, as llvmpipe).
-    const uint8_t rgba[4] = {raster::floatToUnorm8(c.x), raster::floatToUnorm8(c.y), raster::floatToUnorm8(c.z),
-                             raster::floatToUnorm8(c.w)};
-    std::copy_n(rgba, 4, request.rgba);
+    const float channels[4] = {c.x, c.y, c.z, c.w};
+    for (int i = 0; i < 4; ++i)
+        request.rgba[i] = raster::floatToUnorm8(channels[i]);
     const DrawColorBuffers targets = drawColorBuffers(ctx);
     const bool replacesAll = clearReplacesAll(state, view);
     for (int i = 0; i < targets.count; ++i) {
