@@ -5,6 +5,7 @@ add_library(swgl_raster STATIC
   fragment_shading.cpp
   texture.cpp
   line.cpp
+  line_quad.cpp
   parallel_raster.cpp
   pixel_rect.cpp
   point.cpp

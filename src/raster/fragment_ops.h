@@ -30,6 +30,12 @@ struct Fragment {
     bool depthTestPassed = false;
 };
 
+// True when fragments need nothing but the depth test and a plain colour write: no per-fragment
+// shading, alpha test, stencil, blending or logic op, every colour channel written (and no polygon
+// stipple). Those fragments take shortcuts (simple_span.h for triangles, line.cpp's for lines) that
+// store exactly what writeFragment() would, without its per-fragment branches.
+bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb);
+
 // True when the depth test may run before interpolation and shading: no alpha test and no stencil
 // test, the only earlier stages that can discard a fragment or that depend on the depth result.
 bool earlyDepthTest(const RasterState& state, const FramebufferView& fb);

@@ -298,20 +298,23 @@ TriangleQueue::ItemStart TriangleQueue::beginItem() {
     return {chunk, target.floatsPerVertex, target.flat, chunk.floatCount, !threads_.empty()};
 }
 
+// Lines and points take plain stores, not add()'s non-temporal ones: they come in bursts (three lines
+// for each outlined triangle) with little work between them, and the bursts filled the write-combining
+// buffers (outlined 50k, two threads: 42 -> 37 ms; triangles lose 15 % with plain stores).
 void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin,
                             float yMax) {
     const ItemStart start = beginItem();
     float* out = start.chunk.vertexFloats.get() + start.firstFloat;
     for (int k = 0; k < count; ++k)
-        out = appendVertex(*vertices[k], start.floatsPerVertex, start.streaming, out);
-    endItem(start.chunk, kind, start.firstFloat, out, yMin, yMax);
+        out = appendVertex(*vertices[k], start.floatsPerVertex, false, out);
+    endItem(start.chunk, kind, start.firstFloat, out, yMin, yMax, false);
 }
 
 void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin,
-                            float yMax) {
+                            float yMax, bool streaming) {
     chunk.floatCount = size_t(end - chunk.vertexFloats.get());
     storeItem({uint32_t(chunk.targetCount - 1) | kind, uint32_t(firstFloat), groupMaskOf(yMin, yMax)},
-              !threads_.empty(), &chunk.items[chunk.itemCount++]);
+              streaming, &chunk.items[chunk.itemCount++]);
     if (chunk.full()) submitCurrentChunk();
 }
 
@@ -326,19 +329,22 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
     out = appendVertex(v2, start.floatsPerVertex, start.streaming, out);
     if (start.flat) out = appendVertex(provoking, start.floatsPerVertex, start.streaming, out);
     endItem(start.chunk, Chunk::kTriangleItem, start.firstFloat, out, std::min({v0.y, v1.y, v2.y}),
-            std::max({v0.y, v1.y, v2.y}));
+            std::max({v0.y, v1.y, v2.y}), start.streaming);
 }
 
 void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
                             int stippleCounter) {
-    // The counter rides in the x of the third vertex slot.
+    // With stipple on, the counter rides in the x of a vertex slot between the ends and the provoking
+    // vertex (drawQueuedLine); without, the slot is left out.
     RasterVertex counter{};
     std::memcpy(&counter.x, &stippleCounter, sizeof(float));
-    const RasterVertex* vertices[4] = {&v0, &v1, &counter, &provoking};
+    const RasterVertex* vertices[4] = {&v0, &v1};
+    int count = 2;
+    if (targetState_->lineStipple) vertices[count++] = &counter;
+    if (targetState_->flatShading) vertices[count++] = &provoking;
     // A wide line reaches half its width beyond its ends across them (a pixel of margin besides).
     const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
-    addItem(Chunk::kLineItem, vertices, targetState_->flatShading ? 4 : 3, std::min(v0.y, v1.y) - reach,
-            std::max(v0.y, v1.y) + reach);
+    addItem(Chunk::kLineItem, vertices, count, std::min(v0.y, v1.y) - reach, std::max(v0.y, v1.y) + reach);
 }
 
 void TriangleQueue::addPoint(const RasterVertex& v) {
@@ -402,20 +408,34 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
             const float* const corner[3] = {in, in + stride, in + 2 * stride};
             if (drawSimpleTriangleEightWide(target.simple, corner, in + 3 * stride, rows)) continue;
         }
+        if (kind == Chunk::kLineItem) {
+            drawQueuedLine(target, in, rows);
+            continue;
+        }
         const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
         for (int k = 0; k < count; ++k)
             in = readVertex(in, target.floatsPerVertex, &corners[k]);
         const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
         if (kind == Chunk::kTriangleItem) {
             drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
-        } else if (kind == Chunk::kLineItem) {
-            int stippleCounter;
-            std::memcpy(&stippleCounter, &corners[2].x, sizeof(int));
-            drawLine(target.state, target.fb, corners[0], corners[1], provoking, &stippleCounter, rows);
         } else {
             drawPoint(target.state, target.fb, corners[0], rows);
         }
     }
+}
+
+void TriangleQueue::drawQueuedLine(const Target& target, const float* in, const RowSubset& rows) const {
+    RasterVertex ends[2], provoking;
+    in = readVertex(in, target.floatsPerVertex, &ends[0]);
+    in = readVertex(in, target.floatsPerVertex, &ends[1]);
+    int stippleCounter = 0;
+    if (target.state.lineStipple) {
+        std::memcpy(&stippleCounter, in, sizeof(int));
+        in += target.floatsPerVertex;
+    }
+    if (target.flat) readVertex(in, target.floatsPerVertex, &provoking);
+    drawLine(target.state, target.fb, ends[0], ends[1], target.flat ? provoking : ends[0], &stippleCounter,
+             rows);
 }
 
 bool TriangleQueue::groupHasWork(int group) const {

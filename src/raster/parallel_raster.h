@@ -131,8 +131,12 @@ class TriangleQueue {
     // Copies the vertices into the current chunk and queues them as one item of `kind` covering rows
     // [yMin, yMax] (give or take two).
     void addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin, float yMax);
-    // Records the item whose vertices lie from firstFloat to `end` of the current chunk.
-    void endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin, float yMax);
+    // Records the item whose vertices lie from firstFloat to `end` of the current chunk, with a
+    // non-temporal store when `streaming`.
+    void endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin, float yMax,
+                 bool streaming);
+    // Draws the line item whose vertices start at `in` (addLine's layout).
+    void drawQueuedLine(const Target& target, const float* in, const RowSubset& rows) const;
     void submitCurrentChunk();
     uint64_t groupMaskOf(float yMin, float yMax) const;
     void drawChunk(const Chunk& chunk, int group) const;

@@ -1,5 +1,5 @@
 #pragma once
-// The common fragment path (depth test, plain colour write; see isSimpleFragmentPath in triangle.cpp)
+// The common fragment path (depth test, plain colour write; see isSimpleFragmentPath in fragment_ops.h)
 // several pixels at a time: sixteen with AVX-512 (simple_span_avx512.cpp), eight with AVX2
 // (simple_span_avx2.cpp; both kernels are simple_span_kernel.h's), four with SSE2. Every lane computes
 // exactly what the scalar loop computes, in the same order (plane evaluation, 1/w, clamp, *255, round

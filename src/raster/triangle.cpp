@@ -78,17 +78,6 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
         setup->varyings[i] = makePlane(g, v0.varyings[i], v1.varyings[i], v2.varyings[i]);
 }
 
-// True when fragments need nothing but the depth test and a plain colour write: no per-fragment
-// shading, alpha test, stencil, blending or logic op, every colour channel written. Those spans take
-// shadeSimpleSpan(), which does exactly what writeFragment() would, without its per-fragment branches.
-bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
-    const bool allChannels =
-        state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
-    return fb.color && allChannels && !state.shading.enabled && !state.alphaTest &&
-           !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled &&
-           !state.polygonStipple;
-}
-
 // The simple path's view of a triangle: planes, flat colour, and row 0 of the colour and depth
 // buffers (onRow moves to another row).
 SimpleSpan simpleSpanOf(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup) {

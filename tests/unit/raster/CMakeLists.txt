@@ -2,6 +2,7 @@ add_executable(raster_unit_test
   coverage_test.cpp
   fragment_ops_test.cpp
   line_point_test.cpp
+  line_walk_test.cpp
   blend_stencil_test.cpp
   texture_test.cpp
   wide_primitive_test.cpp

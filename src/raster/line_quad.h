@@ -1,0 +1,43 @@
+#pragma once
+// The parallelogram llvmpipe fills for a non-smooth line of any width (lp_setup_line.c; st/mesa leaves
+// wide lines to it, not to draw's wide-line stage), in llvmpipe's own orientation: y down, the
+// framebuffer's height flipped.
+//
+// An x-major line is widened vertically, a y-major one horizontally, by round(width) / 2 pixels each
+// side (util_iround, so 1.5 draws 2 pixels and 2.5 draws 3). Its two ends are decided by the
+// diamond-exit rule: an end that should (or should not) light its pixel but whose end edge would not
+// (would) reach that pixel's centre is moved half a pixel along the line. The four corners are then
+// snapped to 1/256 pixel and the parallelogram is filled with the triangle fill rule. Snapping the
+// moved corners is why a centre that lies exactly on the ideal line can fall either side of it.
+// Checked on 400 random lines of widths 1 to 5 against Mesa 22 llvmpipe.
+
+#include "raster/edge.h"
+
+#include <cstdint>
+
+namespace swgl::raster {
+
+// A window position with y measured downwards from the framebuffer's top (height - y).
+struct YDownPoint {
+    float x, y;
+};
+
+// The corners on the 1/256 grid, pixel centres at multiples of 256, y down. Corners 0 and 3 lie at one
+// end, 1 and 2 at the other, so edges 0 (corner 0 to 1) and 2 run along the line and edges 1 and 3
+// across its ends. `xMajor` is the axis the line was widened across (vertically when set).
+struct LineQuad {
+    int64_t x[4], y[4];
+    bool xMajor;
+};
+
+// llvmpipe rounds the width to whole pixels (util_iround: 1.5 -> 2, 2.5 -> 3), at least one.
+int lineWidthInPixels(float width);
+
+// The parallelogram of the line from `a` to `b`, `width` whole pixels wide. The ends must differ.
+LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width);
+
+// Edge i of the quad (from corner i to corner i + 1) as an EdgeFunction over y-down pixel centres:
+// covered when >= 0, llvmpipe's fill rule folded in.
+EdgeFunction quadEdge(const LineQuad& quad, int i);
+
+} // namespace swgl::raster
