@@ -319,6 +319,7 @@ class PrimitiveSink {
         }
         if (codeAnd) return;
         if (codeOr == 0 && sharesWindowVertices()) return drawUnclippedFilledTriangle(triangle);
+        if (codeOr == 0) return drawUnclippedPolygon(triangle);
         ClipVertex corners[3];
         for (int k = 0; k < 3; ++k) {
             corners[k] = batch_.vertices[triangle.corner[k]];
@@ -348,6 +349,22 @@ class PrimitiveSink {
         const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
         drawFilledTriangle(window[triangle.corner[0]], window[triangle.corner[1]], window[triangle.corner[2]],
                            window[triangle.provoking]);
+    }
+
+    // Any other triangle inside the view volume (outlined, dotted, two-sided): copies of its window
+    // vertices, which the facing and offset steps may change.
+    void drawUnclippedPolygon(const AssembledTriangle& triangle) {
+        const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
+        raster::RasterVertex corners[3];
+        bool edgeFlags[3];
+        for (int k = 0; k < 3; ++k) {
+            corners[k] = window[triangle.corner[k]];
+            edgeFlags[k] = (triangle.boundaryEdges >> k) & 1;
+        }
+        // The provoking vertex of a quad or polygon need not be a corner of this triangle.
+        const bool provokingInside = batch_.clipCodes[triangle.provoking] == 0;
+        drawPolygon(corners, edgeFlags, 3, false,
+                    provokingInside ? window[triangle.provoking] : provokingVertex(triangle.provoking));
     }
 
     raster::RasterVertex provokingVertex(int index) const {
@@ -412,11 +429,20 @@ class PrimitiveSink {
     }
 
     void drawClippedPolygon(const ClipVertex* polygon, int count, bool clipped,
-                            raster::RasterVertex provoking) {
+                            const raster::RasterVertex& provoking) {
         raster::RasterVertex window[kMaxClippedVertices];
-        for (int i = 0; i < count; ++i)
+        bool edgeFlags[kMaxClippedVertices];
+        for (int i = 0; i < count; ++i) {
             window[i] = toWindow(polygon[i], state_.viewport, state_.clipVaryingCount);
+            edgeFlags[i] = polygon[i].edgeFlag;
+        }
+        drawPolygon(window, edgeFlags, count, clipped, provoking);
+    }
 
+    // The polygon's window vertices (changed in place by the facing and offset steps) and the edge
+    // flags of the edges that start at them.
+    void drawPolygon(raster::RasterVertex* window, const bool* edgeFlags, int count, bool clipped,
+                     raster::RasterVertex provoking) {
         // Polygon mode and culling need one facing for the whole polygon: the sign of its total area.
         int64_t polygonArea = 0;
         for (int i = 1; i + 1 < count; ++i)
@@ -434,7 +460,7 @@ class PrimitiveSink {
         if (mode == PolygonMode::Point) {
             offsetOutline(window, count, state_.raster.offsetPoint);
             for (int i = 0; i < count; ++i)
-                if (polygon[i].edgeFlag) triangles_.addPoint(window[i]);
+                if (edgeFlags[i]) triangles_.addPoint(window[i]);
             return;
         }
         if (mode == PolygonMode::Line) {
@@ -443,7 +469,7 @@ class PrimitiveSink {
             // gallium's unfilled stage emits the closing edge first: (last, 0), then (0, 1), (1, 2), ...
             for (int k = 0; k < count; ++k) {
                 const int i = (k + count - 1) % count;
-                if (polygon[i].edgeFlag) drawWindowLine(window[i], window[(i + 1) % count], provoking);
+                if (edgeFlags[i]) drawWindowLine(window[i], window[(i + 1) % count], provoking);
             }
             return;
         }
