@@ -42,7 +42,9 @@ struct AxisEdge {
 };
 
 // The first minor index an edge with stepMinor > 0 covers, followed from one major step to the next.
-// A long edge's slope is about one pixel per step at most, so the loops run once or twice.
+// A long edge moves at most one pixel across per step unless snapping tilted a near-diagonal past
+// 45 degrees: that step is taken without a branch (the way it goes changes from step to step, which
+// branches would mispredict), and the loops catch the rest.
 class FirstCovered {
   public:
     FirstCovered(const AxisEdge& edge, int64_t major) : edge_(edge) {
@@ -52,6 +54,9 @@ class FirstCovered {
     }
     void nextMajor() {
         value_ += edge_.stepMajor;
+        const int64_t across = int64_t(value_ >= edge_.stepMinor) - int64_t(value_ < 0);
+        value_ -= across * edge_.stepMinor;
+        minor_ -= across;
         for (; value_ < 0; ++minor_)
             value_ += edge_.stepMinor;
         for (; value_ >= edge_.stepMinor; --minor_)
@@ -71,7 +76,7 @@ template <class Visit>
 void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, int64_t minorBegin,
                   int64_t minorEnd, Visit&& visit) {
     if (majorBegin >= majorEnd || minorBegin >= minorEnd) return;
-    AxisEdge lower{}, upper{}, ends[2]{};
+    AxisEdge lower{}, ends[2]{};
     int lowers = 0, uppers = 0, endCount = 0;
     for (int i = 0; i < 4; ++i) {
         const EdgeFunction e = quadEdge(quad, i);
@@ -79,7 +84,7 @@ void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, in
         if (edge.stepMinor > 0) {
             lower = edge, ++lowers;
         } else if (edge.stepMinor < 0) {
-            upper = edge, ++uppers;
+            ++uppers;
         } else if (endCount < 2) {
             ends[endCount++] = edge;
         }
@@ -87,20 +92,18 @@ void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, in
     // Ends that snapped to one major coordinate leave no long edge: two opposite edges on one line,
     // one of them exclusive, cover nothing.
     if (lowers != 1 || uppers != 1 || endCount != 2) return;
-    // The last minor index the upper edge covers is minus the first one of its mirror image.
-    FirstCovered first(lower, majorBegin),
-        mirroredLast({upper.c, upper.stepMajor, -upper.stepMinor}, majorBegin);
+    // The upper edge follows: the quad is `width` pixels across.
+    FirstCovered first(lower, majorBegin);
     int64_t endValue0 = ends[0].c + ends[0].stepMajor * majorBegin;
     int64_t endValue1 = ends[1].c + ends[1].stepMajor * majorBegin;
     for (int64_t major = majorBegin;;) {
         if (endValue0 >= 0 && endValue1 >= 0) {
             const int64_t from = std::max(minorBegin, first.minor());
-            const int64_t to = std::min(minorEnd, 1 - mirroredLast.minor());
+            const int64_t to = std::min(minorEnd, first.minor() + quad.width);
             if (from < to) visit(major, from, to);
         }
         if (++major == majorEnd) break;
         first.nextMajor();
-        mirroredLast.nextMajor();
         endValue0 += ends[0].stepMajor;
         endValue1 += ends[1].stepMajor;
     }

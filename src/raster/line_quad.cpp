@@ -110,6 +110,7 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
                               firstMinor + halfWidth};
     LineQuad quad;
     quad.xMajor = xMajor;
+    quad.width = width;
     for (int i = 0; i < 4; ++i) {
         quad.x[i] = xMajor ? major[i] : minor[i];
         quad.y[i] = xMajor ? minor[i] : major[i];

@@ -24,10 +24,13 @@ struct YDownPoint {
 
 // The corners on the 1/256 grid, pixel centres at multiples of 256, y down. Corners 0 and 3 lie at one
 // end, 1 and 2 at the other, so edges 0 (corner 0 to 1) and 2 run along the line and edges 1 and 3
-// across its ends. `xMajor` is the axis the line was widened across (vertically when set).
+// across its ends. `xMajor` is the axis the line was widened across (vertically when set), by `width`
+// pixels: edge 2 is edge 0 reversed and moved that far across, so at any major coordinate between the
+// ends exactly `width` pixel centres lie between them (one edge is inclusive, the other not).
 struct LineQuad {
     int64_t x[4], y[4];
     bool xMajor;
+    int width;
 };
 
 // llvmpipe rounds the width to whole pixels (util_iround: 1.5 -> 2, 2.5 -> 3), at least one.
