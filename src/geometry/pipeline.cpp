@@ -380,6 +380,16 @@ class PrimitiveSink {
         stippleCounter_ += raster::lineStippleAdvance(state_.raster, a, b);
     }
 
+    // A triangle's edges in drawPolygon's order, queued as one item.
+    void drawWindowOutline(const raster::RasterVertex window[3], const bool edgeFlags[3],
+                           const raster::RasterVertex& provoking) {
+        triangles_.addOutline(window, edgeFlags, provoking, stippleCounter_);
+        for (const int from : {2, 0, 1})
+            if (edgeFlags[from])
+                stippleCounter_ +=
+                    raster::lineStippleAdvance(state_.raster, window[from], window[(from + 1) % 3]);
+    }
+
     // gallium's draw module restarts the stipple of polygon outlines at every triangle of
     // GL_TRIANGLES and at the first triangle of each quad; strips, fans and polygons only at glBegin.
     void restartOutlineStipple() {
@@ -466,6 +476,7 @@ class PrimitiveSink {
         if (mode == PolygonMode::Line) {
             offsetOutline(window, count, state_.raster.offsetLine);
             restartOutlineStipple();
+            if (count == 3) return drawWindowOutline(window, edgeFlags, provoking);
             // gallium's unfilled stage emits the closing edge first: (last, 0), then (0, 1), (1, 2), ...
             for (int k = 0; k < count; ++k) {
                 const int i = (k + count - 1) % count;

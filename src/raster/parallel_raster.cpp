@@ -89,7 +89,7 @@ struct TriangleQueue::Target {
 // is allocated once, uninitialised, and reused chunk after chunk.
 struct TriangleQueue::Chunk {
     struct alignas(16) Item {
-        uint32_t target;     // index into targets, or-ed with the item's kind (kKindBits)
+        uint32_t target;     // index into targets, or-ed with the item's kind (kKindBits, kOutline)
         uint32_t firstFloat; // into vertexFloats; for a clear, into clears
         uint64_t groups;     // bit g: the triangle may cover rows of band group g
     };
@@ -109,6 +109,9 @@ struct TriangleQueue::Chunk {
     // counter's bits in x (the provoking vertex, when flat shading wants one, is the fourth).
     static constexpr uint32_t kTriangleItem = 0, kLineItem = 1u << 30, kPointItem = 2u << 30,
                               kClearItem = 3u << 30, kKindBits = 3u << 30;
+    // A line item holding a triangle's outline (addOutline), bit k of the field at kOutlineEdgeShift
+    // set when the edge from corner k is drawn; the target index lies below.
+    static constexpr uint32_t kOutline = 1u << 29, kOutlineEdgeShift = 26, kTargetBits = (1u << 26) - 1;
 
     void clear() {
         targetCount = 0;
@@ -347,6 +350,24 @@ void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, cons
     addItem(Chunk::kLineItem, vertices, count, std::min(v0.y, v1.y) - reach, std::max(v0.y, v1.y) + reach);
 }
 
+void TriangleQueue::addOutline(const RasterVertex corner[3], const bool edgeFlags[3],
+                               const RasterVertex& provoking, int stippleCounter) {
+    uint32_t edges = 0;
+    for (int k = 0; k < 3; ++k)
+        edges |= uint32_t(edgeFlags[k]) << k;
+    if (edges == 0) return;
+    RasterVertex counter{};
+    std::memcpy(&counter.x, &stippleCounter, sizeof(float));
+    const RasterVertex* vertices[5] = {&corner[0], &corner[1], &corner[2]};
+    int count = 3;
+    if (targetState_->lineStipple) vertices[count++] = &counter;
+    if (targetState_->flatShading) vertices[count++] = &provoking;
+    const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
+    addItem(Chunk::kLineItem | Chunk::kOutline | edges << Chunk::kOutlineEdgeShift, vertices, count,
+            std::min({corner[0].y, corner[1].y, corner[2].y}) - reach,
+            std::max({corner[0].y, corner[1].y, corner[2].y}) + reach);
+}
+
 void TriangleQueue::addPoint(const RasterVertex& v) {
     const RasterVertex* vertices[1] = {&v};
     const float reach = std::min(targetState_->pointSize, 1.0e6f) / 2 + 1;
@@ -397,7 +418,7 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
         const uint32_t kind = item.target & Chunk::kKindBits;
-        const Target& target = chunk.targets[item.target & ~Chunk::kKindBits];
+        const Target& target = chunk.targets[item.target & Chunk::kTargetBits];
         if (kind == Chunk::kClearItem) {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
             continue;
@@ -409,7 +430,7 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
             if (drawSimpleTriangleEightWide(target.simple, corner, in + 3 * stride, rows)) continue;
         }
         if (kind == Chunk::kLineItem) {
-            drawQueuedLine(target, in, rows);
+            drawQueuedLine(target, item.target, in, rows);
             continue;
         }
         const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
@@ -424,18 +445,31 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     }
 }
 
-void TriangleQueue::drawQueuedLine(const Target& target, const float* in, const RowSubset& rows) const {
-    RasterVertex ends[2], provoking;
-    in = readVertex(in, target.floatsPerVertex, &ends[0]);
-    in = readVertex(in, target.floatsPerVertex, &ends[1]);
+void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, const float* in,
+                                   const RowSubset& rows) const {
+    const bool outline = itemTarget & Chunk::kOutline;
+    RasterVertex corners[3], provoking;
+    for (int k = 0; k < (outline ? 3 : 2); ++k)
+        in = readVertex(in, target.floatsPerVertex, &corners[k]);
     int stippleCounter = 0;
     if (target.state.lineStipple) {
         std::memcpy(&stippleCounter, in, sizeof(int));
         in += target.floatsPerVertex;
     }
     if (target.flat) readVertex(in, target.floatsPerVertex, &provoking);
-    drawLine(target.state, target.fb, ends[0], ends[1], target.flat ? provoking : ends[0], &stippleCounter,
-             rows);
+    if (!outline) {
+        drawLine(target.state, target.fb, corners[0], corners[1], target.flat ? provoking : corners[0],
+                 &stippleCounter, rows);
+        return;
+    }
+    // The closing edge first, as addOutline's caller (gallium's unfilled stage) orders them.
+    const uint32_t edges = itemTarget >> Chunk::kOutlineEdgeShift;
+    for (const int from : {2, 0, 1}) {
+        if (!((edges >> from) & 1)) continue;
+        const RasterVertex& start = corners[from];
+        drawLine(target.state, target.fb, start, corners[(from + 1) % 3], target.flat ? provoking : start,
+                 &stippleCounter, rows);
+    }
 }
 
 bool TriangleQueue::groupHasWork(int group) const {

@@ -104,6 +104,11 @@ class TriangleQueue {
     // with the triangles.
     void addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
                  int stippleCounter);
+    // Queues a triangle's outline: its edges from corner 2 to 0, 0 to 1 and 1 to 2 where
+    // edgeFlags[start corner] is set, as that many addLine calls would, the stipple counter running on
+    // from one to the next. One item of three vertices instead of three of two.
+    void addOutline(const RasterVertex corner[3], const bool edgeFlags[3], const RasterVertex& provoking,
+                    int stippleCounter);
     void addPoint(const RasterVertex& v);
     // Queues a clear of the target's buffers, in order with the triangles: each group clears its own
     // rows, so the clear runs on the workers too and overlaps the caller's next vertices.
@@ -135,8 +140,10 @@ class TriangleQueue {
     // non-temporal store when `streaming`.
     void endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin, float yMax,
                  bool streaming);
-    // Draws the line item whose vertices start at `in` (addLine's layout).
-    void drawQueuedLine(const Target& target, const float* in, const RowSubset& rows) const;
+    // Draws the line item (itemTarget: its Item::target) whose vertices start at `in` (addLine's or
+    // addOutline's layout).
+    void drawQueuedLine(const Target& target, uint32_t itemTarget, const float* in,
+                        const RowSubset& rows) const;
     void submitCurrentChunk();
     uint64_t groupMaskOf(float yMin, float yMax) const;
     void drawChunk(const Chunk& chunk, int group) const;

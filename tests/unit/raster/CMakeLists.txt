@@ -3,6 +3,7 @@ add_executable(raster_unit_test
   fragment_ops_test.cpp
   line_point_test.cpp
   line_walk_test.cpp
+  queued_outline_test.cpp
   blend_stencil_test.cpp
   texture_test.cpp
   wide_primitive_test.cpp
