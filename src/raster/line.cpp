@@ -76,24 +76,18 @@ template <class Visit>
 void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, int64_t minorBegin,
                   int64_t minorEnd, Visit&& visit) {
     if (majorBegin >= majorEnd || minorBegin >= minorEnd) return;
-    AxisEdge lower{}, ends[2]{};
-    int lowers = 0, uppers = 0, endCount = 0;
-    for (int i = 0; i < 4; ++i) {
+    const auto alongAxes = [&quad](int i) {
         const EdgeFunction e = quadEdge(quad, i);
-        const AxisEdge edge{e.c, quad.xMajor ? e.stepX : e.stepY, quad.xMajor ? e.stepY : e.stepX};
-        if (edge.stepMinor > 0) {
-            lower = edge, ++lowers;
-        } else if (edge.stepMinor < 0) {
-            ++uppers;
-        } else if (endCount < 2) {
-            ends[endCount++] = edge;
-        }
-    }
-    // Ends that snapped to one major coordinate leave no long edge: two opposite edges on one line,
-    // one of them exclusive, cover nothing.
-    if (lowers != 1 || uppers != 1 || endCount != 2) return;
-    // The upper edge follows: the quad is `width` pixels across.
-    FirstCovered first(lower, majorBegin);
+        return AxisEdge{e.c, quad.xMajor ? e.stepX : e.stepY, quad.xMajor ? e.stepY : e.stepX};
+    };
+    // Edges 0 and 2 run along the line, one each side (their steps across are opposite); 1 and 3 close
+    // its ends and have no step across. Ends snapped to one major coordinate leave the sides flat too:
+    // the end edges then lie on one line, one of them exclusive, and cover nothing.
+    const AxisEdge side = alongAxes(0);
+    if (side.stepMinor == 0) return;
+    const AxisEdge ends[2] = {alongAxes(1), alongAxes(3)};
+    // The lower side's first covered pixel, and the quad's width from there.
+    FirstCovered first(side.stepMinor > 0 ? side : alongAxes(2), majorBegin);
     int64_t endValue0 = ends[0].c + ends[0].stepMajor * majorBegin;
     int64_t endValue1 = ends[1].c + ends[1].stepMajor * majorBegin;
     for (int64_t major = majorBegin;;) {
@@ -134,13 +128,14 @@ struct LineParameter {
     const RasterVertex& v1;
     bool xMajor; // t follows x (else y), decided from the window coordinates as llvmpipe's setup does
     float majorStart, majorDelta;
+    float depthStart, depthDelta;
 
     LineParameter(const RasterVertex& a, const RasterVertex& b)
         : v0(a), v1(b), xMajor(std::fabs(b.x - a.x) >= std::fabs(b.y - a.y)), majorStart(xMajor ? a.x : a.y),
-          majorDelta(xMajor ? b.x - a.x : b.y - a.y) {}
+          majorDelta(xMajor ? b.x - a.x : b.y - a.y), depthStart(a.z), depthDelta(b.z - a.z) {}
     int keyOf(int x, int y) const { return xMajor ? x : y; }
     float at(int key) const { return std::clamp((float(key) + 0.5f - majorStart) / majorDelta, 0.0f, 1.0f); }
-    uint32_t depthAt(float t) const { return depthToUnorm24(v0.z + (v1.z - v0.z) * t); }
+    uint32_t depthAt(float t) const { return depthToUnorm24(depthStart + depthDelta * t); }
 };
 
 // Every fragment operation, through writeFragment: the fallback for any state.
@@ -187,13 +182,20 @@ class GenericLinePixels {
 
 // isSimpleFragmentPath's state: the depth test and a plain colour write, each pixel's bytes exactly as
 // writeFragment would store them.
+// What it reads is copied in: the compiler may then keep it in registers across the pixel loop.
 class SimpleLinePixels {
   public:
     SimpleLinePixels(const RasterState& state, const FramebufferView& fb, const LineParameter& line,
                      const RasterVertex& provoking)
-        : state_(state), line_(line), color_(fb.color), depth_(state.depthTest ? fb.depth : nullptr),
-          rowWidth_(size_t(fb.width)) {
-        if (state.flatShading) storeColor(provoking.varyings + state.colorVarying);
+        : line_(line), color_(fb.color), depth_(state.depthTest ? fb.depth : nullptr),
+          rowWidth_(size_t(fb.width)), depthFunc_(state.depthFunc), depthWrite_(state.depthWrite),
+          flat_(state.flatShading), perspective_(state.perspectiveCorrect), invW0_(line.v0.invW),
+          invW1_(line.v1.invW) {
+        for (int channel = 0; channel < 4; ++channel) {
+            color0_[channel] = line.v0.varyings[state.colorVarying + channel];
+            color1_[channel] = line.v1.varyings[state.colorVarying + channel];
+        }
+        if (flat_) storeColor(provoking.varyings + state.colorVarying);
     }
     void pixel(int x, int y) {
         const int key = line_.keyOf(x, y);
@@ -201,34 +203,51 @@ class SimpleLinePixels {
             key_ = key;
             t_ = line_.at(key);
             depth24_ = line_.depthAt(t_);
-            colorAtKey_ = state_.flatShading;
+            colorAtKey_ = flat_;
         }
         const size_t index = size_t(y) * rowWidth_ + size_t(x);
         if (depth_) {
             const uint32_t stored = depth_[index];
-            if (!compareValues(state_.depthFunc, depth24_, stored & kDepthMax)) return;
-            if (state_.depthWrite) depth_[index] = (stored & ~kDepthMax) | depth24_;
+            if (!compareValues(depthFunc_, depth24_, stored & kDepthMax)) return;
+            if (depthWrite_) depth_[index] = (stored & ~kDepthMax) | depth24_;
         }
         if (!colorAtKey_) {
-            float rgba[kMaxVaryings];
-            interpolateLine(state_, line_.v0, line_.v1, t_, state_.colorVarying, 4, rgba);
-            storeColor(rgba + state_.colorVarying);
+            storeColor(colorAt(t_).rgba);
             colorAtKey_ = true;
         }
         std::memcpy(color_ + index * 4, bytes_, 4);
     }
 
   private:
+    struct Color {
+        float rgba[4];
+    };
+    // interpolateLine's arithmetic for the colour alone.
+    Color colorAt(float t) const {
+        Color color;
+        if (perspective_) {
+            const float invW0 = invW0_ * (1.0f - t), invW1 = invW1_ * t;
+            const float w = 1.0f / (invW0 + invW1);
+            for (int channel = 0; channel < 4; ++channel)
+                color.rgba[channel] = (color0_[channel] * invW0 + color1_[channel] * invW1) * w;
+        } else {
+            for (int channel = 0; channel < 4; ++channel)
+                color.rgba[channel] = color0_[channel] + (color1_[channel] - color0_[channel]) * t;
+        }
+        return color;
+    }
     void storeColor(const float* rgba) {
         for (int channel = 0; channel < 4; ++channel)
             bytes_[channel] = floatToUnorm8(rgba[channel]);
     }
 
-    const RasterState& state_;
-    const LineParameter& line_;
+    const LineParameter line_;
     uint8_t* color_;
     uint32_t* depth_;
     size_t rowWidth_;
+    CompareFunc depthFunc_;
+    bool depthWrite_, flat_, perspective_;
+    float invW0_, invW1_, color0_[4], color1_[4];
     uint8_t bytes_[4] = {};
     int key_ = INT_MIN;
     float t_ = 0.0f;

@@ -118,18 +118,4 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     return quad;
 }
 
-// llvmpipe's fill rule (bottom-edge convention): edges with dcdx < 0, or dcdx == 0 and dcdy < 0, are
-// inclusive.
-EdgeFunction quadEdge(const LineQuad& q, int i) {
-    const int j = (i + 1) % 4;
-    const int64_t dcdx = q.y[i] - q.y[j], dcdy = q.x[i] - q.x[j];
-    const bool inclusive = dcdx < 0 || (dcdx == 0 && dcdy < 0);
-    EdgeFunction e;
-    // value(X, Y) = dcdx * (x_i - X) - dcdy * (y_i - Y), > 0 inside; inclusive edges admit 0.
-    e.c = dcdx * q.x[i] - dcdy * q.y[i] - (inclusive ? 0 : 1);
-    e.stepX = -dcdx * kSubpixelOne;
-    e.stepY = dcdy * kSubpixelOne;
-    return e;
-}
-
 } // namespace swgl::raster
