@@ -495,10 +495,14 @@ class PrimitiveSink {
             drawFilledTriangle(window[i - 1], window[i], window[0], provoking);
     }
 
+    // Without culling the facing does not matter here, and the rasterizer drops a triangle of zero
+    // snapped area itself (drawTriangle and the queue's simple path compute that area anyway).
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
                             const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
-        int64_t area = raster::snappedTriangleArea(a, b, c);
-        if (area == 0 || isCulled(isFrontFacing(area))) return;
+        if (state_.cullMode != CullMode::None) {
+            const int64_t area = raster::snappedTriangleArea(a, b, c);
+            if (area == 0 || isCulled(isFrontFacing(area))) return;
+        }
         triangles_.add(a, b, c, provoking);
     }
 
