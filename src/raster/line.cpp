@@ -1,8 +1,9 @@
 // Lines (GL 1.5 sections 3.4.1 and 3.4.2): llvmpipe's parallelogram (line_quad.h), walked along the
 // line one major-axis step (a column of an x-major line, a row of a y-major one) at a time. Each
-// step's pixels follow from the two long edges, tracked from step to step by additions, so no pixel
-// needs a division. Varyings are interpolated along the major axis, perspective-correct through 1/w
-// when asked, depth linearly: every pixel of a step shares them, and they are computed once per step.
+// step's pixels are the line's width of them from the lower long edge, which is followed from step to
+// step by additions, so no pixel needs a division. Varyings are interpolated along the major axis,
+// perspective-correct through 1/w when asked, depth linearly: every pixel of a step shares them, and
+// they are computed once per step.
 
 #include "raster/compare.h"
 #include "raster/edge.h"
@@ -181,8 +182,8 @@ class GenericLinePixels {
 };
 
 // isSimpleFragmentPath's state: the depth test and a plain colour write, each pixel's bytes exactly as
-// writeFragment would store them.
-// What it reads is copied in: the compiler may then keep it in registers across the pixel loop.
+// writeFragment would store them. What it reads is copied in, so that the compiler may keep it in
+// registers across the pixel loop.
 class SimpleLinePixels {
   public:
     SimpleLinePixels(const RasterState& state, const FramebufferView& fb, const LineParameter& line,

@@ -105,8 +105,9 @@ struct TriangleQueue::Chunk {
     std::vector<ClearRequest> clears;
     int groupsLeft = 0; // groups yet to draw it; guarded by the queue's mutex
 
-    // What an item is, in the top bits of Item::target. A line's third vertex slot carries its stipple
-    // counter's bits in x (the provoking vertex, when flat shading wants one, is the fourth).
+    // What an item is, in the top bits of Item::target. A line's vertices (two, or an outline's three)
+    // are followed, when its target stipples, by a slot whose x carries the stipple counter's bits, then
+    // by the provoking vertex when flat shading wants one.
     static constexpr uint32_t kTriangleItem = 0, kLineItem = 1u << 30, kPointItem = 2u << 30,
                               kClearItem = 3u << 30, kKindBits = 3u << 30;
     // A line item holding a triangle's outline (addOutline), bit k of the field at kOutlineEdgeShift
