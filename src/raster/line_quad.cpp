@@ -33,27 +33,27 @@ struct EndPoint {
 
 // Should the pixel holding the start (first == true) or end point be lit? A point inside the
 // diamond |along| + |across| < 1/2 decides alone (start lit, end not); otherwise the line lights
-// the pixel when it crosses the diamond on its way out of (start) or into (end) the pixel.
+// the pixel when it crosses the diamond on its way out of (start) or into (end) the pixel. Every test
+// is evaluated and the answers combined without branches: which way each goes depends on where the
+// line happens to end, so branches would mispredict about every other line.
 bool endLightsPixel(const EndPoint& p, float majorDelta, float minorDelta, float slope, bool xMajor,
                     bool first) {
-    if (std::fabs(p.along) + std::fabs(p.across) < 0.5f) return first;
+    const bool insideDiamond = std::fabs(p.along) + std::fabs(p.across) < 0.5f;
     // `majorDelta` and `minorDelta` are start - end, as llvmpipe's setup computes them. Its x- and
     // y-major tests negate different sides, which matters for offsets of exactly 0.
     const bool pointsBackwards = xMajor ? nonNegative(p.along) == nonNegative(-majorDelta)
                                         : nonNegative(-p.along) == nonNegative(majorDelta);
     const bool acrossAgrees = xMajor ? nonNegative(-p.across) == nonNegative(minorDelta)
                                      : nonNegative(p.across) == nonNegative(-minorDelta);
-    if (first) {
-        if (pointsBackwards) return false;
-        if (!acrossAgrees) return true;
-    } else {
-        if (!pointsBackwards) return false;
-        if (acrossAgrees) return true;
-    }
     const float intersect = p.fracAcross + p.along * slope;
     // Only the y-major end test admits an intersection at exactly 0.
     const bool admitsZero = !xMajor && !first;
-    return intersect < 1.0f && (admitsZero ? intersect >= 0.0f : intersect > 0.0f);
+    const bool crosses = (intersect < 1.0f) & (admitsZero ? intersect >= 0.0f : intersect > 0.0f);
+    // The start: lit unless it points backwards, at once when the offset across disagrees, else when the
+    // line crosses. The end: the mirror image.
+    const bool decided =
+        first ? (!pointsBackwards) & ((!acrossAgrees) | crosses) : pointsBackwards & (acrossAgrees | crosses);
+    return insideDiamond ? first : decided;
 }
 
 } // namespace
