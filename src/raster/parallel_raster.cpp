@@ -338,17 +338,8 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
 
 void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
                             int stippleCounter) {
-    // With stipple on, the counter rides in the x of a vertex slot between the ends and the provoking
-    // vertex (drawQueuedLine); without, the slot is left out.
-    RasterVertex counter{};
-    std::memcpy(&counter.x, &stippleCounter, sizeof(float));
-    const RasterVertex* vertices[4] = {&v0, &v1};
-    int count = 2;
-    if (targetState_->lineStipple) vertices[count++] = &counter;
-    if (targetState_->flatShading) vertices[count++] = &provoking;
-    // A wide line reaches half its width beyond its ends across them (a pixel of margin besides).
-    const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
-    addItem(Chunk::kLineItem, vertices, count, std::min(v0.y, v1.y) - reach, std::max(v0.y, v1.y) + reach);
+    const RasterVertex* ends[2] = {&v0, &v1};
+    addLineItem(Chunk::kLineItem, ends, 2, provoking, stippleCounter);
 }
 
 void TriangleQueue::addOutline(const RasterVertex corner[3], const bool edgeFlags[3],
@@ -357,16 +348,30 @@ void TriangleQueue::addOutline(const RasterVertex corner[3], const bool edgeFlag
     for (int k = 0; k < 3; ++k)
         edges |= uint32_t(edgeFlags[k]) << k;
     if (edges == 0) return;
+    const RasterVertex* ends[3] = {&corner[0], &corner[1], &corner[2]};
+    addLineItem(Chunk::kLineItem | Chunk::kOutline | edges << Chunk::kOutlineEdgeShift, ends, 3, provoking,
+                stippleCounter);
+}
+
+void TriangleQueue::addLineItem(uint32_t kind, const RasterVertex* const* ends, int endCount,
+                                const RasterVertex& provoking, int stippleCounter) {
+    // With stipple on, the counter rides in the x of a vertex slot between the ends and the provoking
+    // vertex (drawQueuedLine); without, the slot is left out.
     RasterVertex counter{};
     std::memcpy(&counter.x, &stippleCounter, sizeof(float));
-    const RasterVertex* vertices[5] = {&corner[0], &corner[1], &corner[2]};
-    int count = 3;
+    const RasterVertex* vertices[5];
+    float yMin = ends[0]->y, yMax = ends[0]->y;
+    for (int k = 0; k < endCount; ++k) {
+        vertices[k] = ends[k];
+        yMin = std::min(yMin, ends[k]->y);
+        yMax = std::max(yMax, ends[k]->y);
+    }
+    int count = endCount;
     if (targetState_->lineStipple) vertices[count++] = &counter;
     if (targetState_->flatShading) vertices[count++] = &provoking;
+    // A wide line reaches half its width beyond its ends across them (a pixel of margin besides).
     const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
-    addItem(Chunk::kLineItem | Chunk::kOutline | edges << Chunk::kOutlineEdgeShift, vertices, count,
-            std::min({corner[0].y, corner[1].y, corner[2].y}) - reach,
-            std::max({corner[0].y, corner[1].y, corner[2].y}) + reach);
+    addItem(kind, vertices, count, yMin - reach, yMax + reach);
 }
 
 void TriangleQueue::addPoint(const RasterVertex& v) {

@@ -136,6 +136,10 @@ class TriangleQueue {
     // Copies the vertices into the current chunk and queues them as one item of `kind` covering rows
     // [yMin, yMax] (give or take two).
     void addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin, float yMax);
+    // addItem for a line or outline of `endCount` (2 or 3) ends, with the stipple slot and provoking
+    // vertex its target needs, covering the rows the ends' line width reaches.
+    void addLineItem(uint32_t kind, const RasterVertex* const* ends, int endCount,
+                     const RasterVertex& provoking, int stippleCounter);
     // Records the item whose vertices lie from firstFloat to `end` of the current chunk, with a
     // non-temporal store when `streaming`.
     void endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin, float yMax,
