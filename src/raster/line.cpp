@@ -23,17 +23,18 @@ namespace swgl::raster {
 
 namespace {
 
-// Fills `out` with the varyings [first, first + count) at parameter t in [0, 1] from v0 to v1.
-void interpolateLine(const RasterState& state, const RasterVertex& v0, const RasterVertex& v1, float t,
-                     int first, int count, float* out) {
-    if (state.perspectiveCorrect) {
-        const float invW0 = v0.invW * (1.0f - t), invW1 = v1.invW * t;
-        const float w = 1.0f / (invW0 + invW1);
-        for (int i = first; i < first + count; ++i)
-            out[i] = (v0.varyings[i] * invW0 + v1.varyings[i] * invW1) * w;
+// Fills out[0..count) with the values from[0..count) to to[0..count) take at parameter t in [0, 1] along the
+// line, perspective-correct through the ends' 1/w when asked. Both line writers interpolate with it.
+void interpolateLine(bool perspective, float invW0, float invW1, const float* from, const float* to, float t,
+                     int count, float* out) {
+    if (perspective) {
+        const float weight0 = invW0 * (1.0f - t), weight1 = invW1 * t;
+        const float w = 1.0f / (weight0 + weight1);
+        for (int i = 0; i < count; ++i)
+            out[i] = (from[i] * weight0 + to[i] * weight1) * w;
     } else {
-        for (int i = first; i < first + count; ++i)
-            out[i] = v0.varyings[i] + (v1.varyings[i] - v0.varyings[i]) * t;
+        for (int i = 0; i < count; ++i)
+            out[i] = from[i] + (to[i] - from[i]) * t;
     }
 }
 
@@ -162,7 +163,8 @@ class GenericLinePixels {
         // Hidden fragments skip interpolation when the order of operations allows it (as triangles do).
         if (earlyDepth_ && !depthTestPasses(state_, fb_, x, y, fragment_.depth24)) return;
         if (!state_.flatShading && !interpolatedAtKey_) {
-            interpolateLine(state_, line_.v0, line_.v1, t_, 0, count_, interpolated_);
+            interpolateLine(state_.perspectiveCorrect, line_.v0.invW, line_.v1.invW, line_.v0.varyings,
+                            line_.v1.varyings, t_, count_, interpolated_);
             interpolatedAtKey_ = true;
         }
         writeFragment(state_, fb_, fragment_);
@@ -213,30 +215,15 @@ class SimpleLinePixels {
             if (depthWrite_) depth_[index] = (stored & ~kDepthMax) | depth24_;
         }
         if (!colorAtKey_) {
-            storeColor(colorAt(t_).rgba);
+            float rgba[4];
+            interpolateLine(perspective_, invW0_, invW1_, color0_, color1_, t_, 4, rgba);
+            storeColor(rgba);
             colorAtKey_ = true;
         }
         std::memcpy(color_ + index * 4, bytes_, 4);
     }
 
   private:
-    struct Color {
-        float rgba[4];
-    };
-    // interpolateLine's arithmetic for the colour alone.
-    Color colorAt(float t) const {
-        Color color;
-        if (perspective_) {
-            const float invW0 = invW0_ * (1.0f - t), invW1 = invW1_ * t;
-            const float w = 1.0f / (invW0 + invW1);
-            for (int channel = 0; channel < 4; ++channel)
-                color.rgba[channel] = (color0_[channel] * invW0 + color1_[channel] * invW1) * w;
-        } else {
-            for (int channel = 0; channel < 4; ++channel)
-                color.rgba[channel] = color0_[channel] + (color1_[channel] - color0_[channel]) * t;
-        }
-        return color;
-    }
     void storeColor(const float* rgba) {
         for (int channel = 0; channel < 4; ++channel)
             bytes_[channel] = floatToUnorm8(rgba[channel]);
