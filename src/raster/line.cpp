@@ -10,6 +10,7 @@
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
 #include "raster/line_quad.h"
+#include "raster/line_steps.h"
 #include "raster/line_stipple.h"
 #include "raster/raster.h"
 
@@ -22,21 +23,6 @@
 namespace swgl::raster {
 
 namespace {
-
-// Fills out[0..count) with the values from[0..count) to to[0..count) take at parameter t in [0, 1] along the
-// line, perspective-correct through the ends' 1/w when asked. Both line writers interpolate with it.
-void interpolateLine(bool perspective, float invW0, float invW1, const float* from, const float* to, float t,
-                     int count, float* out) {
-    if (perspective) {
-        const float weight0 = invW0 * (1.0f - t), weight1 = invW1 * t;
-        const float w = 1.0f / (weight0 + weight1);
-        for (int i = 0; i < count; ++i)
-            out[i] = (from[i] * weight0 + to[i] * weight1) * w;
-    } else {
-        for (int i = 0; i < count; ++i)
-            out[i] = from[i] + (to[i] - from[i]) * t;
-    }
-}
 
 // An edge of the quad in the walk's terms: value = c + stepMajor * major + stepMinor * minor.
 struct AxisEdge {
@@ -135,10 +121,12 @@ struct LineParameter {
     LineParameter(const RasterVertex& a, const RasterVertex& b)
         : v0(a), v1(b), xMajor(std::fabs(b.x - a.x) >= std::fabs(b.y - a.y)), majorStart(xMajor ? a.x : a.y),
           majorDelta(xMajor ? b.x - a.x : b.y - a.y), depthStart(a.z), depthDelta(b.z - a.z) {}
-    int keyOf(int x, int y) const { return xMajor ? x : y; }
-    float at(int key) const { return std::clamp((float(key) + 0.5f - majorStart) / majorDelta, 0.0f, 1.0f); }
+    float at(int key) const { return lineParameterAt(key, majorStart, majorDelta); }
     uint32_t depthAt(float t) const { return depthToUnorm24(depthStart + depthDelta * t); }
 };
+
+// The two line writers below share one interface: step(key) before the pixels of each major-axis
+// step (key: that step's x for an x-major line, y for a y-major one), then pixel(x, y) for each.
 
 // Every fragment operation, through writeFragment: the fallback for any state.
 class GenericLinePixels {
@@ -150,22 +138,20 @@ class GenericLinePixels {
         fragment_.varyings = state.flatShading ? provoking.varyings : interpolated_;
         fragment_.depthTestPassed = earlyDepth_;
     }
+    void step(int key) {
+        t_ = line_.at(key);
+        fragment_.depth24 = line_.depthAt(t_);
+        interpolatedAtStep_ = false;
+    }
     void pixel(int x, int y) {
-        const int key = line_.keyOf(x, y);
-        if (key != key_) {
-            key_ = key;
-            t_ = line_.at(key);
-            fragment_.depth24 = line_.depthAt(t_);
-            interpolatedAtKey_ = false;
-        }
         fragment_.x = x;
         fragment_.y = y;
         // Hidden fragments skip interpolation when the order of operations allows it (as triangles do).
         if (earlyDepth_ && !depthTestPasses(state_, fb_, x, y, fragment_.depth24)) return;
-        if (!state_.flatShading && !interpolatedAtKey_) {
+        if (!state_.flatShading && !interpolatedAtStep_) {
             interpolateLine(state_.perspectiveCorrect, line_.v0.invW, line_.v1.invW, line_.v0.varyings,
                             line_.v1.varyings, t_, count_, interpolated_);
-            interpolatedAtKey_ = true;
+            interpolatedAtStep_ = true;
         }
         writeFragment(state_, fb_, fragment_);
     }
@@ -178,9 +164,8 @@ class GenericLinePixels {
     int count_;
     Fragment fragment_;
     float interpolated_[kMaxVaryings];
-    int key_ = INT_MIN;
     float t_ = 0.0f;
-    bool interpolatedAtKey_ = false;
+    bool interpolatedAtStep_ = false;
 };
 
 // isSimpleFragmentPath's state: the depth test and a plain colour write, each pixel's bytes exactly as
@@ -194,41 +179,32 @@ class SimpleLinePixels {
           rowWidth_(size_t(fb.width)), depthFunc_(state.depthFunc), depthWrite_(state.depthWrite),
           flat_(state.flatShading), perspective_(state.perspectiveCorrect), invW0_(line.v0.invW),
           invW1_(line.v1.invW) {
-        for (int channel = 0; channel < 4; ++channel) {
-            color0_[channel] = line.v0.varyings[state.colorVarying + channel];
-            color1_[channel] = line.v1.varyings[state.colorVarying + channel];
-        }
-        if (flat_) storeColor(provoking.varyings + state.colorVarying);
+        std::memcpy(color0_, line.v0.varyings + state.colorVarying, sizeof(color0_));
+        std::memcpy(color1_, line.v1.varyings + state.colorVarying, sizeof(color1_));
+        if (flat_)
+            for (int channel = 0; channel < 4; ++channel)
+                bytes_[channel] = floatToUnorm8(provoking.varyings[state.colorVarying + channel]);
+    }
+    void step(int key) {
+        t_ = line_.at(key);
+        depth24_ = line_.depthAt(t_);
+        colorAtStep_ = flat_;
     }
     void pixel(int x, int y) {
-        const int key = line_.keyOf(x, y);
-        if (key != key_) {
-            key_ = key;
-            t_ = line_.at(key);
-            depth24_ = line_.depthAt(t_);
-            colorAtKey_ = flat_;
-        }
         const size_t index = size_t(y) * rowWidth_ + size_t(x);
         if (depth_) {
             const uint32_t stored = depth_[index];
-            if (!compareValues(depthFunc_, depth24_, stored & kDepthMax)) return;
+            if (!compareUnsigned(depthFunc_, depth24_, stored & kDepthMax)) return;
             if (depthWrite_) depth_[index] = (stored & ~kDepthMax) | depth24_;
         }
-        if (!colorAtKey_) {
-            float rgba[4];
-            interpolateLine(perspective_, invW0_, invW1_, color0_, color1_, t_, 4, rgba);
-            storeColor(rgba);
-            colorAtKey_ = true;
+        if (!colorAtStep_) {
+            lineColorBytes(perspective_, invW0_, invW1_, color0_, color1_, t_, bytes_);
+            colorAtStep_ = true;
         }
         std::memcpy(color_ + index * 4, bytes_, 4);
     }
 
   private:
-    void storeColor(const float* rgba) {
-        for (int channel = 0; channel < 4; ++channel)
-            bytes_[channel] = floatToUnorm8(rgba[channel]);
-    }
-
     const LineParameter line_;
     uint8_t* color_;
     uint32_t* depth_;
@@ -237,20 +213,20 @@ class SimpleLinePixels {
     bool depthWrite_, flat_, perspective_;
     float invW0_, invW1_, color0_[4], color1_[4];
     uint8_t bytes_[4] = {};
-    int key_ = INT_MIN;
     float t_ = 0.0f;
     uint32_t depth24_ = 0;
-    bool colorAtKey_ = false;
+    bool colorAtStep_ = false;
 };
 
 // Hands each covered pixel in the box (y-down rows [rowDown0, rowDown1), columns [x0, x1)) of the
-// rows `rows` owns to pixels.pixel(x, y), y in GL's upward rows.
+// rows `rows` owns to pixels.pixel(x, y), y in GL's upward rows, each step's after pixels.step(key).
 template <class Pixels>
 void shadeLineQuad(const LineQuad& quad, int64_t x0, int64_t x1, int64_t rowDown0, int64_t rowDown1,
                    int height, const RowSubset& rows, Pixels& pixels) {
     OwnedRows owned(rows);
     if (quad.xMajor) {
         walkLineQuad(quad, x0, x1, rowDown0, rowDown1, [&](int64_t x, int64_t rowFrom, int64_t rowTo) {
+            pixels.step(int(x));
             for (int64_t rowDown = rowFrom; rowDown < rowTo; ++rowDown) {
                 const int y = int(height - 1 - rowDown);
                 if (owned.owns(y)) pixels.pixel(int(x), y);
@@ -260,6 +236,7 @@ void shadeLineQuad(const LineQuad& quad, int64_t x0, int64_t x1, int64_t rowDown
         walkLineQuad(quad, rowDown0, rowDown1, x0, x1, [&](int64_t rowDown, int64_t xFrom, int64_t xTo) {
             const int y = int(height - 1 - rowDown);
             if (!owned.owns(y)) return;
+            pixels.step(y);
             for (int64_t x = xFrom; x < xTo; ++x)
                 pixels.pixel(int(x), y);
         });

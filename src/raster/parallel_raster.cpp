@@ -356,9 +356,9 @@ void TriangleQueue::addOutline(const RasterVertex corner[3], const bool edgeFlag
 void TriangleQueue::addLineItem(uint32_t kind, const RasterVertex* const* ends, int endCount,
                                 const RasterVertex& provoking, int stippleCounter) {
     // With stipple on, the counter rides in the x of a vertex slot between the ends and the provoking
-    // vertex (drawQueuedLine); without, the slot is left out.
-    RasterVertex counter{};
-    std::memcpy(&counter.x, &stippleCounter, sizeof(float));
+    // vertex (drawQueuedLine); without, the slot is left out, and the vertex is not cleared (a
+    // microcoded rep stos of its whole size on every line item).
+    RasterVertex counter;
     const RasterVertex* vertices[5];
     float yMin = ends[0]->y, yMax = ends[0]->y;
     for (int k = 0; k < endCount; ++k) {
@@ -367,7 +367,11 @@ void TriangleQueue::addLineItem(uint32_t kind, const RasterVertex* const* ends, 
         yMax = std::max(yMax, ends[k]->y);
     }
     int count = endCount;
-    if (targetState_->lineStipple) vertices[count++] = &counter;
+    if (targetState_->lineStipple) {
+        counter = RasterVertex{};
+        std::memcpy(&counter.x, &stippleCounter, sizeof(float));
+        vertices[count++] = &counter;
+    }
     if (targetState_->flatShading) vertices[count++] = &provoking;
     // A wide line reaches half its width beyond its ends across them (a pixel of margin besides).
     const float reach = std::min(targetState_->lineWidth, 1.0e6f) / 2 + 1;
