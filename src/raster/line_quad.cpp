@@ -6,19 +6,58 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace swgl::raster {
 
 namespace {
 
-// std::round(value * 256) without libm's call: truncate, then step away from zero when the dropped
-// part is a half or more. Exact for any value whose product fits 64 bits: a float minus its integer
-// part loses nothing, and from 2^23 up every float is an integer.
-int64_t snapHalfAway(float value) {
-    const float scaled = value * float(kSubpixelOne);
-    const int64_t truncated = int64_t(scaled);
-    const float dropped = scaled - float(truncated);
-    return truncated + int64_t(dropped >= 0.5f) - int64_t(dropped <= -0.5f);
+// Four coordinates (|value| < 2^30) at once: SSE2 has neither a floor nor a rounding instruction, and
+// done one at a time the floors and snaps were a third of a line's setup.
+struct FourCoordinates {
+    float value[4];
+};
+
+// std::floor of each: truncation, stepped down by one where it rounded a negative value up.
+FourCoordinates floorOf(const FourCoordinates& in) {
+    FourCoordinates out;
+#if defined(__SSE2__)
+    const __m128 value = _mm_loadu_ps(in.value);
+    const __m128 truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(value));
+    const __m128 roundedUp = _mm_cmpgt_ps(truncated, value);
+    _mm_storeu_ps(out.value, _mm_sub_ps(truncated, _mm_and_ps(roundedUp, _mm_set1_ps(1.0f))));
+#else
+    for (int i = 0; i < 4; ++i)
+        out.value[i] = std::floor(in.value[i]);
+#endif
+    return out;
+}
+
+// std::round(value * 256) of each, without libm: truncate, then step away from zero when the dropped
+// part is a half or more. Exact: a float minus its integer part loses nothing, and from 2^23 up every
+// float is an integer.
+void snapHalfAway(const FourCoordinates& in, int64_t out[4]) {
+#if defined(__SSE2__)
+    const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(in.value), _mm_set1_ps(float(kSubpixelOne)));
+    const __m128i truncated = _mm_cvttps_epi32(scaled);
+    const __m128 dropped = _mm_sub_ps(scaled, _mm_cvtepi32_ps(truncated));
+    // The comparisons' all-ones lanes are -1: subtract the upward step, add the downward one.
+    const __m128i up = _mm_castps_si128(_mm_cmpge_ps(dropped, _mm_set1_ps(0.5f)));
+    const __m128i down = _mm_castps_si128(_mm_cmple_ps(dropped, _mm_set1_ps(-0.5f)));
+    int32_t snapped[4];
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(snapped), _mm_add_epi32(_mm_sub_epi32(truncated, up), down));
+    for (int i = 0; i < 4; ++i)
+        out[i] = snapped[i];
+#else
+    for (int i = 0; i < 4; ++i) {
+        const float scaled = in.value[i] * float(kSubpixelOne);
+        const int64_t truncated = int64_t(scaled);
+        const float dropped = scaled - float(truncated);
+        out[i] = truncated + int64_t(dropped >= 0.5f) - int64_t(dropped <= -0.5f);
+    }
+#endif
 }
 bool nonNegative(float value) {
     return value >= 0.0f;
@@ -58,10 +97,6 @@ bool endLightsPixel(const EndPoint& p, float majorDelta, float minorDelta, float
 
 } // namespace
 
-int lineWidthInPixels(float width) {
-    return std::max(1, int(std::lround(std::min(width, 1.0e6f))));
-}
-
 // Coordinates are swapped for y-major lines so that one routine handles both; llvmpipe's y-major code
 // mirrors its x-major code except where noted.
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
@@ -71,10 +106,10 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     float bMajor = xMajor ? b.x : b.y, bMinor = xMajor ? b.y : b.x;
     const float majorDelta = aMajor - bMajor, minorDelta = aMinor - bMinor;
     const float slope = minorDelta / majorDelta;
-    EndPoint start{aMajor - std::floor(aMajor) - 0.5f, aMinor - std::floor(aMinor) - 0.5f,
-                   aMinor - std::floor(aMinor)};
-    EndPoint end{bMajor - std::floor(bMajor) - 0.5f, bMinor - std::floor(bMinor) - 0.5f,
-                 bMinor - std::floor(bMinor)};
+    const FourCoordinates floors = floorOf({{aMajor, aMinor, bMajor, bMinor}});
+    const float aMinorFraction = aMinor - floors.value[1], bMinorFraction = bMinor - floors.value[3];
+    EndPoint start{aMajor - floors.value[0] - 0.5f, aMinorFraction - 0.5f, aMinorFraction};
+    EndPoint end{bMajor - floors.value[2] - 0.5f, bMinorFraction - 0.5f, bMinorFraction};
     if (end.across == -0.5f && minorDelta < 0.0f) end.across = 0.5f;
     const bool drawStart = endLightsPixel(start, majorDelta, minorDelta, slope, xMajor, true);
     const bool drawEnd = endLightsPixel(end, majorDelta, minorDelta, slope, xMajor, false);
@@ -97,8 +132,10 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     bMajor += endShift;
     bMinor += endShift * slope;
     const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
-    const int64_t aMajorFixed = snapHalfAway(aMajor - 0.5f), bMajorFixed = snapHalfAway(bMajor - 0.5f);
-    const int64_t aMinorFixed = snapHalfAway(aMinor - 0.5f), bMinorFixed = snapHalfAway(bMinor - 0.5f);
+    int64_t snapped[4];
+    snapHalfAway({{aMajor - 0.5f, aMinor - 0.5f, bMajor - 0.5f, bMinor - 0.5f}}, snapped);
+    const int64_t aMajorFixed = snapped[0], aMinorFixed = snapped[1], bMajorFixed = snapped[2],
+                  bMinorFixed = snapped[3];
     // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
     const bool swapEnds = xMajor ? majorDelta < 0.0f : majorDelta > 0.0f;
     const int64_t firstMajor = swapEnds ? bMajorFixed : aMajorFixed,

@@ -13,6 +13,7 @@
 
 #include "raster/edge.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace swgl::raster {
@@ -33,8 +34,15 @@ struct LineQuad {
     int width;
 };
 
-// llvmpipe rounds the width to whole pixels (util_iround: 1.5 -> 2, 2.5 -> 3), at least one.
-int lineWidthInPixels(float width);
+// llvmpipe rounds the width to whole pixels (util_iround: 1.5 -> 2, 2.5 -> 3), at least one: lround
+// without its libm call (inline, per line), NaN and widths below 1.5 giving 1, the rest rounded half
+// away from zero from their exact fractional part.
+inline int lineWidthInPixels(float width) {
+    if (!(width >= 1.5f)) return 1;
+    const float clamped = std::min(width, 1.0e6f);
+    const int whole = int(clamped);
+    return whole + int(clamped - float(whole) >= 0.5f);
+}
 
 // The parallelogram of the line from `a` to `b`, `width` whole pixels wide. The ends must differ.
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width);
