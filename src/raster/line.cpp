@@ -259,9 +259,17 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
     }
     if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return;
     if (v1.x - v0.x == 0.0f && v1.y - v0.y == 0.0f) return;
+    const int width = lineWidthInPixels(state.lineWidth);
+    if (rows.workerCount > 1) {
+        // A line on none of this worker's rows costs it no setup. Its pixels lie within half its width
+        // of the ends across them, the ends move up to a pixel along it, and snapping adds less.
+        const float reach = float(width) / 2 + 2;
+        const int yBegin = std::max(0, int(std::min(v0.y, v1.y) - reach));
+        const int yEnd = std::max(0, int(std::max(v0.y, v1.y) + reach) + 1);
+        if (!rows.intersects(yBegin, yEnd)) return;
+    }
     const float height = float(fb.height);
-    const LineQuad quad =
-        makeLineQuad({v0.x, height - v0.y}, {v1.x, height - v1.y}, lineWidthInPixels(state.lineWidth));
+    const LineQuad quad = makeLineQuad({v0.x, height - v0.y}, {v1.x, height - v1.y}, width);
 
     // Pixel bounds as llvmpipe computes them (y down): centres at or right of/below the corners'
     // minimum, the y bound one sub-pixel further for the bottom-edge rule. Shifts round towards minus
