@@ -9,53 +9,24 @@
 #include "raster/edge.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
+#include "raster/line_eight_wide.h"
 #include "raster/line_quad.h"
 #include "raster/line_steps.h"
 #include "raster/line_stipple.h"
+#include "raster/line_walk.h"
 #include "raster/raster.h"
+#include "raster/simple_span.h"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 namespace swgl::raster {
 
 namespace {
-
-// An edge of the quad in the walk's terms: value = c + stepMajor * major + stepMinor * minor.
-struct AxisEdge {
-    int64_t c, stepMajor, stepMinor;
-};
-
-// The first minor index an edge with stepMinor > 0 covers, followed from one major step to the next.
-// A long edge moves at most one pixel across per step unless snapping tilted a near-diagonal past
-// 45 degrees: that step is taken without a branch (the way it goes changes from step to step, which
-// branches would mispredict), and the loops catch the rest.
-class FirstCovered {
-  public:
-    FirstCovered(const AxisEdge& edge, int64_t major) : edge_(edge) {
-        const int64_t atMinorZero = edge.c + edge.stepMajor * major;
-        minor_ = -floorDiv(atMinorZero, edge.stepMinor);
-        value_ = atMinorZero + edge.stepMinor * minor_; // in [0, stepMinor)
-    }
-    void nextMajor() {
-        value_ += edge_.stepMajor;
-        const int64_t across = int64_t(value_ >= edge_.stepMinor) - int64_t(value_ < 0);
-        value_ -= across * edge_.stepMinor;
-        minor_ -= across;
-        for (; value_ < 0; ++minor_)
-            value_ += edge_.stepMinor;
-        for (; value_ >= edge_.stepMinor; --minor_)
-            value_ -= edge_.stepMinor;
-    }
-    int64_t minor() const { return minor_; }
-
-  private:
-    AxisEdge edge_;
-    int64_t minor_, value_;
-};
 
 // The pixels of `quad` inside the pixel box [majorBegin, majorEnd) x [minorBegin, minorEnd) (y-down
 // indices; major is x for an x-major quad): visit(major, minorBegin, minorEnd) for each step that
@@ -64,30 +35,16 @@ template <class Visit>
 void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, int64_t minorBegin,
                   int64_t minorEnd, Visit&& visit) {
     if (majorBegin >= majorEnd || minorBegin >= minorEnd) return;
-    const auto alongAxes = [&quad](int i) {
-        const EdgeFunction e = quadEdge(quad, i);
-        return AxisEdge{e.c, quad.xMajor ? e.stepX : e.stepY, quad.xMajor ? e.stepY : e.stepX};
-    };
-    // Edges 0 and 2 run along the line, one each side (their steps across are opposite); 1 and 3 close
-    // its ends and have no step across. Ends snapped to one major coordinate leave the sides flat too:
-    // the end edges then lie on one line, one of them exclusive, and cover nothing.
-    const AxisEdge side = alongAxes(0);
-    if (side.stepMinor == 0) return;
-    const AxisEdge ends[2] = {alongAxes(1), alongAxes(3)};
-    // The lower side's first covered pixel, and the quad's width from there.
-    FirstCovered first(side.stepMinor > 0 ? side : alongAxes(2), majorBegin);
-    int64_t endValue0 = ends[0].c + ends[0].stepMajor * majorBegin;
-    int64_t endValue1 = ends[1].c + ends[1].stepMajor * majorBegin;
+    std::optional<LineWalk> walk = startLineWalk(quad, majorBegin);
+    if (!walk) return;
     for (int64_t major = majorBegin;;) {
-        if (endValue0 >= 0 && endValue1 >= 0) {
-            const int64_t from = std::max(minorBegin, first.minor());
-            const int64_t to = std::min(minorEnd, first.minor() + quad.width);
+        if (walk->insideEnds()) {
+            const int64_t from = std::max(minorBegin, walk->first.minor());
+            const int64_t to = std::min(minorEnd, walk->first.minor() + quad.width);
             if (from < to) visit(major, from, to);
         }
         if (++major == majorEnd) break;
-        first.nextMajor();
-        endValue0 += ends[0].stepMajor;
-        endValue1 += ends[1].stepMajor;
+        walk->nextMajor();
     }
 }
 
@@ -243,6 +200,45 @@ void shadeLineQuad(const LineQuad& quad, int64_t x0, int64_t x1, int64_t rowDown
     }
 }
 
+// The eight-wide path for a line one pixel wide (line_eight_wide.h); false when it leaves the line to
+// the scalar walk.
+struct PixelBox {
+    int64_t x0, x1, rowDown0, rowDown1;
+};
+bool drawThinLine(const RasterState& state, const FramebufferView& fb, const LineParameter& parameter,
+                  const RasterVertex& provoking, const LineQuad& quad, const PixelBox& box,
+                  const RowSubset& rows) {
+    ThinLine line;
+    line.xMajor = quad.xMajor;
+    line.majorBegin = quad.xMajor ? box.x0 : box.rowDown0;
+    line.majorEnd = quad.xMajor ? box.x1 : box.rowDown1;
+    line.minorBegin = quad.xMajor ? box.rowDown0 : box.x0;
+    line.minorEnd = quad.xMajor ? box.rowDown1 : box.x1;
+    if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    const std::optional<LineWalk> walk = startLineWalk(quad, line.majorBegin);
+    if (!walk) return true;
+    line.height = fb.height;
+    line.majorStart = parameter.majorStart;
+    line.majorDelta = parameter.majorDelta;
+    line.depthStart = parameter.depthStart;
+    line.depthDelta = parameter.depthDelta;
+    line.flat = state.flatShading;
+    line.perspective = state.perspectiveCorrect;
+    line.invW0 = parameter.v0.invW;
+    line.invW1 = parameter.v1.invW;
+    std::memcpy(line.color0, parameter.v0.varyings + state.colorVarying, sizeof(line.color0));
+    std::memcpy(line.color1, parameter.v1.varyings + state.colorVarying, sizeof(line.color1));
+    if (line.flat)
+        for (int channel = 0; channel < 4; ++channel)
+            line.flatColor[channel] = floatToUnorm8(provoking.varyings[state.colorVarying + channel]);
+    line.color = fb.color;
+    line.depth = state.depthTest ? fb.depth : nullptr;
+    line.rowWidth = fb.width;
+    line.depthFunc = state.depthFunc;
+    line.depthWrite = state.depthWrite;
+    return drawThinLineEightWide(line, *walk, rows);
+}
+
 } // namespace
 
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
@@ -284,6 +280,9 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
 
     const LineParameter line(v0, v1);
     if (isSimpleFragmentPath(state, fb)) {
+        if (quad.width == 1 && hasEightWidePath() &&
+            drawThinLine(state, fb, line, provoking, quad, {x0, x1, rowDown0, rowDown1}, rows))
+            return;
         SimpleLinePixels pixels(state, fb, line, provoking);
         shadeLineQuad(quad, x0, x1, rowDown0, rowDown1, fb.height, rows, pixels);
     } else {

@@ -12,3 +12,7 @@ add_executable(raster_unit_test
   simple_triangle_test.cpp)
 target_link_libraries(raster_unit_test PRIVATE swgl_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_test)
+# The line walk once more on the scalar path (the default takes the eight-wide one where the CPU has
+# AVX2): both must draw exactly the covered pixels and writeFragment's bytes.
+gtest_discover_tests(raster_unit_test TEST_PREFIX "sse2." TEST_FILTER "LineWalk.*"
+                     PROPERTIES ENVIRONMENT "SWGL_SIMD=sse2")

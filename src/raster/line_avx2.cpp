@@ -1,0 +1,184 @@
+// drawThinLineEightWide (line_eight_wide.h): the walk's first covered pixels are followed step by step
+// as line.cpp follows them, eight steps into an array; the rest (the box, the rows owned, parameter,
+// depth, the depth test, colour) runs in eight lanes, every lane rounding as the scalar code does.
+// This file alone is compiled with -mavx2 (and without FMA contraction), and only called when the CPU
+// has AVX2 (line.cpp asks hasEightWidePath first).
+
+#include "raster/line_eight_wide.h"
+
+#include "raster/fixed_point.h"
+
+#include <algorithm>
+#include <cstring>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace swgl::raster {
+
+#if defined(__AVX2__)
+
+namespace {
+
+constexpr int kLanes = 8;
+// Bands of rows tracked per line (a bit each): a line spanning more is left to the scalar walk.
+constexpr int kMaxBands = 32;
+
+__m256 select(__m256 mask, __m256 whenSet, __m256 otherwise) {
+    return _mm256_blendv_ps(otherwise, whenSet, mask);
+}
+
+// value > 0 ? min(value, 1) : 0, NaN -> 0: floatToUnorm8's and depthToUnorm24's clamp.
+__m256 clampUnit(__m256 value) {
+    return _mm256_and_ps(_mm256_cmp_ps(value, _mm256_setzero_ps(), _CMP_GT_OQ),
+                         _mm256_min_ps(value, _mm256_set1_ps(1.0f)));
+}
+
+// lineParameterAt: std::clamp(value, 0, 1), NaN passing through as it does there.
+__m256 clampParameter(__m256 value) {
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 upper = select(_mm256_cmp_ps(one, value, _CMP_LT_OQ), one, value);
+    return select(_mm256_cmp_ps(upper, _mm256_setzero_ps(), _CMP_LT_OQ), _mm256_setzero_ps(), upper);
+}
+
+// lineColorBytes in each lane: the colour's unorm8 bytes packed as they lie in memory.
+__m256i colorBytes(const ThinLine& line, __m256 t) {
+    __m256 weight0 = _mm256_setzero_ps(), weight1 = _mm256_setzero_ps(), w = _mm256_setzero_ps();
+    if (line.perspective) {
+        weight0 = _mm256_mul_ps(_mm256_set1_ps(line.invW0), _mm256_sub_ps(_mm256_set1_ps(1.0f), t));
+        weight1 = _mm256_mul_ps(_mm256_set1_ps(line.invW1), t);
+        w = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(weight0, weight1));
+    }
+    __m256i packed = _mm256_setzero_si256();
+    for (int channel = 0; channel < 4; ++channel) {
+        const __m256 from = _mm256_set1_ps(line.color0[channel]), to = _mm256_set1_ps(line.color1[channel]);
+        const __m256 value =
+            line.perspective
+                ? _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(from, weight0), _mm256_mul_ps(to, weight1)), w)
+                : _mm256_add_ps(from, _mm256_mul_ps(_mm256_sub_ps(to, from), t));
+        const __m256i unorm8 = _mm256_cvtps_epi32(_mm256_mul_ps(clampUnit(value), _mm256_set1_ps(255.0f)));
+        packed = _mm256_or_si256(packed, _mm256_slli_epi32(unorm8, 8 * channel));
+    }
+    return packed;
+}
+
+// compareUnsigned in each lane: the outcomes `func` accepts (bit 0 less, 1 equal, 2 greater).
+__m256i depthPasses(CompareFunc func, __m256i fragment, __m256i stored) {
+    const auto accepts = [func](int bit) { return _mm256_set1_epi32(-int((int(func) >> bit) & 1)); };
+    const __m256i less = _mm256_cmpgt_epi32(stored, fragment), greater = _mm256_cmpgt_epi32(fragment, stored);
+    const __m256i equal = _mm256_cmpeq_epi32(fragment, stored);
+    return _mm256_or_si256(
+        _mm256_or_si256(_mm256_and_si256(less, accepts(0)), _mm256_and_si256(equal, accepts(1))),
+        _mm256_and_si256(greater, accepts(2)));
+}
+
+// Bit k: whether `rows` owns band firstBand + k.
+uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
+    uint32_t owned = 0;
+    for (int k = 0; k < bandCount; ++k)
+        owned |= uint32_t(rows.owns((firstBand + k) << rows.bandShift)) << k;
+    return owned;
+}
+
+} // namespace
+
+bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset& rows) {
+    if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    // The rows the box spans (GL, upwards), and which of their bands are this worker's.
+    const int64_t rowDownBegin = line.xMajor ? line.minorBegin : line.majorBegin;
+    const int64_t rowDownEnd = line.xMajor ? line.minorEnd : line.majorEnd;
+    const int firstBand = int(line.height - rowDownEnd) >> rows.bandShift;
+    const int lastBand = int(line.height - 1 - rowDownBegin) >> rows.bandShift;
+    const bool everyRowOwned = rows.workerCount == 1;
+    if (!everyRowOwned && lastBand - firstBand >= kMaxBands) return false;
+    const __m256i owned =
+        _mm256_set1_epi32(everyRowOwned ? 0 : int(ownedBands(rows, firstBand, lastBand - firstBand + 1)));
+
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i laneBit = _mm256_sllv_epi32(_mm256_set1_epi32(1), lane);
+    const __m256i minorBegin = _mm256_set1_epi32(int(line.minorBegin) - 1);
+    const __m256i minorEnd = _mm256_set1_epi32(int(line.minorEnd));
+    const __m256i topRow = _mm256_set1_epi32(line.height - 1);
+    const __m256i rowWidth = _mm256_set1_epi32(line.rowWidth);
+    const __m256 majorStart = _mm256_set1_ps(line.majorStart), majorDelta = _mm256_set1_ps(line.majorDelta);
+    const __m256i flatColor =
+        _mm256_set1_epi32(int(uint32_t(line.flatColor[0]) | uint32_t(line.flatColor[1]) << 8 |
+                              uint32_t(line.flatColor[2]) << 16 | uint32_t(line.flatColor[3]) << 24));
+
+    for (int64_t blockMajor = line.majorBegin; blockMajor < line.majorEnd; blockMajor += kLanes) {
+        // The walk itself stays one step at a time (its additions carry from step to step).
+        alignas(32) int32_t minors[kLanes];
+        int insideEnds = 0;
+        const int steps = int(std::min<int64_t>(kLanes, line.majorEnd - blockMajor));
+        for (int k = 0; k < steps; ++k) {
+            minors[k] = int32_t(walk.first.minor());
+            insideEnds |= int(walk.insideEnds()) << k;
+            walk.nextMajor();
+        }
+        for (int k = steps; k < kLanes; ++k)
+            minors[k] = 0;
+        const __m256i minor = _mm256_load_si256(reinterpret_cast<const __m256i*>(minors));
+        const __m256i major = _mm256_add_epi32(_mm256_set1_epi32(int32_t(blockMajor)), lane);
+        const __m256i inBox =
+            _mm256_and_si256(_mm256_cmpgt_epi32(minor, minorBegin), _mm256_cmpgt_epi32(minorEnd, minor));
+        const __m256i stepLive =
+            _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(insideEnds), laneBit), laneBit);
+        const __m256i y = _mm256_sub_epi32(topRow, line.xMajor ? minor : major);
+        const __m256i x = line.xMajor ? major : minor;
+        __m256i pass = _mm256_and_si256(inBox, stepLive);
+        if (!everyRowOwned) {
+            const __m256i band =
+                _mm256_sub_epi32(_mm256_srai_epi32(y, rows.bandShift), _mm256_set1_epi32(firstBand));
+            const __m256i one = _mm256_set1_epi32(1);
+            pass = _mm256_and_si256(
+                pass, _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_srlv_epi32(owned, band), one), one));
+        }
+        if (_mm256_testz_si256(pass, pass)) continue;
+
+        const __m256i key = line.xMajor ? major : y;
+        const __m256 offset =
+            _mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(key), _mm256_set1_ps(0.5f)), majorStart);
+        const __m256 t = clampParameter(_mm256_div_ps(offset, majorDelta));
+        const __m256 depth =
+            _mm256_add_ps(_mm256_set1_ps(line.depthStart), _mm256_mul_ps(_mm256_set1_ps(line.depthDelta), t));
+        const __m256i depth24 =
+            _mm256_cvtps_epi32(_mm256_mul_ps(clampUnit(depth), _mm256_set1_ps(float(kDepthMax))));
+        const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(y, rowWidth), x);
+        __m256i stored = _mm256_setzero_si256();
+        if (line.depth) {
+            // Only the live lanes are read: the others may lie outside the framebuffer.
+            stored = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
+                                                 reinterpret_cast<const int*>(line.depth), index, pass, 4);
+            const __m256i storedDepth = _mm256_and_si256(stored, _mm256_set1_epi32(int(kDepthMax)));
+            pass = _mm256_and_si256(pass, depthPasses(line.depthFunc, depth24, storedDepth));
+        }
+        int passBits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
+        if (passBits == 0) continue;
+
+        const __m256i rgba = line.flat ? flatColor : colorBytes(line, t);
+        alignas(32) int32_t indices[kLanes], depths[kLanes], storedWords[kLanes], colors[kLanes];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(indices), index);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(depths), depth24);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(storedWords), stored);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(colors), rgba);
+        const bool writeDepth = line.depth && line.depthWrite;
+        for (; passBits != 0; passBits &= passBits - 1) {
+            const int k = __builtin_ctz(unsigned(passBits));
+            const size_t pixel = size_t(uint32_t(indices[k]));
+            if (writeDepth) line.depth[pixel] = (uint32_t(storedWords[k]) & ~kDepthMax) | uint32_t(depths[k]);
+            std::memcpy(line.color + pixel * 4, &colors[k], 4);
+        }
+    }
+    return true;
+}
+
+#else
+
+bool drawThinLineEightWide(const ThinLine&, LineWalk, const RowSubset&) {
+    return false;
+}
+
+#endif
+
+} // namespace swgl::raster

@@ -1,0 +1,37 @@
+#pragma once
+// Lines one pixel wide on the simple fragment path (isSimpleFragmentPath), eight major-axis steps at a
+// time with AVX2 (line_avx2.cpp). Each step of such a line is at most one pixel, so the eight are
+// distinct pixels: their depth and colour are computed in lanes, exactly as line_steps.h computes one
+// step's, and the stored bytes are the scalar writer's (line.cpp).
+
+#include "raster/line_walk.h"
+#include "raster/raster.h"
+
+#include <cstdint>
+
+namespace swgl::raster {
+
+struct ThinLine {
+    bool xMajor;
+    // The box of pixels (y-down indices, major is x for an x-major line) the walk covers.
+    int64_t majorBegin, majorEnd, minorBegin, minorEnd;
+    int height; // of the framebuffer: row y (GL, upwards) is y-down row height - 1 - y
+    // The steps' parameter, depth and colour (line_steps.h).
+    float majorStart, majorDelta, depthStart, depthDelta;
+    bool flat, perspective;
+    float invW0, invW1, color0[4], color1[4];
+    uint8_t flatColor[4] = {}; // set only when flat
+    // The framebuffer.
+    uint8_t* color;
+    uint32_t* depth; // null: no depth test
+    int rowWidth;
+    CompareFunc depthFunc;
+    bool depthWrite;
+};
+
+// Draws the line's pixels on the rows `rows` owns, walking from `walk` (at line.majorBegin). Returns
+// false, drawing nothing, without AVX2 or when the line spans more bands of rows than it tracks; the
+// caller then walks it one step at a time.
+bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset& rows);
+
+} // namespace swgl::raster
