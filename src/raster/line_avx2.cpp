@@ -1,6 +1,7 @@
-// drawThinLineEightWide (line_eight_wide.h): the walk's first covered pixels are followed step by step
-// as line.cpp follows them, eight steps into an array; the rest (the box, the rows owned, parameter,
-// depth, the depth test, colour) runs in eight lanes, every lane rounding as the scalar code does.
+// drawThinLineEightWide (line_eight_wide.h): eight major-axis steps a time in lanes, from the run of
+// steps both end edges admit (liveMajors): the walk's first covered pixels (in closed form), the box,
+// the rows owned, parameter, depth, the depth test and colour, every lane rounding as the scalar code
+// does.
 // This file alone is compiled with -mavx2 (and without FMA contraction), and only called when the CPU
 // has AVX2 (line.cpp asks hasEightWidePath first).
 
@@ -8,7 +9,7 @@
 
 #include "raster/fixed_point.h"
 
-#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #if defined(__AVX2__)
@@ -95,8 +96,23 @@ bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset&
     const __m256i owned =
         _mm256_set1_epi32(everyRowOwned ? 0 : int(ownedBands(rows, firstBand, lastBand - firstBand + 1)));
 
+    const MajorRange live = liveMajors(walk, line.majorBegin, line.majorEnd);
+    if (live.begin >= live.end) return true;
+    // The lower side's first covered minor at major m0 + k is minor0 - floor((value0 + k stepMajor) /
+    // stepMinor), value0 in [0, stepMinor) being its edge value at (m0, minor0): the closed form of
+    // FirstCovered's additions. The numerators stay below 8 stepMinor < 2^42 and the denominator is an
+    // integer, so the quotients' floors are exact in doubles.
+    const FirstCovered first(walk.first.edge(), live.begin);
+    const int64_t stepMajor = first.edge().stepMajor, stepMinor = first.edge().stepMinor;
+    int64_t minor0 = first.minor(), value0 = first.value();
+    const __m256d stepMinorLanes = _mm256_set1_pd(double(stepMinor));
+    const __m256d laneSteps[2] = {
+        _mm256_setr_pd(0.0, double(stepMajor), double(2 * stepMajor), double(3 * stepMajor)),
+        _mm256_setr_pd(double(4 * stepMajor), double(5 * stepMajor), double(6 * stepMajor),
+                       double(7 * stepMajor))};
+
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    const __m256i laneBit = _mm256_sllv_epi32(_mm256_set1_epi32(1), lane);
+    const __m256i liveEnd = _mm256_set1_epi32(int32_t(live.end));
     const __m256i minorBegin = _mm256_set1_epi32(int(line.minorBegin) - 1);
     const __m256i minorEnd = _mm256_set1_epi32(int(line.minorEnd));
     const __m256i topRow = _mm256_set1_epi32(line.height - 1);
@@ -106,24 +122,22 @@ bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset&
         _mm256_set1_epi32(int(uint32_t(line.flatColor[0]) | uint32_t(line.flatColor[1]) << 8 |
                               uint32_t(line.flatColor[2]) << 16 | uint32_t(line.flatColor[3]) << 24));
 
-    for (int64_t blockMajor = line.majorBegin; blockMajor < line.majorEnd; blockMajor += kLanes) {
-        // The walk itself stays one step at a time (its additions carry from step to step).
-        alignas(32) int32_t minors[kLanes];
-        int insideEnds = 0;
-        const int steps = int(std::min<int64_t>(kLanes, line.majorEnd - blockMajor));
-        for (int k = 0; k < steps; ++k) {
-            minors[k] = int32_t(walk.first.minor());
-            insideEnds |= int(walk.insideEnds()) << k;
-            walk.nextMajor();
-        }
-        for (int k = steps; k < kLanes; ++k)
-            minors[k] = 0;
-        const __m256i minor = _mm256_load_si256(reinterpret_cast<const __m256i*>(minors));
+    for (int64_t blockMajor = live.begin; blockMajor < live.end; blockMajor += kLanes) {
+        const __m256d values0 = _mm256_set1_pd(double(value0));
+        const __m128i across0 = _mm256_cvttpd_epi32(
+            _mm256_floor_pd(_mm256_div_pd(_mm256_add_pd(values0, laneSteps[0]), stepMinorLanes)));
+        const __m128i across1 = _mm256_cvttpd_epi32(
+            _mm256_floor_pd(_mm256_div_pd(_mm256_add_pd(values0, laneSteps[1]), stepMinorLanes)));
+        const __m256i minor =
+            _mm256_sub_epi32(_mm256_set1_epi32(int32_t(minor0)), _mm256_setr_m128i(across0, across1));
+        value0 += kLanes * stepMajor;
+        const int64_t acrossBlock = int64_t(std::floor(double(value0) / double(stepMinor)));
+        minor0 -= acrossBlock;
+        value0 -= acrossBlock * stepMinor;
         const __m256i major = _mm256_add_epi32(_mm256_set1_epi32(int32_t(blockMajor)), lane);
         const __m256i inBox =
             _mm256_and_si256(_mm256_cmpgt_epi32(minor, minorBegin), _mm256_cmpgt_epi32(minorEnd, minor));
-        const __m256i stepLive =
-            _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(insideEnds), laneBit), laneBit);
+        const __m256i stepLive = _mm256_cmpgt_epi32(liveEnd, major);
         const __m256i y = _mm256_sub_epi32(topRow, line.xMajor ? minor : major);
         const __m256i x = line.xMajor ? major : minor;
         __m256i pass = _mm256_and_si256(inBox, stepLive);

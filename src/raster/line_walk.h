@@ -6,6 +6,7 @@
 #include "raster/edge.h"
 #include "raster/line_quad.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 
@@ -38,6 +39,9 @@ class FirstCovered {
             value_ -= edge_.stepMinor;
     }
     int64_t minor() const { return minor_; }
+    // The edge's value at (major, minor()), in [0, stepMinor).
+    int64_t value() const { return value_; }
+    const AxisEdge& edge() const { return edge_; }
 
   private:
     AxisEdge edge_;
@@ -75,6 +79,26 @@ inline std::optional<LineWalk> startLineWalk(const LineQuad& quad, int64_t major
     return LineWalk{FirstCovered(side.stepMinor > 0 ? side : alongAxes(2), major),
                     {end0.c + end0.stepMajor * major, end1.c + end1.stepMajor * major},
                     {end0.stepMajor, end1.stepMajor}};
+}
+
+// The majors [begin, end) within [majorBegin, majorEnd) at which both end edges admit the step, `walk`
+// being at majorBegin: each end edge's value is linear in the major, so it admits one run of them.
+struct MajorRange {
+    int64_t begin, end;
+};
+inline MajorRange liveMajors(const LineWalk& walk, int64_t majorBegin, int64_t majorEnd) {
+    MajorRange live{majorBegin, majorEnd};
+    for (int e = 0; e < 2; ++e) {
+        const int64_t value = walk.endValue[e], step = walk.endStep[e];
+        if (step > 0 && value < 0) {
+            live.begin = std::max(live.begin, majorBegin + (-value + step - 1) / step);
+        } else if (step < 0 && value >= 0) {
+            live.end = std::min(live.end, majorBegin + value / -step + 1);
+        } else if (value < 0) {
+            live.end = live.begin; // flat or falling from below zero: never admits a step
+        }
+    }
+    return live;
 }
 
 } // namespace swgl::raster
