@@ -35,16 +35,17 @@ template <class Visit>
 void walkLineQuad(const LineQuad& quad, int64_t majorBegin, int64_t majorEnd, int64_t minorBegin,
                   int64_t minorEnd, Visit&& visit) {
     if (majorBegin >= majorEnd || minorBegin >= minorEnd) return;
-    std::optional<LineWalk> walk = startLineWalk(quad, majorBegin);
-    if (!walk) return;
+    const std::optional<LineEdges> edges = lineEdgesOf(quad);
+    if (!edges) return;
+    LineWalk walk(*edges, majorBegin);
     for (int64_t major = majorBegin;;) {
-        if (walk->insideEnds()) {
-            const int64_t from = std::max(minorBegin, walk->first.minor());
-            const int64_t to = std::min(minorEnd, walk->first.minor() + quad.width);
+        if (walk.insideEnds()) {
+            const int64_t from = std::max(minorBegin, walk.first.minor());
+            const int64_t to = std::min(minorEnd, walk.first.minor() + quad.width);
             if (from < to) visit(major, from, to);
         }
         if (++major == majorEnd) break;
-        walk->nextMajor();
+        walk.nextMajor();
     }
 }
 
@@ -215,8 +216,8 @@ bool drawThinLine(const RasterState& state, const FramebufferView& fb, const Lin
     line.minorBegin = quad.xMajor ? box.rowDown0 : box.x0;
     line.minorEnd = quad.xMajor ? box.rowDown1 : box.x1;
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
-    const std::optional<LineWalk> walk = startLineWalk(quad, line.majorBegin);
-    if (!walk) return true;
+    const std::optional<LineEdges> edges = lineEdgesOf(quad);
+    if (!edges) return true;
     line.height = fb.height;
     line.majorStart = parameter.majorStart;
     line.majorDelta = parameter.majorDelta;
@@ -236,7 +237,7 @@ bool drawThinLine(const RasterState& state, const FramebufferView& fb, const Lin
     line.rowWidth = fb.width;
     line.depthFunc = state.depthFunc;
     line.depthWrite = state.depthWrite;
-    return drawThinLineEightWide(line, *walk, rows);
+    return drawThinLineEightWide(line, *edges, rows);
 }
 
 } // namespace

@@ -84,7 +84,7 @@ uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
 
 } // namespace
 
-bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset& rows) {
+bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows) {
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
     // The rows the box spans (GL, upwards), and which of their bands are this worker's.
     const int64_t rowDownBegin = line.xMajor ? line.minorBegin : line.majorBegin;
@@ -96,13 +96,13 @@ bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset&
     const __m256i owned =
         _mm256_set1_epi32(everyRowOwned ? 0 : int(ownedBands(rows, firstBand, lastBand - firstBand + 1)));
 
-    const MajorRange live = liveMajors(walk, line.majorBegin, line.majorEnd);
+    const MajorRange live = liveMajors(edges, line.majorBegin, line.majorEnd);
     if (live.begin >= live.end) return true;
     // The lower side's first covered minor at major m0 + k is minor0 - floor((value0 + k stepMajor) /
     // stepMinor), value0 in [0, stepMinor) being its edge value at (m0, minor0): the closed form of
     // FirstCovered's additions. The numerators stay below 8 stepMinor < 2^42 and the denominator is an
     // integer, so the quotients' floors are exact in doubles.
-    const FirstCovered first(walk.first.edge(), live.begin);
+    const FirstCovered first(edges.lowerSide, live.begin);
     const int64_t stepMajor = first.edge().stepMajor, stepMinor = first.edge().stepMinor;
     int64_t minor0 = first.minor(), value0 = first.value();
     const __m256d stepMinorLanes = _mm256_set1_pd(double(stepMinor));
@@ -189,7 +189,7 @@ bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset&
 
 #else
 
-bool drawThinLineEightWide(const ThinLine&, LineWalk, const RowSubset&) {
+bool drawThinLineEightWide(const ThinLine&, const LineEdges&, const RowSubset&) {
     return false;
 }
 

@@ -29,9 +29,9 @@ struct ThinLine {
     bool depthWrite;
 };
 
-// Draws the line's pixels on the rows `rows` owns, walking from `walk` (at line.majorBegin). Returns
+// Draws the line's pixels on the rows `rows` owns, walking its quad's `edges`. Returns
 // false, drawing nothing, without AVX2 or when the line spans more bands of rows than it tracks; the
 // caller then walks it one step at a time.
-bool drawThinLineEightWide(const ThinLine& line, LineWalk walk, const RowSubset& rows);
+bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows);
 
 } // namespace swgl::raster

@@ -48,23 +48,15 @@ class FirstCovered {
     int64_t minor_, value_;
 };
 
-// A step's pixels are the quad's width of them from first.minor() on, where both end edges admit the
-// step (insideEnds).
-struct LineWalk {
-    FirstCovered first;
-    int64_t endValue[2], endStep[2];
-
-    bool insideEnds() const { return endValue[0] >= 0 && endValue[1] >= 0; }
-    void nextMajor() {
-        first.nextMajor();
-        endValue[0] += endStep[0];
-        endValue[1] += endStep[1];
-    }
+// The quad's edges in the walk's terms: the lower long side (stepMinor > 0), whose first covered pixel
+// the walk follows, and the two end edges.
+struct LineEdges {
+    AxisEdge lowerSide;
+    AxisEdge ends[2];
 };
 
-// The walk at major coordinate `major` (y-down indices; major is x for an x-major quad); none when the
-// quad covers nothing.
-inline std::optional<LineWalk> startLineWalk(const LineQuad& quad, int64_t major) {
+// None when the quad covers nothing.
+inline std::optional<LineEdges> lineEdgesOf(const LineQuad& quad) {
     const auto alongAxes = [&quad](int i) {
         const EdgeFunction e = quadEdge(quad, i);
         return AxisEdge{e.c, quad.xMajor ? e.stepX : e.stepY, quad.xMajor ? e.stepY : e.stepX};
@@ -74,26 +66,40 @@ inline std::optional<LineWalk> startLineWalk(const LineQuad& quad, int64_t major
     // the end edges then lie on one line, one of them exclusive, and cover nothing.
     const AxisEdge side = alongAxes(0);
     if (side.stepMinor == 0) return std::nullopt;
-    const AxisEdge end0 = alongAxes(1), end1 = alongAxes(3);
-    // The lower side's first covered pixel, and the quad's width from there.
-    return LineWalk{FirstCovered(side.stepMinor > 0 ? side : alongAxes(2), major),
-                    {end0.c + end0.stepMajor * major, end1.c + end1.stepMajor * major},
-                    {end0.stepMajor, end1.stepMajor}};
+    return LineEdges{side.stepMinor > 0 ? side : alongAxes(2), {alongAxes(1), alongAxes(3)}};
 }
 
-// The majors [begin, end) within [majorBegin, majorEnd) at which both end edges admit the step, `walk`
-// being at majorBegin: each end edge's value is linear in the major, so it admits one run of them.
+// A step's pixels are the quad's width of them from first.minor() on, where both end edges admit the
+// step (insideEnds).
+struct LineWalk {
+    FirstCovered first;
+    int64_t endValue[2], endStep[2];
+
+    LineWalk(const LineEdges& edges, int64_t major)
+        : first(edges.lowerSide, major), endValue{edges.ends[0].c + edges.ends[0].stepMajor * major,
+                                                  edges.ends[1].c + edges.ends[1].stepMajor * major},
+          endStep{edges.ends[0].stepMajor, edges.ends[1].stepMajor} {}
+    bool insideEnds() const { return endValue[0] >= 0 && endValue[1] >= 0; }
+    void nextMajor() {
+        first.nextMajor();
+        endValue[0] += endStep[0];
+        endValue[1] += endStep[1];
+    }
+};
+
+// The majors [begin, end) within [majorBegin, majorEnd) at which both end edges admit the step: each
+// end edge's value is linear in the major, so it admits one run of them.
 struct MajorRange {
     int64_t begin, end;
 };
-inline MajorRange liveMajors(const LineWalk& walk, int64_t majorBegin, int64_t majorEnd) {
+inline MajorRange liveMajors(const LineEdges& edges, int64_t majorBegin, int64_t majorEnd) {
     MajorRange live{majorBegin, majorEnd};
-    for (int e = 0; e < 2; ++e) {
-        const int64_t value = walk.endValue[e], step = walk.endStep[e];
+    for (const AxisEdge& end : edges.ends) {
+        const int64_t value = end.c + end.stepMajor * majorBegin, step = end.stepMajor;
         if (step > 0 && value < 0) {
-            live.begin = std::max(live.begin, majorBegin + (-value + step - 1) / step);
+            live.begin = std::max(live.begin, majorBegin - floorDiv(value, step)); // ceil(-value / step)
         } else if (step < 0 && value >= 0) {
-            live.end = std::min(live.end, majorBegin + value / -step + 1);
+            live.end = std::min(live.end, majorBegin + floorDiv(value, -step) + 1);
         } else if (value < 0) {
             live.end = live.begin; // flat or falling from below zero: never admits a step
         }
