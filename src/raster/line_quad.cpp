@@ -142,16 +142,21 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
                   lastMajor = swapEnds ? aMajorFixed : bMajorFixed;
     const int64_t firstMinor = swapEnds ? bMinorFixed : aMinorFixed,
                   lastMinor = swapEnds ? aMinorFixed : bMinorFixed;
-    const int64_t major[4] = {firstMajor, lastMajor, lastMajor, firstMajor};
-    const int64_t minor[4] = {firstMinor - halfWidth, lastMinor - halfWidth, lastMinor + halfWidth,
-                              firstMinor + halfWidth};
     LineQuad quad;
     quad.xMajor = xMajor;
     quad.width = width;
-    for (int i = 0; i < 4; ++i) {
-        quad.x[i] = xMajor ? major[i] : minor[i];
-        quad.y[i] = xMajor ? minor[i] : major[i];
-    }
+    // Stored one corner coordinate at a time: gathered into arrays first, the compiler copied them with
+    // 16-byte loads of pairs just stored as 8-byte words, which stall (store forwarding fails).
+    int64_t* major = xMajor ? quad.x : quad.y;
+    int64_t* minor = xMajor ? quad.y : quad.x;
+    major[0] = firstMajor;
+    major[1] = lastMajor;
+    major[2] = lastMajor;
+    major[3] = firstMajor;
+    minor[0] = firstMinor - halfWidth;
+    minor[1] = lastMinor - halfWidth;
+    minor[2] = lastMinor + halfWidth;
+    minor[3] = firstMinor + halfWidth;
     return quad;
 }
 
