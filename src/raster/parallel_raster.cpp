@@ -302,16 +302,17 @@ TriangleQueue::ItemStart TriangleQueue::beginItem() {
     return {chunk, target.floatsPerVertex, target.flat, chunk.floatCount, !threads_.empty()};
 }
 
-// Lines and points take plain stores, not add()'s non-temporal ones: they come in bursts (three lines
-// for each outlined triangle) with little work between them, and the bursts filled the write-combining
-// buffers (outlined 50k, two threads: 42 -> 37 ms; triangles lose 15 % with plain stores).
+// Lines and points stream too, as add() does. When an outlined triangle was three line items, their
+// bursts filled the write-combining buffers and plain stores won (outlined 50k, two threads: 42 -> 37
+// ms); as one outline item, plain stores stalled the producer on the recycled chunk's lines instead
+// (21.9 -> 21.0 ms streamed).
 void TriangleQueue::addItem(uint32_t kind, const RasterVertex* const* vertices, int count, float yMin,
                             float yMax) {
     const ItemStart start = beginItem();
     float* out = start.chunk.vertexFloats.get() + start.firstFloat;
     for (int k = 0; k < count; ++k)
-        out = appendVertex(*vertices[k], start.floatsPerVertex, false, out);
-    endItem(start.chunk, kind, start.firstFloat, out, yMin, yMax, false);
+        out = appendVertex(*vertices[k], start.floatsPerVertex, start.streaming, out);
+    endItem(start.chunk, kind, start.firstFloat, out, yMin, yMax, start.streaming);
 }
 
 void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin,
