@@ -9,7 +9,7 @@
 
 #include "raster/fixed_point.h"
 
-#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #if defined(__AVX2__)
@@ -98,18 +98,25 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
 
     const MajorRange live = liveMajors(edges, line.majorBegin, line.majorEnd);
     if (live.begin >= live.end) return true;
-    // The lower side's first covered minor at major m0 + k is minor0 - floor((value0 + k stepMajor) /
-    // stepMinor), value0 in [0, stepMinor) being its edge value at (m0, minor0): the closed form of
-    // FirstCovered's additions. The numerators stay below 8 stepMinor < 2^42 and the denominator is an
-    // integer, so the quotients' floors are exact in doubles.
+    // The lower side's first covered minor at major live.begin + k is minor0 - floor((value0 + k stepMajor)
+    // / stepMinor), value0 in [0, stepMinor) being its edge value at (live.begin, minor0): the closed
+    // form of FirstCovered's additions, every step's independent of the others' (carried from block to
+    // block, a division's latency held up each). Numerators and products are integers, exact in
+    // doubles below 2^53, and then so is the floor of their quotient: a line too long for that bound is
+    // left to the scalar walk.
     const FirstCovered first(edges.lowerSide, live.begin);
     const int64_t stepMajor = first.edge().stepMajor, stepMinor = first.edge().stepMinor;
-    int64_t minor0 = first.minor(), value0 = first.value();
+    const int64_t stepBound = (live.end - live.begin + kLanes) * (std::abs(stepMajor) + stepMinor);
+    if (live.end - live.begin > (int64_t(1) << 24) || stepBound >= (int64_t(1) << 50)) return false;
+    const int32_t minor0 = int32_t(first.minor());
+    const __m256d value0 = _mm256_set1_pd(double(first.value()));
+    const __m256d stepMajorLanes = _mm256_set1_pd(double(stepMajor));
     const __m256d stepMinorLanes = _mm256_set1_pd(double(stepMinor));
-    const __m256d laneSteps[2] = {
-        _mm256_setr_pd(0.0, double(stepMajor), double(2 * stepMajor), double(3 * stepMajor)),
-        _mm256_setr_pd(double(4 * stepMajor), double(5 * stepMajor), double(6 * stepMajor),
-                       double(7 * stepMajor))};
+    const __m256d laneSteps[2] = {_mm256_setr_pd(0.0, 1.0, 2.0, 3.0), _mm256_setr_pd(4.0, 5.0, 6.0, 7.0)};
+    const auto acrossAt = [&](__m256d stepsFromStart) {
+        const __m256d numerator = _mm256_add_pd(value0, _mm256_mul_pd(stepsFromStart, stepMajorLanes));
+        return _mm256_cvttpd_epi32(_mm256_floor_pd(_mm256_div_pd(numerator, stepMinorLanes)));
+    };
 
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     const __m256i liveEnd = _mm256_set1_epi32(int32_t(live.end));
@@ -123,17 +130,11 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
                               uint32_t(line.flatColor[2]) << 16 | uint32_t(line.flatColor[3]) << 24));
 
     for (int64_t blockMajor = live.begin; blockMajor < live.end; blockMajor += kLanes) {
-        const __m256d values0 = _mm256_set1_pd(double(value0));
-        const __m128i across0 = _mm256_cvttpd_epi32(
-            _mm256_floor_pd(_mm256_div_pd(_mm256_add_pd(values0, laneSteps[0]), stepMinorLanes)));
-        const __m128i across1 = _mm256_cvttpd_epi32(
-            _mm256_floor_pd(_mm256_div_pd(_mm256_add_pd(values0, laneSteps[1]), stepMinorLanes)));
+        const __m256d blockStep = _mm256_set1_pd(double(blockMajor - live.begin));
+        const __m128i across0 = acrossAt(_mm256_add_pd(blockStep, laneSteps[0]));
+        const __m128i across1 = acrossAt(_mm256_add_pd(blockStep, laneSteps[1]));
         const __m256i minor =
-            _mm256_sub_epi32(_mm256_set1_epi32(int32_t(minor0)), _mm256_setr_m128i(across0, across1));
-        value0 += kLanes * stepMajor;
-        const int64_t acrossBlock = int64_t(std::floor(double(value0) / double(stepMinor)));
-        minor0 -= acrossBlock;
-        value0 -= acrossBlock * stepMinor;
+            _mm256_sub_epi32(_mm256_set1_epi32(minor0), _mm256_setr_m128i(across0, across1));
         const __m256i major = _mm256_add_epi32(_mm256_set1_epi32(int32_t(blockMajor)), lane);
         const __m256i inBox =
             _mm256_and_si256(_mm256_cmpgt_epi32(minor, minorBegin), _mm256_cmpgt_epi32(minorEnd, minor));
