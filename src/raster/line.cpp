@@ -248,42 +248,56 @@ void drawLine(const RasterState& state, const FramebufferView& fb, const RasterV
     drawLine(state, fb, v0, v1, provoking, &stippleCounter);
 }
 
+LineTarget lineTargetOf(const RasterState& state, const FramebufferView& fb) {
+    LineTarget target;
+    target.widthInPixels = lineWidthInPixels(state.lineWidth);
+    target.clip = scissorBounds(state, fb);
+    target.colorUsable = state.colorVarying >= 0 && state.colorVarying <= kMaxVaryings - 4;
+    target.simple = isSimpleFragmentPath(state, fb);
+    target.thin = target.simple && target.widthInPixels == 1 && hasEightWidePath();
+    return target;
+}
+
 void drawSolidLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& provoking, const RowSubset& rows) {
+    drawSolidLine(state, fb, lineTargetOf(state, fb), v0, v1, provoking, rows);
+}
+
+void drawSolidLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+                   const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+                   const RowSubset& rows) {
     if (!isUsableCoordinate(v0.x) || !isUsableCoordinate(v0.y) || !isUsableCoordinate(v1.x) ||
         !isUsableCoordinate(v1.y)) {
         return;
     }
-    if (state.colorVarying < 0 || state.colorVarying > kMaxVaryings - 4) return;
+    if (!target.colorUsable) return;
     if (v1.x - v0.x == 0.0f && v1.y - v0.y == 0.0f) return;
-    const int width = lineWidthInPixels(state.lineWidth);
     if (rows.workerCount > 1) {
         // A line on none of this worker's rows costs it no setup. Its pixels lie within half its width
         // of the ends across them, the ends move up to a pixel along it, and snapping adds less.
-        const float reach = float(width) / 2 + 2;
+        const float reach = float(target.widthInPixels) / 2 + 2;
         const int yBegin = std::max(0, int(std::min(v0.y, v1.y) - reach));
         const int yEnd = std::max(0, int(std::max(v0.y, v1.y) + reach) + 1);
         if (!rows.intersects(yBegin, yEnd)) return;
     }
     const float height = float(fb.height);
-    const LineQuad quad = makeLineQuad({v0.x, height - v0.y}, {v1.x, height - v1.y}, width);
+    const LineQuad quad = makeLineQuad({v0.x, height - v0.y}, {v1.x, height - v1.y}, target.widthInPixels);
 
     // Pixel bounds as llvmpipe computes them (y down): centres at or right of/below the corners'
     // minimum, the y bound one sub-pixel further for the bottom-edge rule. Shifts round towards minus
     // infinity (C++20).
     const int64_t minX = *std::min_element(quad.x, quad.x + 4), maxX = *std::max_element(quad.x, quad.x + 4);
     const int64_t minY = *std::min_element(quad.y, quad.y + 4), maxY = *std::max_element(quad.y, quad.y + 4);
-    const PixelBounds clip = scissorBounds(state, fb);
+    const PixelBounds& clip = target.clip;
     const int64_t x0 = std::max<int64_t>(clip.x0, (minX + kSubpixelOne - 1) >> kSubpixelBits);
     const int64_t x1 = std::min<int64_t>(clip.x1, (maxX + kSubpixelOne - 1) >> kSubpixelBits);
     const int64_t rowDown0 = std::max<int64_t>(fb.height - clip.y1, (minY + kSubpixelOne) >> kSubpixelBits);
     const int64_t rowDown1 = std::min<int64_t>(fb.height - clip.y0, (maxY + kSubpixelOne) >> kSubpixelBits);
 
     const LineParameter line(v0, v1);
-    if (isSimpleFragmentPath(state, fb)) {
-        if (quad.width == 1 && hasEightWidePath() &&
-            drawThinLine(state, fb, line, provoking, quad, {x0, x1, rowDown0, rowDown1}, rows))
-            return;
+    if (target.thin && drawThinLine(state, fb, line, provoking, quad, {x0, x1, rowDown0, rowDown1}, rows))
+        return;
+    if (target.simple) {
         SimpleLinePixels pixels(state, fb, line, provoking);
         shadeLineQuad(quad, x0, x1, rowDown0, rowDown1, fb.height, rows, pixels);
     } else {

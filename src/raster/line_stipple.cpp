@@ -27,11 +27,12 @@ RasterVertex pointAlong(const RasterVertex& v0, const RasterVertex& v1, float t,
     return v;
 }
 
-void drawRun(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
-             const RasterVertex& v1, const RasterVertex& provoking, float t0, float t1,
-             const RowSubset& rows) {
+void drawRun(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+             const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking, float t0,
+             float t1, const RowSubset& rows) {
     const int count = std::clamp(state.numVaryings, 0, kMaxVaryings);
-    drawSolidLine(state, fb, pointAlong(v0, v1, t0, count), pointAlong(v0, v1, t1, count), provoking, rows);
+    drawSolidLine(state, fb, target, pointAlong(v0, v1, t0, count), pointAlong(v0, v1, t1, count), provoking,
+                  rows);
 }
 
 // The line's length along its longer window axis; not below 2^24 when non-finite or far beyond any
@@ -51,7 +52,13 @@ int lineStippleAdvance(const RasterState& state, const RasterVertex& v0, const R
 void drawLine(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
               const RasterVertex& v1, const RasterVertex& provoking, int* stippleCounter,
               const RowSubset& rows) {
-    if (!state.lineStipple) return drawSolidLine(state, fb, v0, v1, provoking, rows);
+    drawLine(state, fb, lineTargetOf(state, fb), v0, v1, provoking, stippleCounter, rows);
+}
+
+void drawLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+              const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+              int* stippleCounter, const RowSubset& rows) {
+    if (!state.lineStipple) return drawSolidLine(state, fb, target, v0, v1, provoking, rows);
     const float length = stippleLength(v0, v1);
     if (!(length < float(1 << 24))) return; // non-finite or far beyond any framebuffer
     const int factor = std::max(1, state.lineStippleFactor);
@@ -64,12 +71,12 @@ void drawLine(const RasterState& state, const FramebufferView& fb, const RasterV
         if (bit) {
             runStart = i;
         } else if (runStart != i) {
-            drawRun(state, fb, v0, v1, provoking, float(runStart) / length, float(i) / length, rows);
+            drawRun(state, fb, target, v0, v1, provoking, float(runStart) / length, float(i) / length, rows);
         }
         lit = bit;
     }
     if (lit && float(runStart) < length)
-        drawRun(state, fb, v0, v1, provoking, float(runStart) / length, 1.0f, rows);
+        drawRun(state, fb, target, v0, v1, provoking, float(runStart) / length, 1.0f, rows);
     *stippleCounter += steps;
 }
 

@@ -1,5 +1,6 @@
 #include "raster/parallel_raster.h"
 
+#include "raster/line_target.h"
 #include "raster/simple_span.h"
 
 #include <algorithm>
@@ -83,6 +84,7 @@ struct TriangleQueue::Target {
     int floatsPerVertex = 4; // x, y, z, 1/w, the varyings the rasterizer reads, padding to a multiple of 4
     bool flat = false;       // a fourth vertex, the provoking one, follows each triangle
     SimpleTriangleTarget simple; // its triangles' fast path, when usable
+    LineTarget line;             // what its state decides for every line
 };
 
 // Up to kTrianglesPerChunk triangles with their targets; the unit handed to the workers. The storage
@@ -277,6 +279,7 @@ TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
     target.floatsPerVertex = 4 + (triangleVaryingCount(target.state) + 3) / 4 * 4;
     target.flat = target.state.flatShading;
     target.simple = simpleTriangleTargetOf(target.state, target.fb);
+    target.line = lineTargetOf(target.state, target.fb);
     targetCopied_ = true;
     return chunk;
 }
@@ -469,8 +472,8 @@ void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, co
     }
     if (target.flat) readVertex(in, target.floatsPerVertex, &provoking);
     if (!outline) {
-        drawLine(target.state, target.fb, corners[0], corners[1], target.flat ? provoking : corners[0],
-                 &stippleCounter, rows);
+        drawLine(target.state, target.fb, target.line, corners[0], corners[1],
+                 target.flat ? provoking : corners[0], &stippleCounter, rows);
         return;
     }
     // The closing edge first, as addOutline's caller (gallium's unfilled stage) orders them.
@@ -478,8 +481,8 @@ void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, co
     for (const int from : {2, 0, 1}) {
         if (!((edges >> from) & 1)) continue;
         const RasterVertex& start = corners[from];
-        drawLine(target.state, target.fb, start, corners[(from + 1) % 3], target.flat ? provoking : start,
-                 &stippleCounter, rows);
+        drawLine(target.state, target.fb, target.line, start, corners[(from + 1) % 3],
+                 target.flat ? provoking : start, &stippleCounter, rows);
     }
 }
 

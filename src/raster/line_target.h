@@ -1,0 +1,25 @@
+#pragma once
+// What a line's state and framebuffer decide for every line drawn with them: decided once, per queued
+// target (parallel_raster.h) or per drawLine call, not again for each line.
+
+#include "raster/fragment_ops.h"
+#include "raster/raster.h"
+
+namespace swgl::raster {
+
+struct LineTarget {
+    int widthInPixels = 1;    // lineWidthInPixels(state.lineWidth)
+    PixelBounds clip;         // scissorBounds
+    bool colorUsable = false; // the colour's varyings lie in range (else no line is drawn)
+    bool simple = false;      // isSimpleFragmentPath
+    bool thin = false;        // simple, one pixel wide, and the eight-wide walk present (line_eight_wide.h)
+};
+
+LineTarget lineTargetOf(const RasterState& state, const FramebufferView& fb);
+
+// drawLine (raster.h) with `target` = lineTargetOf(state, fb).
+void drawLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+              const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+              int* stippleCounter, const RowSubset& rows);
+
+} // namespace swgl::raster
