@@ -75,8 +75,8 @@ struct EndPoint {
 // the pixel when it crosses the diamond on its way out of (start) or into (end) the pixel. Every test
 // is evaluated and the answers combined without branches: which way each goes depends on where the
 // line happens to end, so branches would mispredict about every other line.
-bool endLightsPixel(const EndPoint& p, float majorDelta, float minorDelta, float slope, bool xMajor,
-                    bool first) {
+[[gnu::always_inline]] inline bool endLightsPixel(const EndPoint& p, float majorDelta, float minorDelta,
+                                                  float slope, bool xMajor, bool first) {
     const bool insideDiamond = std::fabs(p.along) + std::fabs(p.across) < 0.5f;
     // `majorDelta` and `minorDelta` are start - end, as llvmpipe's setup computes them. Its x- and
     // y-major tests negate different sides, which matters for offsets of exactly 0.
