@@ -9,6 +9,7 @@
 
 #include "raster/fixed_point.h"
 
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 
@@ -86,6 +87,8 @@ uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
 
 bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows) {
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    // Pixel indices are 32-bit lanes (and the gather's offsets).
+    if (int64_t(line.rowWidth) * line.height > INT32_MAX) return false;
     // The rows the box spans (GL, upwards), and which of their bands are this worker's.
     const int64_t rowDownBegin = line.xMajor ? line.minorBegin : line.majorBegin;
     const int64_t rowDownEnd = line.xMajor ? line.minorEnd : line.majorEnd;
