@@ -453,13 +453,18 @@ class PrimitiveSink {
     // flags of the edges that start at them.
     void drawPolygon(raster::RasterVertex* window, const bool* edgeFlags, int count, bool clipped,
                      raster::RasterVertex provoking) {
-        // Polygon mode and culling need one facing for the whole polygon: the sign of its total area.
+        // Polygon mode, culling and two-sided lighting need one facing for the whole polygon: the sign of
+        // its total area. Outlines and points drawn alike on both faces need none.
+        const bool twoSided = state_.lighting.enabled && state_.lighting.prepared.twoSide;
+        const bool facingMatters = state_.frontMode != state_.backMode || state_.cullMode != CullMode::None ||
+                                   twoSided || state_.frontMode == PolygonMode::Fill;
         int64_t polygonArea = 0;
-        for (int i = 1; i + 1 < count; ++i)
-            polygonArea += raster::snappedTriangleArea(window[0], window[i], window[i + 1]);
+        if (facingMatters)
+            for (int i = 1; i + 1 < count; ++i)
+                polygonArea += raster::snappedTriangleArea(window[0], window[i], window[i + 1]);
         if (polygonArea == 0 && state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill)
             return;
-        bool front = isFrontFacing(polygonArea);
+        const bool front = !facingMatters || isFrontFacing(polygonArea);
         if (isCulled(front)) return;
         if (!front) {
             for (int i = 0; i < count; ++i)
