@@ -1,8 +1,7 @@
-// drawThinLineEightWide (line_eight_wide.h): eight major-axis steps a time in lanes, from the run of
+// drawThinLineEightWide (line_eight_wide.h): eight major-axis steps at a time in lanes, over the run of
 // steps both end edges admit (liveMajors): the walk's first covered pixels (in closed form), the box,
 // the rows owned, parameter, depth, the depth test and colour, every lane rounding as the scalar code
-// does.
-// This file alone is compiled with -mavx2 (and without FMA contraction), and only called when the CPU
+// does. This file alone is compiled with -mavx2 (and without FMA contraction), and only called when the CPU
 // has AVX2 (line.cpp asks hasEightWidePath first).
 
 #include "raster/line_eight_wide.h"
@@ -103,10 +102,10 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
     if (live.begin >= live.end) return true;
     // The lower side's first covered minor at major live.begin + k is minor0 - floor((value0 + k stepMajor)
     // / stepMinor), value0 in [0, stepMinor) being its edge value at (live.begin, minor0): the closed
-    // form of FirstCovered's additions, every step's independent of the others' (carried from block to
-    // block, a division's latency held up each). Numerators and products are integers, exact in
-    // doubles below 2^53, and then so is the floor of their quotient: a line too long for that bound is
-    // left to the scalar walk.
+    // form of FirstCovered's additions, every step's independent of the others' (a walker carried
+    // from block to block made each block wait for the previous one's division). Numerators and
+    // products are integers, exact in doubles below 2^53, and then so is the floor of their quotient:
+    // a line too long for that bound is left to the scalar walk.
     const FirstCovered first(edges.lowerSide, live.begin);
     const int64_t stepMajor = first.edge().stepMajor, stepMinor = first.edge().stepMinor;
     const int64_t stepBound = (live.end - live.begin + kLanes) * (std::abs(stepMajor) + stepMinor);

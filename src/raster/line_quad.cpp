@@ -14,8 +14,9 @@ namespace swgl::raster {
 
 namespace {
 
-// Four coordinates (|value| < 2^30) at once: SSE2 has neither a floor nor a rounding instruction, and
-// done one at a time the floors and snaps were a third of a line's setup.
+// Four coordinates at once: SSE2 has neither a floor nor a rounding instruction, and done one at a
+// time the floors and snaps were a third of a line's setup. |value| stays below 2^22 (the caller's
+// isUsableCoordinate, a pixel's shift and the flip to y down), so 256 times it fits 32-bit lanes.
 struct FourCoordinates {
     float value[4];
 };

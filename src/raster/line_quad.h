@@ -44,7 +44,8 @@ inline int lineWidthInPixels(float width) {
     return whole + int(clamped - float(whole) >= 0.5f);
 }
 
-// The parallelogram of the line from `a` to `b`, `width` whole pixels wide. The ends must differ.
+// The parallelogram of the line from `a` to `b`, `width` whole pixels wide. The ends must differ, and
+// lie within 2^22 of the origin (isUsableCoordinate).
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width);
 
 // Edge i of the quad (from corner i to corner i + 1) as an EdgeFunction over y-down pixel centres:
