@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
@@ -183,10 +184,12 @@ const float* readVertex(const float* in, int floatsPerVertex, RasterVertex* vert
 
 template <class Item> void storeItem(const Item& item, bool streaming, Item* out) {
 #if defined(__SSE2__)
-    static_assert(sizeof(item) == 16);
+    static_assert(sizeof(item) == 16 && offsetof(Item, firstFloat) == 4 && offsetof(Item, groups) == 8);
     if (streaming) {
-        __m128i bytes;
-        std::memcpy(&bytes, &item, sizeof(item));
+        // Assembled in a register from the fields: a 16-byte load of the item just stored field by
+        // field stalled (store forwarding fails), half of endItem's time on lit_spheres 200k.
+        const __m128i bytes = _mm_set_epi64x(
+            int64_t(item.groups), int64_t(uint64_t(item.firstFloat) << 32 | uint64_t(item.target)));
         _mm_stream_si128(reinterpret_cast<__m128i*>(out), bytes);
         return;
     }
@@ -293,8 +296,10 @@ uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
     const int lastBand = std::max(0, int(yMax) + 2) >> bandShift_;
     if (lastBand - firstBand + 1 >= groupCount_) return all;
     uint64_t mask = 0;
-    for (int band = firstBand; band <= lastBand; ++band)
-        mask |= uint64_t(1) << (band % groupCount_);
+    for (int band = firstBand, group = firstBand % groupCount_; band <= lastBand; ++band) {
+        mask |= uint64_t(1) << group;
+        group = group + 1 == groupCount_ ? 0 : group + 1; // band % groupCount_, one division per item
+    }
     return mask;
 }
 
