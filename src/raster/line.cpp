@@ -131,12 +131,11 @@ class GenericLinePixels {
 // registers across the pixel loop.
 class SimpleLinePixels {
   public:
-    SimpleLinePixels(const RasterState& state, const FramebufferView& fb, const LineParameter& line,
+    SimpleLinePixels(const RasterState& state, const SimpleLineTarget& target, const LineParameter& line,
                      const RasterVertex& provoking)
-        : line_(line), color_(fb.color), depth_(state.depthTest ? fb.depth : nullptr),
-          rowWidth_(size_t(fb.width)), depthFunc_(state.depthFunc), depthWrite_(state.depthWrite),
-          flat_(state.flatShading), perspective_(state.perspectiveCorrect), invW0_(line.v0.invW),
-          invW1_(line.v1.invW) {
+        : line_(line), color_(target.color), depth_(target.depth), rowWidth_(size_t(target.rowWidth)),
+          depthFunc_(target.depthFunc), depthWrite_(target.depthWrite), flat_(target.flat),
+          perspective_(target.perspective), invW0_(line.v0.invW), invW1_(line.v1.invW) {
         std::memcpy(color0_, line.v0.varyings + state.colorVarying, sizeof(color0_));
         std::memcpy(color1_, line.v1.varyings + state.colorVarying, sizeof(color1_));
         if (flat_)
@@ -206,10 +205,11 @@ void shadeLineQuad(const LineQuad& quad, int64_t x0, int64_t x1, int64_t rowDown
 struct PixelBox {
     int64_t x0, x1, rowDown0, rowDown1;
 };
-bool drawThinLine(const RasterState& state, const FramebufferView& fb, const LineParameter& parameter,
+bool drawThinLine(const RasterState& state, const SimpleLineTarget& target, const LineParameter& parameter,
                   const RasterVertex& provoking, const LineQuad& quad, const PixelBox& box,
                   const RowSubset& rows) {
     ThinLine line;
+    line.target = &target;
     line.xMajor = quad.xMajor;
     line.majorBegin = quad.xMajor ? box.x0 : box.rowDown0;
     line.majorEnd = quad.xMajor ? box.x1 : box.rowDown1;
@@ -218,25 +218,17 @@ bool drawThinLine(const RasterState& state, const FramebufferView& fb, const Lin
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
     const std::optional<LineEdges> edges = lineEdgesOf(quad);
     if (!edges) return true;
-    line.height = fb.height;
     line.majorStart = parameter.majorStart;
     line.majorDelta = parameter.majorDelta;
     line.depthStart = parameter.depthStart;
     line.depthDelta = parameter.depthDelta;
-    line.flat = state.flatShading;
-    line.perspective = state.perspectiveCorrect;
     line.invW0 = parameter.v0.invW;
     line.invW1 = parameter.v1.invW;
     std::memcpy(line.color0, parameter.v0.varyings + state.colorVarying, sizeof(line.color0));
     std::memcpy(line.color1, parameter.v1.varyings + state.colorVarying, sizeof(line.color1));
-    if (line.flat)
+    if (target.flat)
         for (int channel = 0; channel < 4; ++channel)
             line.flatColor[channel] = floatToUnorm8(provoking.varyings[state.colorVarying + channel]);
-    line.color = fb.color;
-    line.depth = state.depthTest ? fb.depth : nullptr;
-    line.rowWidth = fb.width;
-    line.depthFunc = state.depthFunc;
-    line.depthWrite = state.depthWrite;
     return drawThinLineEightWide(line, *edges, rows);
 }
 
@@ -255,6 +247,14 @@ LineTarget lineTargetOf(const RasterState& state, const FramebufferView& fb) {
     target.colorUsable = state.colorVarying >= 0 && state.colorVarying <= kMaxVaryings - 4;
     target.simple = isSimpleFragmentPath(state, fb);
     target.thin = target.simple && target.widthInPixels == 1 && hasEightWidePath();
+    target.pixels.color = fb.color;
+    target.pixels.depth = state.depthTest ? fb.depth : nullptr;
+    target.pixels.rowWidth = fb.width;
+    target.pixels.height = fb.height;
+    target.pixels.depthFunc = state.depthFunc;
+    target.pixels.depthWrite = state.depthWrite;
+    target.pixels.flat = state.flatShading;
+    target.pixels.perspective = state.perspectiveCorrect;
     return target;
 }
 
@@ -295,10 +295,11 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Li
     const int64_t rowDown1 = std::min<int64_t>(fb.height - clip.y0, (maxY + kSubpixelOne) >> kSubpixelBits);
 
     const LineParameter line(v0, v1);
-    if (target.thin && drawThinLine(state, fb, line, provoking, quad, {x0, x1, rowDown0, rowDown1}, rows))
+    if (target.thin &&
+        drawThinLine(state, target.pixels, line, provoking, quad, {x0, x1, rowDown0, rowDown1}, rows))
         return;
     if (target.simple) {
-        SimpleLinePixels pixels(state, fb, line, provoking);
+        SimpleLinePixels pixels(state, target.pixels, line, provoking);
         shadeLineQuad(quad, x0, x1, rowDown0, rowDown1, fb.height, rows, pixels);
     } else {
         GenericLinePixels pixels(state, fb, line, provoking);

@@ -46,7 +46,7 @@ __m256 clampParameter(__m256 value) {
 // lineColorBytes in each lane: the colour's unorm8 bytes packed as they lie in memory.
 __m256i colorBytes(const ThinLine& line, __m256 t) {
     __m256 weight0 = _mm256_setzero_ps(), weight1 = _mm256_setzero_ps(), w = _mm256_setzero_ps();
-    if (line.perspective) {
+    if (line.target->perspective) {
         weight0 = _mm256_mul_ps(_mm256_set1_ps(line.invW0), _mm256_sub_ps(_mm256_set1_ps(1.0f), t));
         weight1 = _mm256_mul_ps(_mm256_set1_ps(line.invW1), t);
         w = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(weight0, weight1));
@@ -55,7 +55,7 @@ __m256i colorBytes(const ThinLine& line, __m256 t) {
     for (int channel = 0; channel < 4; ++channel) {
         const __m256 from = _mm256_set1_ps(line.color0[channel]), to = _mm256_set1_ps(line.color1[channel]);
         const __m256 value =
-            line.perspective
+            line.target->perspective
                 ? _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(from, weight0), _mm256_mul_ps(to, weight1)), w)
                 : _mm256_add_ps(from, _mm256_mul_ps(_mm256_sub_ps(to, from), t));
         const __m256i unorm8 = _mm256_cvtps_epi32(_mm256_mul_ps(clampUnit(value), _mm256_set1_ps(255.0f)));
@@ -85,14 +85,15 @@ uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
 } // namespace
 
 bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows) {
+    const SimpleLineTarget& target = *line.target;
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
     // Pixel indices are 32-bit lanes (and the gather's offsets).
-    if (int64_t(line.rowWidth) * line.height > INT32_MAX) return false;
+    if (int64_t(target.rowWidth) * target.height > INT32_MAX) return false;
     // The rows the box spans (GL, upwards), and which of their bands are this worker's.
     const int64_t rowDownBegin = line.xMajor ? line.minorBegin : line.majorBegin;
     const int64_t rowDownEnd = line.xMajor ? line.minorEnd : line.majorEnd;
-    const int firstBand = int(line.height - rowDownEnd) >> rows.bandShift;
-    const int lastBand = int(line.height - 1 - rowDownBegin) >> rows.bandShift;
+    const int firstBand = int(target.height - rowDownEnd) >> rows.bandShift;
+    const int lastBand = int(target.height - 1 - rowDownBegin) >> rows.bandShift;
     const bool everyRowOwned = rows.workerCount == 1;
     if (!everyRowOwned && lastBand - firstBand >= kMaxBands) return false;
     const __m256i owned =
@@ -124,8 +125,8 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
     const __m256i liveEnd = _mm256_set1_epi32(int32_t(live.end));
     const __m256i minorBegin = _mm256_set1_epi32(int(line.minorBegin) - 1);
     const __m256i minorEnd = _mm256_set1_epi32(int(line.minorEnd));
-    const __m256i topRow = _mm256_set1_epi32(line.height - 1);
-    const __m256i rowWidth = _mm256_set1_epi32(line.rowWidth);
+    const __m256i topRow = _mm256_set1_epi32(target.height - 1);
+    const __m256i rowWidth = _mm256_set1_epi32(target.rowWidth);
     const __m256 majorStart = _mm256_set1_ps(line.majorStart), majorDelta = _mm256_set1_ps(line.majorDelta);
     const __m256i flatColor =
         _mm256_set1_epi32(int(uint32_t(line.flatColor[0]) | uint32_t(line.flatColor[1]) << 8 |
@@ -163,28 +164,29 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
             _mm256_cvtps_epi32(_mm256_mul_ps(clampUnit(depth), _mm256_set1_ps(float(kDepthMax))));
         const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(y, rowWidth), x);
         __m256i stored = _mm256_setzero_si256();
-        if (line.depth) {
+        if (target.depth) {
             // Only the live lanes are read: the others may lie outside the framebuffer.
             stored = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
-                                                 reinterpret_cast<const int*>(line.depth), index, pass, 4);
+                                                 reinterpret_cast<const int*>(target.depth), index, pass, 4);
             const __m256i storedDepth = _mm256_and_si256(stored, _mm256_set1_epi32(int(kDepthMax)));
-            pass = _mm256_and_si256(pass, depthPasses(line.depthFunc, depth24, storedDepth));
+            pass = _mm256_and_si256(pass, depthPasses(target.depthFunc, depth24, storedDepth));
         }
         int passBits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         if (passBits == 0) continue;
 
-        const __m256i rgba = line.flat ? flatColor : colorBytes(line, t);
+        const __m256i rgba = target.flat ? flatColor : colorBytes(line, t);
         alignas(32) int32_t indices[kLanes], depths[kLanes], storedWords[kLanes], colors[kLanes];
         _mm256_store_si256(reinterpret_cast<__m256i*>(indices), index);
         _mm256_store_si256(reinterpret_cast<__m256i*>(depths), depth24);
         _mm256_store_si256(reinterpret_cast<__m256i*>(storedWords), stored);
         _mm256_store_si256(reinterpret_cast<__m256i*>(colors), rgba);
-        const bool writeDepth = line.depth && line.depthWrite;
+        const bool writeDepth = target.depth && target.depthWrite;
         for (; passBits != 0; passBits &= passBits - 1) {
             const int k = __builtin_ctz(unsigned(passBits));
             const size_t pixel = size_t(uint32_t(indices[k]));
-            if (writeDepth) line.depth[pixel] = (uint32_t(storedWords[k]) & ~kDepthMax) | uint32_t(depths[k]);
-            std::memcpy(line.color + pixel * 4, &colors[k], 4);
+            if (writeDepth)
+                target.depth[pixel] = (uint32_t(storedWords[k]) & ~kDepthMax) | uint32_t(depths[k]);
+            std::memcpy(target.color + pixel * 4, &colors[k], 4);
         }
     }
     return true;

@@ -4,6 +4,7 @@
 // distinct pixels: their depth and colour are computed in lanes, exactly as line_steps.h computes one
 // step's, and the stored bytes are the scalar writer's (line.cpp).
 
+#include "raster/line_target.h"
 #include "raster/line_walk.h"
 #include "raster/raster.h"
 
@@ -15,18 +16,11 @@ struct ThinLine {
     bool xMajor;
     // The box of pixels (y-down indices, major is x for an x-major line) the walk covers.
     int64_t majorBegin, majorEnd, minorBegin, minorEnd;
-    int height; // of the framebuffer: row y (GL, upwards) is y-down row height - 1 - y
     // The steps' parameter, depth and colour (line_steps.h).
     float majorStart, majorDelta, depthStart, depthDelta;
-    bool flat, perspective;
     float invW0, invW1, color0[4], color1[4];
-    uint8_t flatColor[4] = {}; // set only when flat
-    // The framebuffer.
-    uint8_t* color;
-    uint32_t* depth; // null: no depth test
-    int rowWidth;
-    CompareFunc depthFunc;
-    bool depthWrite;
+    uint8_t flatColor[4] = {};      // set only when target->flat
+    const SimpleLineTarget* target; // the framebuffer and the state's choices
 };
 
 // Draws the line's pixels on the rows `rows` owns, walking its quad's `edges`. Returns

@@ -7,12 +7,23 @@
 
 namespace swgl::raster {
 
+// The framebuffer and state the simple fragment path's line writers (line.cpp, line_avx2.cpp) read.
+struct SimpleLineTarget {
+    uint8_t* color = nullptr;
+    uint32_t* depth = nullptr; // null: no depth test
+    int rowWidth = 0;
+    int height = 0; // of the framebuffer: row y (GL, upwards) is y-down row height - 1 - y
+    CompareFunc depthFunc = CompareFunc::Less;
+    bool depthWrite = false, flat = false, perspective = false;
+};
+
 struct LineTarget {
     int widthInPixels = 1;    // lineWidthInPixels(state.lineWidth)
     PixelBounds clip;         // scissorBounds
     bool colorUsable = false; // the colour's varyings lie in range (else no line is drawn)
     bool simple = false;      // isSimpleFragmentPath
     bool thin = false;        // simple, one pixel wide, and the eight-wide walk present (line_eight_wide.h)
+    SimpleLineTarget pixels;  // what the simple path's writers read
 };
 
 LineTarget lineTargetOf(const RasterState& state, const FramebufferView& fb);
