@@ -384,7 +384,7 @@ class PrimitiveSink {
     void drawWindowOutline(const raster::RasterVertex window[3], const bool edgeFlags[3],
                            const raster::RasterVertex& provoking) {
         triangles_.addOutline(window, edgeFlags, provoking, stippleCounter_);
-        for (const int from : {2, 0, 1})
+        for (const int from : raster::kOutlineEdgeOrder)
             if (edgeFlags[from])
                 stippleCounter_ +=
                     raster::lineStippleAdvance(state_.raster, window[from], window[(from + 1) % 3]);

@@ -481,9 +481,8 @@ void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, co
                  target.flat ? provoking : corners[0], &stippleCounter, rows);
         return;
     }
-    // The closing edge first, as addOutline's caller (gallium's unfilled stage) orders them.
     const uint32_t edges = itemTarget >> Chunk::kOutlineEdgeShift;
-    for (const int from : {2, 0, 1}) {
+    for (const int from : kOutlineEdgeOrder) {
         if (!((edges >> from) & 1)) continue;
         const RasterVertex& start = corners[from];
         drawLine(target.state, target.fb, target.line, start, corners[(from + 1) % 3],

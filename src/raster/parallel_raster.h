@@ -63,6 +63,10 @@ struct ClearRequest {
     uint8_t stencilValue = 0, stencilWriteMask = 0;
 };
 
+// The start corners of a triangle outline's edges in the order they are drawn (and their stipple counted):
+// the closing edge first, as gallium's unfilled stage emits them.
+constexpr int kOutlineEdgeOrder[3] = {2, 0, 1};
+
 // Filled triangles (and lines, points, clears) on their way to the framebuffer, drawn in submission
 // order by worker threads while the caller goes on with the next vertices, possibly across many draw
 // calls.
@@ -104,9 +108,9 @@ class TriangleQueue {
     // with the triangles.
     void addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
                  int stippleCounter);
-    // Queues a triangle's outline: its edges from corner 2 to 0, 0 to 1 and 1 to 2 where
-    // edgeFlags[start corner] is set, as that many addLine calls would, the stipple counter running on
-    // from one to the next. One item of three vertices instead of three of two.
+    // Queues a triangle's outline: its edges from corner k to k + 1 (mod 3), k in kOutlineEdgeOrder,
+    // where edgeFlags[k] is set, as that many addLine calls would, the stipple counter running on from
+    // one to the next. One item of three vertices instead of three of two.
     void addOutline(const RasterVertex corner[3], const bool edgeFlags[3], const RasterVertex& provoking,
                     int stippleCounter);
     void addPoint(const RasterVertex& v);
