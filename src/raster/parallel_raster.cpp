@@ -237,8 +237,11 @@ void TriangleQueue::startThreads(int threadCount) {
     } catch (const std::system_error&) {
         // The system refuses more threads: fewer workers, the same pixels; none, the caller draws alone.
     }
-    // Several groups per thread, so that a thread finding its group's work done finds another's.
-    groupCount_ = threads_.empty() ? 1 : std::min(64, 4 * (int(threads_.size()) + 1));
+    // Two groups per thread, so that a thread finding its group's work done finds another's. Four per
+    // thread drew scattered small triangles slower on two threads (tiny 200k about 15 % and immediate
+    // 100k about 10 % longer frames, outlined 50k 3 %, lit_spheres 200k and 1M 1 to 3 %; gears alone
+    // a little faster).
+    groupCount_ = threads_.empty() ? 1 : std::min(64, 2 * (int(threads_.size()) + 1));
     bandShift_ = bandShiftFor(groupCount_);
     groupNextSequence_.assign(groupCount_, 0);
 }
