@@ -12,6 +12,7 @@ add_library(swgl_raster STATIC
   point.cpp
   simple_span.cpp
   simple_span_avx2.cpp
+  simple_batch_avx2.cpp
   simple_span_avx512.cpp
   polygon_offset.cpp
   line_stipple.cpp
@@ -22,7 +23,7 @@ add_library(swgl_raster STATIC
 # scalar path does. GCC 12's own AVX-512 intrinsics trip -Wmaybe-uninitialized inside its headers
 # (their _mm512_undefined_* placeholders; GCC bug 105593), hence the switch for that file.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  set_source_files_properties(simple_span_avx2.cpp line_avx2.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(simple_span_avx2.cpp simple_batch_avx2.cpp line_avx2.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx2;-ffp-contract=off")
   set_source_files_properties(simple_span_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx512f;-mno-fma;-ffp-contract=off;-Wno-maybe-uninitialized")

@@ -435,7 +435,6 @@ void TriangleQueue::finish() {
 void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     const RowSubset rows{group, groupCount_, bandShift_};
     const uint64_t groupBit = uint64_t(1) << group;
-    RasterVertex corners[4];
     for (size_t i = 0; i < chunk.itemCount; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
@@ -443,27 +442,59 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
         const Target& target = chunk.targets[item.target & Chunk::kTargetBits];
         if (kind == Chunk::kClearItem) {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
-            continue;
-        }
-        const float* in = chunk.vertexFloats.get() + item.firstFloat;
-        if (kind == Chunk::kTriangleItem && target.simple.usable) {
-            const int stride = target.floatsPerVertex;
-            const float* const corner[3] = {in, in + stride, in + 2 * stride};
-            if (drawSimpleTriangleEightWide(target.simple, corner, in + 3 * stride, rows)) continue;
-        }
-        if (kind == Chunk::kLineItem) {
-            drawQueuedLine(target, item.target, in, rows);
-            continue;
-        }
-        const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
-        for (int k = 0; k < count; ++k)
-            in = readVertex(in, target.floatsPerVertex, &corners[k]);
-        const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
-        if (kind == Chunk::kTriangleItem) {
-            drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
+        } else if (kind == Chunk::kTriangleItem && target.simple.usable) {
+            i = drawSimpleTriangles(chunk, i, groupBit, rows);
         } else {
-            drawPoint(target.state, target.fb, corners[0], rows);
+            drawItem(target, item.target, chunk.vertexFloats.get() + item.firstFloat, rows);
         }
+    }
+}
+
+size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
+                                          const RowSubset& rows) const {
+    // The group's triangles of this target from `first` on, up to a batch of them.
+    const uint32_t itemTarget = chunk.items[first].target;
+    const Target& target = chunk.targets[itemTarget & Chunk::kTargetBits];
+    const int stride = target.floatsPerVertex;
+    const float* corners[kSimpleTriangleBatch][3];
+    const float* provoking[kSimpleTriangleBatch];
+    size_t itemIndex[kSimpleTriangleBatch];
+    int count = 0;
+    for (size_t i = first; i < chunk.itemCount && count < kSimpleTriangleBatch; ++i) {
+        const Chunk::Item& item = chunk.items[i];
+        if (!(item.groups & groupBit)) continue;
+        if (item.target != itemTarget) break; // another kind of item, or another target
+        const float* in = chunk.vertexFloats.get() + item.firstFloat;
+        corners[count][0] = in;
+        corners[count][1] = in + stride;
+        corners[count][2] = in + 2 * stride;
+        provoking[count] = in + 3 * stride;
+        itemIndex[count++] = i;
+    }
+    const int drawn = drawSimpleTrianglesEightWide(target.simple, corners, provoking, count, rows);
+    if (drawn == count) return itemIndex[count - 1];
+    // One the set-up leaves to drawTriangle; the batch's later triangles wait for the next batch.
+    const Chunk::Item& generic = chunk.items[itemIndex[drawn]];
+    drawItem(target, generic.target, chunk.vertexFloats.get() + generic.firstFloat, rows);
+    return itemIndex[drawn];
+}
+
+void TriangleQueue::drawItem(const Target& target, uint32_t itemTarget, const float* in,
+                             const RowSubset& rows) const {
+    const uint32_t kind = itemTarget & Chunk::kKindBits;
+    if (kind == Chunk::kLineItem) {
+        drawQueuedLine(target, itemTarget, in, rows);
+        return;
+    }
+    RasterVertex corners[4];
+    const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
+    for (int k = 0; k < count; ++k)
+        in = readVertex(in, target.floatsPerVertex, &corners[k]);
+    const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
+    if (kind == Chunk::kTriangleItem) {
+        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
+    } else {
+        drawPoint(target.state, target.fb, corners[0], rows);
     }
 }
 

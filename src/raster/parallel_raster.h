@@ -155,6 +155,12 @@ class TriangleQueue {
     void submitCurrentChunk();
     uint64_t groupMaskOf(float yMin, float yMax) const;
     void drawChunk(const Chunk& chunk, int group) const;
+    // Draws the simple triangle item `first` and the group's next ones of its target, set up
+    // together; returns the index of the last item it drew.
+    size_t drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
+                               const RowSubset& rows) const;
+    // Any item but a clear, one at a time (itemTarget: its Item::target; `in`: its vertices).
+    void drawItem(const Target& target, uint32_t itemTarget, const float* in, const RowSubset& rows) const;
     // With the lock held: draws one chunk for one group if any group has one waiting and is idle
     // (`preferredGroup` first, updated to the group drawn). Returns false when there was nothing.
     bool drawWaitingChunk(std::unique_lock<std::mutex>& lock, int& preferredGroup);

@@ -81,4 +81,17 @@ SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const Fram
 bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float* const corner[3],
                                  const float* provoking, const RowSubset& rows);
 
+// drawSimpleTriangleEightWide for `count` (1 .. kSimpleTriangleBatch) consecutive triangles of one
+// target, set up together in lanes (simple_batch_avx2.cpp): the same pixels. Returns how many of them,
+// from the first, it drew; the one after those (when fewer than count) is drawTriangle's.
+constexpr int kSimpleTriangleBatch = 8;
+int drawSimpleTrianglesEightWide(const SimpleTriangleTarget& target, const float* const corners[][3],
+                                 const float* const provoking[], int count, const RowSubset& rows);
+
+// For the AVX2 set-up only (built for it): the polygon offset of a queued triangle's window z (only x, y
+// and z of its corners are read), and the RGBA8 bytes of a queued provoking vertex's colour, as they
+// lie in memory.
+float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const corner[3]);
+uint32_t flatColorOf(const float* provoking);
+
 } // namespace swgl::raster

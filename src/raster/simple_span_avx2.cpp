@@ -161,17 +161,6 @@ SimpleTrianglePlanes simpleTrianglePlanes(const SimpleTriangleTarget& target, co
     return planes;
 }
 
-// The window z offset of polygon offset, from the queued vertices (only x, y and z are read).
-float depthOffsetOf(const SimpleTriangleTarget& target, const float* const corner[3]) {
-    RasterVertex vertices[3];
-    for (int k = 0; k < 3; ++k) {
-        vertices[k].x = corner[k][0];
-        vertices[k].y = corner[k][1];
-        vertices[k].z = corner[k][2];
-    }
-    return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
-}
-
 // One edge from a to b of a counter-clockwise triangle as toSmallTriangleEdges gives it (makeEdge's
 // function moved to the box's lower-left pixel, whose centre is (originX, originY) on the grid): the same
 // integers, from 32-bit deltas. False when its values over the box do not fit in 32 bits.
@@ -190,6 +179,25 @@ bool smallEdge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int32_t originX, 
 }
 
 } // namespace
+
+float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const corner[3]) {
+    RasterVertex vertices[3];
+    for (int k = 0; k < 3; ++k) {
+        vertices[k].x = corner[k][0];
+        vertices[k].y = corner[k][1];
+        vertices[k].z = corner[k][2];
+    }
+    return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
+}
+
+uint32_t flatColorOf(const float* provoking) {
+    uint8_t channels[4];
+    for (int c = 0; c < 4; ++c)
+        channels[c] = floatToUnorm8(provoking[4 + c]);
+    uint32_t packed;
+    std::memcpy(&packed, channels, 4);
+    return packed;
+}
 
 // drawTriangle's steps for a simple target, in its order (triangle.cpp), with the same rejections and
 // the same integers as edge.h's 64-bit setup; the pixels go to the widest kernel.
@@ -217,18 +225,12 @@ bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float
             return false;
     }
 
-    const float depthOffset = target.offsetFill ? depthOffsetOf(target, corner) : 0.0f;
+    const float depthOffset = target.offsetFill ? queuedDepthOffset(target, corner) : 0.0f;
     // drawTriangle sets a counter-clockwise triangle up from (v1, v0, v2), as llvmpipe does.
     const SimpleTrianglePlanes planes =
         counterClockwise ? simpleTrianglePlanes(target, corner[1], corner[0], corner[2], depthOffset)
                          : simpleTrianglePlanes(target, corner[0], corner[1], corner[2], depthOffset);
-    uint32_t flatColor = 0;
-    if (target.flat) {
-        uint8_t channels[4];
-        for (int c = 0; c < 4; ++c)
-            channels[c] = floatToUnorm8(provoking[4 + c]);
-        std::memcpy(&flatColor, channels, 4);
-    }
+    const uint32_t flatColor = target.flat ? flatColorOf(provoking) : 0;
     const SimpleSpan span{&planes.depth,      &planes.invW,     planes.color,     target.flat,
                           planes.perspective, flatColor,        target.color,     target.depth,
                           target.rowWidth,    target.depthFunc, target.depthWrite};

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -90,6 +91,81 @@ TEST(SimpleTriangle, MatchesDrawTriangleOnRandomTrianglesAndStates) {
         ASSERT_EQ(expected.depth, actual.depth) << "round " << round;
     }
     EXPECT_GT(fastDraws, 300 * 40 / 2); // most triangles are small enough for the fast path
+}
+
+// drawSimpleTriangleEightWide for one triangle, or drawTriangle where it declines: what the queue did
+// before batches.
+void drawOneAtATime(const RasterState& state, TestFramebuffer& fb, const RasterVertex v[4],
+                    const QueuedVertex corners[4], const RowSubset& rows) {
+    const SimpleTriangleTarget target = simpleTriangleTargetOf(state, fb.view());
+    const float* const cornerFloats[3] = {corners[0].floats, corners[1].floats, corners[2].floats};
+    if (drawSimpleTriangleEightWide(target, cornerFloats, corners[3].floats, rows)) return;
+    drawTriangle(state, fb.view(), v[0], v[1], v[2], state.flatShading ? v[3] : v[0], rows);
+}
+
+// The batched set-up (lanes of up to eight triangles) against one triangle at a time: batches of every
+// size, triangles within and beyond the lanes' 64-pixel bound, clockwise and not, degenerate, far out
+// and NaN corners, on every row and on one worker's of two.
+TEST(SimpleTriangle, BatchesMatchOneTriangleAtATime) {
+    if (!hasEightWidePath()) GTEST_SKIP() << "no AVX2 here: the fast path does not exist";
+    constexpr int kWidth = 150, kHeight = 97;
+    std::mt19937 random(20261214);
+    std::uniform_real_distribution<float> centreX(-4.0f, kWidth + 4.0f), centreY(-4.0f, kHeight + 4.0f);
+    int batchedTriangles = 0, leftToDrawTriangle = 0;
+    for (int round = 0; round < 400; ++round) {
+        const RasterState state = randomSimpleState(random, kWidth, kHeight);
+        TestFramebuffer expected(kWidth, kHeight), actual(kWidth, kHeight);
+        const SimpleTriangleTarget target = simpleTriangleTargetOf(state, actual.view());
+        ASSERT_TRUE(target.usable);
+        const RowSubset rows = round % 3 == 0 ? RowSubset{int(random() % 2), 2, 4} : RowSubset{};
+        const float reaches[5] = {1.5f, 6.0f, 30.0f, 90.0f, 250.0f};
+        for (int batch = 0; batch < 12; ++batch) {
+            const int count = 1 + int(random() % kSimpleTriangleBatch);
+            RasterVertex v[kSimpleTriangleBatch][4];
+            QueuedVertex corners[kSimpleTriangleBatch][4];
+            for (int i = 0; i < count; ++i) {
+                const float x = centreX(random), y = centreY(random), reach = reaches[random() % 5];
+                for (int k = 0; k < 4; ++k)
+                    v[i][k] = randomVertex(random, x, y, reach);
+                // Corners on a quarter-pixel grid now and then: edges through pixel centres, where
+                // the fill rule decides.
+                if (random() % 3 == 0)
+                    for (RasterVertex& corner : v[i]) {
+                        corner.x = std::round(corner.x * 4.0f) / 4.0f;
+                        corner.y = std::round(corner.y * 4.0f) / 4.0f;
+                    }
+                if (random() % 16 == 0) v[i][2] = v[i][1]; // no area
+                for (int k = 0; k < 4; ++k)
+                    corners[i][k] = queued(v[i][k]);
+                drawOneAtATime(state, expected, v[i], corners[i], rows);
+            }
+            const float* cornerFloats[kSimpleTriangleBatch][3];
+            const float* provoking[kSimpleTriangleBatch];
+            for (int i = 0; i < count; ++i) {
+                for (int k = 0; k < 3; ++k)
+                    cornerFloats[i][k] = corners[i][k].floats;
+                provoking[i] = corners[i][3].floats;
+            }
+            // As the queue does: a triangle the batch leaves goes to drawTriangle, the rest to the next
+            // batch.
+            for (int first = 0; first < count;) {
+                const int drawn = drawSimpleTrianglesEightWide(target, cornerFloats + first,
+                                                               provoking + first, count - first, rows);
+                batchedTriangles += drawn;
+                first += drawn;
+                if (first == count) break;
+                ++leftToDrawTriangle;
+                const RasterVertex* left = v[first];
+                drawTriangle(state, actual.view(), left[0], left[1], left[2],
+                             state.flatShading ? left[3] : left[0], rows);
+                ++first;
+            }
+        }
+        ASSERT_EQ(expected.color, actual.color) << "round " << round;
+        ASSERT_EQ(expected.depth, actual.depth) << "round " << round;
+    }
+    EXPECT_GT(batchedTriangles, 400 * 12 * 2);
+    EXPECT_GT(leftToDrawTriangle, 0); // the large ones
 }
 
 TEST(SimpleTriangle, TargetsOutsideTheSimplePathAreNotUsable) {
