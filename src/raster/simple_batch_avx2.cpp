@@ -2,7 +2,7 @@
 // target at once, a triangle per lane: snapping, area, box, edge functions and planes, each lane doing
 // drawSimpleTriangleEightWide's arithmetic on the same values (the edges' integers exactly, the planes'
 // floats in the same order, without contraction), so the kernels draw the same bytes. One triangle at a
-// time the set-up was about as long as shading its pixels (lit_spheres 200k: 450 instructions a
+// time the set-up took half as long as shading its pixels (lit_spheres 200k: 450 instructions a
 // triangle, mostly scalar and branching). A triangle outside the bounds the lanes assume (corners more
 // than 64 pixels apart, edge values beyond 32 bits) takes the one-at-a-time code. This file is compiled
 // with -mavx2 (without FMA contraction) and only called when the CPU has AVX2.
@@ -11,8 +11,6 @@
 
 #include "raster/fixed_point.h"
 #include "raster/plane.h"
-
-#include <cstring>
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -74,7 +72,7 @@ struct BatchSetup {
 
 // smallEdge (simple_span_avx2.cpp) in lanes, for the edge from a to b; false lanes in `fits` where its
 // values over the box would not fit in 32 bits. The products cannot overflow: corners lie within 2^15
-// sub-pixels of each other and of the box's origin.
+// sub-pixels of each other and, where the box holds any pixel, of its origin.
 void edgeLanes(__m256i ax, __m256i ay, __m256i bx, __m256i by, __m256i originX, __m256i originY,
                __m256i width, __m256i height, int e, BatchSetup& setup, __m256i& fits) {
     const __m256i dx = _mm256_sub_epi32(bx, ax), dy = _mm256_sub_epi32(by, ay);

@@ -66,10 +66,12 @@ template <class L> typename L::Int packPixels(const typename L::Int channel[4]) 
     return L::orInt(rg, ba);
 }
 
-// The colour of a group: interpolated through 1/w or linearly, or the flat colour.
+// The colour of a group: interpolated through 1/w or linearly, or the flat colour. Inline: called, it
+// took its lanes through memory (a sixteen-wide group's registers spilled around the call).
 template <class L>
-typename L::Int shadeColors(const SimpleSpan& span, typename L::Float x, typename L::Float invWDadyY,
-                            const typename L::Float colorDadyY[4]) {
+[[gnu::always_inline]] inline typename L::Int shadeColors(const SimpleSpan& span, typename L::Float x,
+                                                          typename L::Float invWDadyY,
+                                                          const typename L::Float colorDadyY[4]) {
     if (span.flat) return L::setInt(int(span.flatColor));
     const typename L::Float scale = L::set1(255.0f);
     typename L::Int channel[4];
