@@ -5,7 +5,9 @@
 #include "raster/fixed_point.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -64,6 +66,17 @@ bool nonNegative(float value) {
     return value >= 0.0f;
 }
 
+// condition ? whenSet : otherwise, in bitwise operations: the compiler kept branches for these
+// selects, and which way they go changes from line to line (x- or y-major, the ends' positions).
+bool pick(bool condition, bool whenSet, bool otherwise) {
+    return (condition & whenSet) | (!condition & otherwise);
+}
+float pick(bool condition, float whenSet, float otherwise) {
+    const uint32_t mask = 0u - uint32_t(condition);
+    return std::bit_cast<float>((std::bit_cast<uint32_t>(whenSet) & mask) |
+                                (std::bit_cast<uint32_t>(otherwise) & ~mask));
+}
+
 // Where an end point sits relative to its pixel centre, and the line's slope: the inputs of the
 // diamond-exit decisions. `along` is the major-axis offset, `across` the minor one.
 struct EndPoint {
@@ -81,19 +94,19 @@ struct EndPoint {
     const bool insideDiamond = std::fabs(p.along) + std::fabs(p.across) < 0.5f;
     // `majorDelta` and `minorDelta` are start - end, as llvmpipe's setup computes them. Its x- and
     // y-major tests negate different sides, which matters for offsets of exactly 0.
-    const bool pointsBackwards = xMajor ? nonNegative(p.along) == nonNegative(-majorDelta)
-                                        : nonNegative(-p.along) == nonNegative(majorDelta);
-    const bool acrossAgrees = xMajor ? nonNegative(-p.across) == nonNegative(minorDelta)
-                                     : nonNegative(p.across) == nonNegative(-minorDelta);
+    const bool pointsBackwards = pick(xMajor, nonNegative(p.along) == nonNegative(-majorDelta),
+                                      nonNegative(-p.along) == nonNegative(majorDelta));
+    const bool acrossAgrees = pick(xMajor, nonNegative(-p.across) == nonNegative(minorDelta),
+                                   nonNegative(p.across) == nonNegative(-minorDelta));
     const float intersect = p.fracAcross + p.along * slope;
     // Only the y-major end test admits an intersection at exactly 0.
     const bool admitsZero = !xMajor && !first;
-    const bool crosses = (intersect < 1.0f) & (admitsZero ? intersect >= 0.0f : intersect > 0.0f);
+    const bool crosses = (intersect < 1.0f) & pick(admitsZero, intersect >= 0.0f, intersect > 0.0f);
     // The start: lit unless it points backwards, at once when the offset across disagrees, else when the
     // line crosses. The end: the mirror image.
     const bool decided =
         first ? (!pointsBackwards) & ((!acrossAgrees) | crosses) : pointsBackwards & (acrossAgrees | crosses);
-    return insideDiamond ? first : decided;
+    return pick(insideDiamond, first, decided);
 }
 
 } // namespace
@@ -103,15 +116,15 @@ struct EndPoint {
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     const bool xMajor = std::fabs(a.x - b.x) >= std::fabs(a.y - b.y);
     // major/minor coordinates of both ends
-    float aMajor = xMajor ? a.x : a.y, aMinor = xMajor ? a.y : a.x;
-    float bMajor = xMajor ? b.x : b.y, bMinor = xMajor ? b.y : b.x;
+    float aMajor = pick(xMajor, a.x, a.y), aMinor = pick(xMajor, a.y, a.x);
+    float bMajor = pick(xMajor, b.x, b.y), bMinor = pick(xMajor, b.y, b.x);
     const float majorDelta = aMajor - bMajor, minorDelta = aMinor - bMinor;
     const float slope = minorDelta / majorDelta;
     const FourCoordinates floors = floorOf({{aMajor, aMinor, bMajor, bMinor}});
     const float aMinorFraction = aMinor - floors.value[1], bMinorFraction = bMinor - floors.value[3];
     EndPoint start{aMajor - floors.value[0] - 0.5f, aMinorFraction - 0.5f, aMinorFraction};
     EndPoint end{bMajor - floors.value[2] - 0.5f, bMinorFraction - 0.5f, bMinorFraction};
-    if (end.across == -0.5f && minorDelta < 0.0f) end.across = 0.5f;
+    end.across = pick(end.across == -0.5f && minorDelta < 0.0f, 0.5f, end.across);
     const bool drawStart = endLightsPixel(start, majorDelta, minorDelta, slope, xMajor, true);
     const bool drawEnd = endLightsPixel(end, majorDelta, minorDelta, slope, xMajor, false);
 
@@ -121,12 +134,13 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     const bool increasing = majorDelta < 0.0f; // the line runs towards larger major coordinates
     const auto reaches = [&](float along, bool startEnd) {
         const bool forward = startEnd == increasing; // start of an increasing line, end of a decreasing one
-        if (xMajor) return forward ? along <= 0.0f : along > 0.0f;
-        return forward ? along < 0.0f : along >= 0.0f;
+        return pick(xMajor, pick(forward, along <= 0.0f, along > 0.0f),
+                    pick(forward, along < 0.0f, along >= 0.0f));
     };
-    const float towardsFarSide = increasing ? -0.5f : 0.5f;
-    const float startShift = reaches(start.along, true) != drawStart ? -start.along + towardsFarSide : 0.0f;
-    const float endShift = reaches(end.along, false) != drawEnd ? -end.along + towardsFarSide : 0.0f;
+    const float towardsFarSide = pick(increasing, -0.5f, 0.5f);
+    const float startShift =
+        pick(reaches(start.along, true) != drawStart, -start.along + towardsFarSide, 0.0f);
+    const float endShift = pick(reaches(end.along, false) != drawEnd, -end.along + towardsFarSide, 0.0f);
 
     aMajor += startShift;
     aMinor += startShift * slope;
