@@ -164,7 +164,7 @@ struct RowSubset {
     int workerCount = 1;
     int bandShift = 4;
     // Calls rowFn(y) for each of this worker's rows in [y0, y1) (framebuffer rows, y0 >= 0), in order,
-    // a band at a time: one division per band rather than per row.
+    // a band at a time: one ownership test per band rather than per row.
     template <class RowFn> void forEachOwnedRow(int y0, int y1, RowFn&& rowFn) const {
         if (workerCount == 1) {
             for (int y = y0; y < y1; ++y)
@@ -174,20 +174,26 @@ struct RowSubset {
         for (int y = y0; y < y1;) {
             const int band = y >> bandShift;
             const int bandEnd = std::min(y1, (band + 1) << bandShift);
-            if (band % workerCount == worker)
+            if (ownsBand(band))
                 for (; y < bandEnd; ++y)
                     rowFn(y);
             y = bandEnd;
         }
     }
-    bool owns(int y) const { return workerCount == 1 || ((y >> bandShift) % workerCount) == worker; }
+    bool owns(int y) const { return workerCount == 1 || ownsBand(y >> bandShift); }
+    // Band b is worker b % workerCount's: a mask where the count is a power of two (the usual case: two
+    // groups a thread), as the division was the costliest step of a line's row test.
+    bool ownsBand(int band) const {
+        const bool powerOfTwo = (workerCount & (workerCount - 1)) == 0;
+        return (powerOfTwo && band >= 0 ? band & (workerCount - 1) : band % workerCount) == worker;
+    }
     // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
     bool intersects(int y0, int y1) const {
         if (workerCount == 1) return y0 < y1;
         const int firstBand = y0 >> bandShift, lastBand = (y1 - 1) >> bandShift;
         if (lastBand - firstBand + 1 >= workerCount) return y0 < y1;
         for (int band = firstBand; band <= lastBand; ++band)
-            if (band % workerCount == worker) return true;
+            if (ownsBand(band)) return true;
         return false;
     }
 };
