@@ -23,7 +23,11 @@ float polygonOffsetOf(float factor, float units, const RasterVertex& v0, const R
     const float slope = determinant == 0.0f ? 0.0f
                                             : std::max(std::fabs((ey * fz - ez * fy) / determinant),
                                                        std::fabs((ez * fx - ex * fz) / determinant));
-    return float(double(units) * kUnitsScale) + slope * factor;
+    return polygonOffsetUnits(units) + slope * factor;
+}
+
+float polygonOffsetUnits(float units) {
+    return float(double(units) * kUnitsScale);
 }
 
 void applyDepthOffset(float offset, RasterVertex* vertices, int count) {

@@ -14,6 +14,9 @@ namespace swgl::raster {
 float polygonOffsetOf(float factor, float units, const RasterVertex& v0, const RasterVertex& v1,
                       const RasterVertex& v2);
 
+// The units' part of the offset, units * r as a float; polygonOffsetOf adds factor * m to it.
+float polygonOffsetUnits(float units);
+
 // Adds `offset` to the z of `count` vertices, unclamped.
 void applyDepthOffset(float offset, RasterVertex* vertices, int count);
 

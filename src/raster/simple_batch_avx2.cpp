@@ -11,6 +11,7 @@
 
 #include "raster/fixed_point.h"
 #include "raster/plane.h"
+#include "raster/polygon_offset.h"
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -177,6 +178,29 @@ __m256i setUpCoverage(const SimpleTriangleTarget& target, const CornerLanes corn
     return shade;
 }
 
+// polygonOffsetOf in lanes, from the corners in their queued order (as queuedDepthOffset passes them).
+__m256 depthOffsets(const SimpleTriangleTarget& target, const CornerLanes corner[3]) {
+    const auto difference = [&](int k, int axis) {
+        return _mm256_sub_ps(corner[k].value[axis], corner[2].value[axis]);
+    };
+    const __m256 ex = difference(0, 0), ey = difference(0, 1), ez = difference(0, 2);
+    const __m256 fx = difference(1, 0), fy = difference(1, 1), fz = difference(1, 2);
+    const __m256 determinant = _mm256_sub_ps(_mm256_mul_ps(ex, fy), _mm256_mul_ps(ey, fx));
+    const __m256 magnitudeBits = _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFFFFFF));
+    const __m256 slopeX =
+        _mm256_and_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(ey, fz), _mm256_mul_ps(ez, fy)), determinant),
+                      magnitudeBits);
+    const __m256 slopeY =
+        _mm256_and_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(ez, fx), _mm256_mul_ps(ex, fz)), determinant),
+                      magnitudeBits);
+    // std::max(slopeX, slopeY) is slopeY > slopeX ? slopeY : slopeX, as max_ps(slopeY, slopeX) is, NaN
+    // included.
+    const __m256 flat = _mm256_cmp_ps(determinant, _mm256_setzero_ps(), _CMP_EQ_OQ);
+    const __m256 slope = _mm256_andnot_ps(flat, _mm256_max_ps(slopeY, slopeX));
+    return _mm256_add_ps(_mm256_set1_ps(polygonOffsetUnits(target.offsetUnits)),
+                         _mm256_mul_ps(slope, _mm256_set1_ps(target.offsetFactor)));
+}
+
 // simpleTrianglePlanes (simple_span_avx2.cpp) in lanes: a counter-clockwise triangle set up from
 // corners (1, 0, 2), a clockwise one from (0, 1, 2), the z offset added where the target offsets fills,
 // colour times 1/w where the triangle is drawn perspective-correct.
@@ -262,12 +286,8 @@ int drawSimpleTrianglesEightWide(const SimpleTriangleTarget& target, const float
     __m256i counterClockwise;
     const __m256i shade = setUpCoverage(target, corner, setup, counterClockwise);
     if (!_mm256_testz_si256(shade, shade)) {
-        alignas(32) float offsets[kLanes] = {};
-        if (target.offsetFill)
-            for (int i = 0; i < count; ++i)
-                if (setup.outcome[i] == int32_t(LaneOutcome::Shade))
-                    offsets[i] = queuedDepthOffset(target, corners[i]);
-        setUpPlanes(target, corner, counterClockwise, _mm256_load_ps(offsets), setup);
+        const __m256 offsets = target.offsetFill ? depthOffsets(target, corner) : _mm256_setzero_ps();
+        setUpPlanes(target, corner, counterClockwise, offsets, setup);
     }
     for (int i = 0; i < count; ++i) {
         switch (LaneOutcome(setup.outcome[i])) {

@@ -88,10 +88,8 @@ constexpr int kSimpleTriangleBatch = 8;
 int drawSimpleTrianglesEightWide(const SimpleTriangleTarget& target, const float* const corners[][3],
                                  const float* const provoking[], int count, const RowSubset& rows);
 
-// For the AVX2 set-up only (built for it): the polygon offset of a queued triangle's window z (only x, y
-// and z of its corners are read), and the RGBA8 bytes of a queued provoking vertex's colour, as they
-// lie in memory.
-float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const corner[3]);
+// For the AVX2 set-up only (built for it): the RGBA8 bytes of a queued provoking vertex's colour, as
+// they lie in memory.
 uint32_t flatColorOf(const float* provoking);
 
 } // namespace swgl::raster

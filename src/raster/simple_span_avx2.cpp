@@ -180,6 +180,9 @@ bool smallEdge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int32_t originX, 
 
 } // namespace
 
+namespace {
+
+// The polygon offset of a queued triangle's window z (only x, y and z of its corners are read).
 float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const corner[3]) {
     RasterVertex vertices[3];
     for (int k = 0; k < 3; ++k) {
@@ -189,6 +192,8 @@ float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const c
     }
     return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
 }
+
+} // namespace
 
 uint32_t flatColorOf(const float* provoking) {
     uint8_t channels[4];
