@@ -299,9 +299,10 @@ uint64_t TriangleQueue::groupMaskOf(float yMin, float yMax) const {
     const int lastBand = std::max(0, int(yMax) + 2) >> bandShift_;
     if (lastBand - firstBand + 1 >= groupCount_) return all;
     uint64_t mask = 0;
-    for (int band = firstBand, group = firstBand % groupCount_; band <= lastBand; ++band) {
+    const RowSubset groups{0, groupCount_, bandShift_};
+    for (int band = firstBand, group = groups.ownerOfBand(firstBand); band <= lastBand; ++band) {
         mask |= uint64_t(1) << group;
-        group = group + 1 == groupCount_ ? 0 : group + 1; // band % groupCount_, one division per item
+        group = group + 1 == groupCount_ ? 0 : group + 1; // band % groupCount_, one owner lookup per item
     }
     return mask;
 }

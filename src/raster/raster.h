@@ -183,9 +183,10 @@ struct RowSubset {
     bool owns(int y) const { return workerCount == 1 || ownsBand(y >> bandShift); }
     // Band b is worker b % workerCount's: a mask where the count is a power of two (the usual case: two
     // groups a thread), as the division was the costliest step of a line's row test.
-    bool ownsBand(int band) const {
+    bool ownsBand(int band) const { return ownerOfBand(band) == worker; }
+    int ownerOfBand(int band) const {
         const bool powerOfTwo = (workerCount & (workerCount - 1)) == 0;
-        return (powerOfTwo && band >= 0 ? band & (workerCount - 1) : band % workerCount) == worker;
+        return powerOfTwo && band >= 0 ? band & (workerCount - 1) : band % workerCount;
     }
     // Whether any row of [y0, y1) is this worker's, so a triangle elsewhere costs it no setup.
     bool intersects(int y0, int y1) const {
