@@ -178,7 +178,7 @@ __m256i setUpCoverage(const SimpleTriangleTarget& target, const CornerLanes corn
     return shade;
 }
 
-// polygonOffsetOf in lanes, from the corners in their queued order (as queuedDepthOffset passes them).
+// polygonOffsetOf in lanes, from the corners in their queued order (as depthOffsetOf passes them).
 __m256 depthOffsets(const SimpleTriangleTarget& target, const CornerLanes corner[3]) {
     const auto difference = [&](int k, int axis) {
         return _mm256_sub_ps(corner[k].value[axis], corner[2].value[axis]);

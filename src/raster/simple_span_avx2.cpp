@@ -161,6 +161,17 @@ SimpleTrianglePlanes simpleTrianglePlanes(const SimpleTriangleTarget& target, co
     return planes;
 }
 
+// The window z offset of polygon offset, from the queued vertices (only x, y and z are read).
+float depthOffsetOf(const SimpleTriangleTarget& target, const float* const corner[3]) {
+    RasterVertex vertices[3];
+    for (int k = 0; k < 3; ++k) {
+        vertices[k].x = corner[k][0];
+        vertices[k].y = corner[k][1];
+        vertices[k].z = corner[k][2];
+    }
+    return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
+}
+
 // One edge from a to b of a counter-clockwise triangle as toSmallTriangleEdges gives it (makeEdge's
 // function moved to the box's lower-left pixel, whose centre is (originX, originY) on the grid): the same
 // integers, from 32-bit deltas. False when its values over the box do not fit in 32 bits.
@@ -176,21 +187,6 @@ bool smallEdge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int32_t originX, 
     out->stepX[e] = int32_t(stepX);
     out->stepY[e] = int32_t(stepY);
     return true;
-}
-
-} // namespace
-
-namespace {
-
-// The polygon offset of a queued triangle's window z (only x, y and z of its corners are read).
-float queuedDepthOffset(const SimpleTriangleTarget& target, const float* const corner[3]) {
-    RasterVertex vertices[3];
-    for (int k = 0; k < 3; ++k) {
-        vertices[k].x = corner[k][0];
-        vertices[k].y = corner[k][1];
-        vertices[k].z = corner[k][2];
-    }
-    return polygonOffsetOf(target.offsetFactor, target.offsetUnits, vertices[0], vertices[1], vertices[2]);
 }
 
 } // namespace
@@ -230,7 +226,7 @@ bool drawSimpleTriangleEightWide(const SimpleTriangleTarget& target, const float
             return false;
     }
 
-    const float depthOffset = target.offsetFill ? queuedDepthOffset(target, corner) : 0.0f;
+    const float depthOffset = target.offsetFill ? depthOffsetOf(target, corner) : 0.0f;
     // drawTriangle sets a counter-clockwise triangle up from (v1, v0, v2), as llvmpipe does.
     const SimpleTrianglePlanes planes =
         counterClockwise ? simpleTrianglePlanes(target, corner[1], corner[0], corner[2], depthOffset)
