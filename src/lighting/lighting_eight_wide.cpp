@@ -3,10 +3,12 @@
 // hasEightWideLighting() says the CPU has AVX2 (raster::hasEightWidePath(), which SWGL_SIMD=sse2 turns
 // off too). Each lane does the scalar code's float operations in
 // its order: its branches become selects (a skipped term leaves the sum as it was, not + 0), its
-// unusual-range paths send the lane back to the scalar code, and pow is the scalar powerOf per lane.
+// unusual-range paths send the lane back to the scalar code, and pow is power_kernel.h's, as the
+// scalar code's.
 
 #include "lighting/lighting_eight_wide.h"
 
+#include "lighting/power_kernel.h"
 #include "raster/simple_span.h"
 
 #include <cfloat>
@@ -90,13 +92,78 @@ Vec3Lanes normalizeUsual(const Vec3Lanes& v, LaneState& state) {
     return scale(v, reciprocal(_mm256_sqrt_ps(lengthSquared)));
 }
 
-// powerOf(base) in the lanes of `wanted`, 0 elsewhere.
+// power_kernel.h's policy for four doubles a register.
+struct FourDoubles {
+    using Real = __m256d;
+    static Real set1(double value) { return _mm256_set1_pd(value); }
+    static Real add(Real a, Real b) { return _mm256_add_pd(a, b); }
+    static Real sub(Real a, Real b) { return _mm256_sub_pd(a, b); }
+    static Real mul(Real a, Real b) { return _mm256_mul_pd(a, b); }
+    static Real div(Real a, Real b) { return _mm256_div_pd(a, b); }
+    // std::min(a, b) and std::max(a, b) for numbers: b < a ? b : a, a < b ? b : a.
+    static Real min(Real a, Real b) { return _mm256_min_pd(b, a); }
+    static Real max(Real a, Real b) { return _mm256_max_pd(b, a); }
+    static Real roundToNearest(Real value) {
+        return _mm256_round_pd(value, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    }
+    static Real powerOfTwo(Real whole) {
+        const __m256i biased =
+            _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(whole)), _mm256_set1_epi64x(1023));
+        return _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52));
+    }
+};
+
+// power_kernel.h's x^y in every lane (splitFloat's steps on eight floats, then four doubles at a time);
+// lanes whose base is not a positive normal float get a meaningless value.
+Lanes usualPower(Lanes base, float exponent) {
+    const __m256i bits = _mm256_castps_si256(base);
+    const __m256i mantissaBits =
+        _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x7FFFFF)), _mm256_set1_epi32(0x3F800000));
+    Lanes mantissa = _mm256_castsi256_ps(mantissaBits);
+    __m256i binaryExponent = _mm256_sub_epi32(_mm256_srli_epi32(bits, 23), _mm256_set1_epi32(127));
+    const Lanes halve = _mm256_cmp_ps(mantissa, broadcast(kSqrtTwo), _CMP_GE_OQ);
+    mantissa = select(halve, mul(mantissa, broadcast(0.5f)), mantissa);
+    binaryExponent = _mm256_sub_epi32(binaryExponent, _mm256_castps_si256(halve)); // + 1 where halved
+    const __m256d exponentLanes = _mm256_set1_pd(exponent);
+    const __m256d low =
+        powerOfSplit<FourDoubles>(_mm256_cvtps_pd(_mm256_castps256_ps128(mantissa)),
+                                  _mm256_cvtepi32_pd(_mm256_castsi256_si128(binaryExponent)), exponentLanes);
+    const __m256d high = powerOfSplit<FourDoubles>(
+        _mm256_cvtps_pd(_mm256_extractf128_ps(mantissa, 1)),
+        _mm256_cvtepi32_pd(_mm256_extracti128_si256(binaryExponent, 1)), exponentLanes);
+    return _mm256_set_m128(_mm256_cvtpd_ps(high), _mm256_cvtpd_ps(low));
+}
+
+// The fast mode's x^n by repeated squaring (lighting_model.cpp's power), the same products in every lane.
+Lanes powerBySquaring(Lanes base, int whole) {
+    Lanes result = broadcast(1.0f), square = base;
+    for (int n = whole; n != 0; n >>= 1) {
+        if (n & 1) result = mul(result, square);
+        square = mul(square, square);
+    }
+    return _mm256_min_ps(broadcast(FLT_MAX),
+                         result); // std::min(result, FLT_MAX), operands as minps takes them
+}
+
+// powerOf(base) in the lanes of `wanted`, 0 elsewhere. The usual bases in lanes; the others (rare:
+// a subnormal or infinite base, or an exponent beyond GL's range) through powerOf one lane at a time.
 Lanes powerWhere(const PreparedLighting& lighting, Lanes wanted, Lanes base, float exponent) {
+    const Lanes positive = greaterThan(base, _mm256_setzero_ps());
+    const int whole = int(exponent);
+    if (lighting.powersBySquaring && float(whole) == exponent && whole >= 0 && whole <= 128)
+        return _mm256_and_ps(_mm256_and_ps(wanted, positive), powerBySquaring(base, whole));
+    Lanes usual = _mm256_setzero_ps();
+    if (exponent >= 0.0f && exponent <= 128.0f)
+        usual = _mm256_and_ps(_mm256_cmp_ps(base, broadcast(FLT_MIN), _CMP_GE_OQ),
+                              _mm256_cmp_ps(base, broadcast(FLT_MAX), _CMP_LE_OQ));
+    Lanes result = _mm256_and_ps(_mm256_and_ps(wanted, usual), usualPower(base, exponent));
+    const int oddLanes = _mm256_movemask_ps(_mm256_andnot_ps(usual, _mm256_and_ps(wanted, positive)));
+    if (oddLanes == 0) return result;
     alignas(32) float bases[kLightingLanes], results[kLightingLanes];
     _mm256_store_ps(bases, base);
-    const int lanes = _mm256_movemask_ps(wanted);
+    _mm256_store_ps(results, result);
     for (int lane = 0; lane < kLightingLanes; ++lane)
-        results[lane] = (lanes >> lane) & 1 ? powerOf(lighting, bases[lane], exponent) : 0.0f;
+        if ((oddLanes >> lane) & 1) results[lane] = powerOf(lighting, bases[lane], exponent);
     return _mm256_load_ps(results);
 }
 

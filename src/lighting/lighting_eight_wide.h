@@ -30,7 +30,7 @@ bool hasEightWideLighting(const PreparedLighting& lighting);
 
 // evaluateLighting(lighting, material, eyePos[lane], eyeNormal[lane]) for the eight lanes. A lane
 // whose vectors leave the usual range (a squared length that is not a normal float) is handed to
-// evaluateLighting itself, as is every pow (powerOf).
+// evaluateLighting itself; the powers are powerOf's, in lanes (power_kernel.h) but for unusual bases.
 void evaluateLightingEightWide(const PreparedLighting& lighting, const Material& material,
                                const EightVertices& vertices, EightLitColors* out);
 

@@ -1,8 +1,13 @@
 #include "lighting/lighting_model.h"
 
+#include "lighting/power_kernel.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace swgl::lighting {
 
@@ -15,11 +20,38 @@ template <class Real> Vector3<Real> multiply(const Vector3<Real>& a, const Vecto
     return {a.x * b.x, a.y * b.y, a.z * b.z};
 }
 
+// power_kernel.h's policy for one double at a time.
+struct ScalarDoubles {
+    using Real = double;
+    static double set1(double value) { return value; }
+    static double add(double a, double b) { return a + b; }
+    static double sub(double a, double b) { return a - b; }
+    static double mul(double a, double b) { return a * b; }
+    static double div(double a, double b) { return a / b; }
+    static double min(double a, double b) { return std::min(a, b); }
+    static double max(double a, double b) { return std::max(a, b); }
+    static double roundToNearest(double value) { return std::nearbyint(value); } // the default mode: even
+    static double powerOfTwo(double whole) {
+        const uint64_t bits = uint64_t(int64_t(whole) + 1023) << 52;
+        double result;
+        std::memcpy(&result, &bits, sizeof(result));
+        return result;
+    }
+};
+
 // pow as llvmpipe evaluates it for the fixed-function program: exp2(y * log2(x)), so any x <= 0
-// (including pow(0, 0)) gives 0.
+// (including pow(0, 0)) gives 0. The float path's usual powers are power_kernel.h's (what the
+// eight-wide lighting computes too); the reference and the unusual ones (a subnormal or infinite x)
+// are std::pow's.
 // The result is capped at the largest finite value: a non-unit normal (no GL_NORMALIZE) can make x^s
 // overflow, and inf times a zero specular colour would be NaN where the highlight should add nothing.
 template <class Real> Real powerAsMesa(Real base, Real exponent) {
+    if constexpr (std::is_same_v<Real, float>) {
+        if (isUsualPower(base, exponent)) {
+            const SplitFloat split = splitFloat(base);
+            return float(powerOfSplit<ScalarDoubles>(split.mantissa, split.binaryExponent, exponent));
+        }
+    }
     return base > Real(0) ? std::min(std::pow(base, exponent), std::numeric_limits<Real>::max()) : Real(0);
 }
 

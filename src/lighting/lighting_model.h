@@ -67,8 +67,9 @@ template <class Real>
 BasicLitColor<Real> evaluateLighting(const BasicPreparedLighting<Real>& lighting, const Material& material,
                                      const Vector3<Real>& eyePos, const Vector3<Real>& eyeNormal);
 
-// x^n as evaluateLighting raises the highlight and spot cosines (pow as llvmpipe evaluates it, or the
-// fast mode's repeated squaring), for code that evaluates the equation in other ways.
+// x^n as evaluateLighting raises the highlight and spot cosines (exp2(n log2 x) as llvmpipe evaluates
+// it, in double: power_kernel.h; or the fast mode's repeated squaring), for code that evaluates the
+// equation in other ways.
 float powerOf(const PreparedLighting& lighting, float base, float exponent);
 
 // The effective material for one vertex: `material` with the colour-material properties replaced by

@@ -12,7 +12,7 @@ target_link_libraries(swgl_lit_sphere PUBLIC swgl swgl_lighting_reference)
 
 # evaluateLighting against the reference: random scenes and the named edge cases.
 add_executable(lighting_unit_test random_lighting_test.cpp edge_case_test.cpp normal_fog_test.cpp
-                                  eight_wide_lighting_test.cpp)
+                                  eight_wide_lighting_test.cpp power_test.cpp)
 target_link_libraries(lighting_unit_test PRIVATE swgl_lighting swgl_lighting_reference GTest::gtest_main)
 gtest_discover_tests(lighting_unit_test)
 
