@@ -282,12 +282,14 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
 // Receives assembled primitives and carries each through clipping, facing and rasterization.
 class PrimitiveSink {
   public:
-    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type)
-        : batch_(scratch.transformed), state_(state), type_(type), triangles_(scratch.triangles) {
+    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed)
+        : batch_(scratch.transformed), state_(state), type_(type),
+          sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles) {
         const bool perPixelLighting = state.raster.shading.lighting != nullptr;
         triangles_.setTarget(state.raster, state.framebuffer,
                              perPixelLighting ? &state.perPixelLighting : nullptr,
                              sizeof(state.perPixelLighting));
+        triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
     }
 
     // Puts everything queued into the framebuffer (textured draws: the queue does not copy textures).
@@ -345,10 +347,17 @@ class PrimitiveSink {
         return state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill && !twoSided;
     }
 
+    // Where triangles share vertices (indexed, strips, fans, quads), queued by vertex number: the queue
+    // copies a vertex its neighbours share once.
     void drawUnclippedFilledTriangle(const AssembledTriangle& triangle) {
         const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
-        drawFilledTriangle(window[triangle.corner[0]], window[triangle.corner[1]], window[triangle.corner[2]],
-                           window[triangle.provoking]);
+        const int* corner = triangle.corner;
+        const raster::RasterVertex &a = window[corner[0]], &b = window[corner[1]], &c = window[corner[2]];
+        if (isCulledOrEmpty(a, b, c)) return;
+        if (sharedCorners_)
+            triangles_.addShared(corner[0], corner[1], corner[2], triangle.provoking);
+        else
+            triangles_.add(a, b, c, window[triangle.provoking]);
     }
 
     // Any other triangle inside the view volume (outlined, dotted, two-sided): copies of its window
@@ -502,18 +511,22 @@ class PrimitiveSink {
 
     // Without culling the facing does not matter here, and the rasterizer drops a triangle of zero
     // snapped area itself (drawTriangle and the queue's simple path compute that area anyway).
+    bool isCulledOrEmpty(const raster::RasterVertex& a, const raster::RasterVertex& b,
+                         const raster::RasterVertex& c) const {
+        if (state_.cullMode == CullMode::None) return false;
+        const int64_t area = raster::snappedTriangleArea(a, b, c);
+        return area == 0 || isCulled(isFrontFacing(area));
+    }
+
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
                             const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
-        if (state_.cullMode != CullMode::None) {
-            const int64_t area = raster::snappedTriangleArea(a, b, c);
-            if (area == 0 || isCulled(isFrontFacing(area))) return;
-        }
-        triangles_.add(a, b, c, provoking);
+        if (!isCulledOrEmpty(a, b, c)) triangles_.add(a, b, c, provoking);
     }
 
     const TransformedBatch& batch_;
     const PipelineState& state_;
     PrimitiveType type_;
+    bool sharedCorners_;       // triangles may name one vertex several times
     int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
     int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
     raster::TriangleQueue& triangles_;
@@ -548,7 +561,7 @@ template <class Sink> class IndexedSink {
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch) {
     transformBatch(batch, state, scratch);
-    PrimitiveSink sink(scratch, state, type);
+    PrimitiveSink sink(scratch, state, type, !batch.indices.empty());
     if (batch.indices.empty()) {
         assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
     } else {

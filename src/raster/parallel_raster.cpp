@@ -92,12 +92,19 @@ struct TriangleQueue::Target {
 // is allocated once, uninitialised, and reused chunk after chunk.
 struct TriangleQueue::Chunk {
     struct alignas(16) Item {
-        uint32_t target;     // index into targets, or-ed with the item's kind (kKindBits, kOutline)
+        uint32_t target;     // index into targets, or-ed with the item's kind (kKindBits, kOutline, kShared)
         uint32_t firstFloat; // into vertexFloats; for a clear, into clears
         uint64_t groups;     // bit g: the triangle may cover rows of band group g
     };
+    // A kShared triangle's vertices lie where its record in vertexFloats says (the words in place of
+    // four floats): its three corners and its provoking vertex, each copied once into the chunk for
+    // all the triangles that share it. Any other triangle's lie one after another from firstFloat.
+    struct CornerRecord {
+        uint32_t firstFloat[4];
+    };
     static constexpr size_t kFloatsPerVertexMax = 4 + kMaxVaryings;
-    static constexpr size_t kFloatCapacity = kTrianglesPerChunk * 3 * kFloatsPerVertexMax;
+    static constexpr size_t kRecordFloats = sizeof(CornerRecord) / sizeof(float);
+    static constexpr size_t kFloatCapacity = kTrianglesPerChunk * (3 * kFloatsPerVertexMax + kRecordFloats);
 
     std::vector<Target> targets; // the first targetCount are in use; the rest keep their capacity
     size_t targetCount = 0;
@@ -116,6 +123,8 @@ struct TriangleQueue::Chunk {
     // A line item holding a triangle's outline (addOutline), bit k of the field at kOutlineEdgeShift
     // set when the edge from corner k is drawn; the target index lies below.
     static constexpr uint32_t kOutline = 1u << 29, kOutlineEdgeShift = 26, kTargetBits = (1u << 26) - 1;
+    // A triangle item whose firstFloat leads to a CornerRecord (addShared).
+    static constexpr uint32_t kShared = 1u << 29;
 
     void clear() {
         targetCount = 0;
@@ -123,9 +132,22 @@ struct TriangleQueue::Chunk {
         itemCount = 0;
         clears.clear();
     }
-    // Full unless any next triangle fits, whatever its state (four vertices of the most varyings).
+    // Full unless any next triangle fits, whatever its state (four vertices of the most varyings and
+    // its record).
     bool full() const {
-        return itemCount == kTrianglesPerChunk || floatCount + 4 * kFloatsPerVertexMax > kFloatCapacity;
+        return itemCount == kTrianglesPerChunk ||
+               floatCount + 4 * kFloatsPerVertexMax + kRecordFloats > kFloatCapacity;
+    }
+    // Where the vertices of triangle item `item` start: its corners, then the provoking vertex.
+    CornerRecord cornersOf(const Item& item, int floatsPerVertex) const {
+        CornerRecord record;
+        if (item.target & kShared) {
+            std::memcpy(&record, vertexFloats.get() + item.firstFloat, sizeof(record));
+            return record;
+        }
+        for (int k = 0; k < 4; ++k)
+            record.firstFloat[k] = item.firstFloat + uint32_t(k * floatsPerVertex);
+        return record;
     }
 };
 
@@ -180,6 +202,23 @@ const float* readVertex(const float* in, int floatsPerVertex, RasterVertex* vert
     std::copy_n(in + 4, floatsPerVertex - 4, vertex->varyings);
 #endif
     return in + floatsPerVertex;
+}
+
+// A triangle's corner record (Chunk::CornerRecord) at 16-byte aligned `out`, streamed as appendVertex
+// streams. Assembled in a register from the four words: as storeItem found, a 16-byte load of a
+// record just stored word by word stalls (half of the producer's queueing time).
+float* appendRecord(uint32_t corner0, uint32_t corner1, uint32_t corner2, uint32_t provoking, bool streaming,
+                    float* out) {
+#if defined(__SSE2__)
+    if (streaming) {
+        const __m128i words = _mm_setr_epi32(int(corner0), int(corner1), int(corner2), int(provoking));
+        _mm_stream_si128(reinterpret_cast<__m128i*>(out), words);
+        return out + 4;
+    }
+#endif
+    const uint32_t words[4] = {corner0, corner1, corner2, provoking};
+    std::memcpy(out, words, sizeof(words));
+    return out + 4;
 }
 
 template <class Item> void storeItem(const Item& item, bool streaming, Item* out) {
@@ -252,6 +291,7 @@ void TriangleQueue::setTarget(const RasterState& state, const FramebufferView& f
     targetFramebuffer_ = fb;
     targetShadingBlock_ = shadingBlock;
     targetShadingBlockBytes_ = shadingBlock ? shadingBlockBytes : 0;
+    shared_ = nullptr;
     // Consecutive draws with the same state (one glDrawElements per mesh, one glBegin per triangle)
     // share one copy.
     targetCopied_ = false;
@@ -275,6 +315,7 @@ TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
     }
     Chunk& chunk = *current_;
     if (targetCopied_) return chunk;
+    forgetSharedVertices(); // a new chunk, or vertices of another layout
     if (chunk.targetCount == chunk.targets.size()) chunk.targets.emplace_back();
     Target& target = chunk.targets[chunk.targetCount++];
     std::memcpy(&target.state, targetState_, sizeof(RasterState));
@@ -335,8 +376,8 @@ void TriangleQueue::endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, cons
     if (chunk.full()) submitCurrentChunk();
 }
 
-// The hot path, written out for three or four vertices (a loop over vertex pointers cost lit_spheres
-// 200k 1.2 % more instructions).
+// Written out for three or four vertices (a loop over vertex pointers cost lit_spheres 200k 1.2 % more
+// instructions).
 void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                         const RasterVertex& provoking) {
     const ItemStart start = beginItem();
@@ -347,6 +388,41 @@ void TriangleQueue::add(const RasterVertex& v0, const RasterVertex& v1, const Ra
     if (start.flat) out = appendVertex(provoking, start.floatsPerVertex, start.streaming, out);
     endItem(start.chunk, Chunk::kTriangleItem, start.firstFloat, out, std::min({v0.y, v1.y, v2.y}),
             std::max({v0.y, v1.y, v2.y}), start.streaming);
+}
+
+void TriangleQueue::setSharedVertices(const RasterVertex* vertices, size_t count) {
+    shared_ = vertices;
+    if (sharedPlaces_.size() < count) sharedPlaces_.resize(count);
+    forgetSharedVertices();
+}
+
+void TriangleQueue::forgetSharedVertices() {
+    if (++sharedStampNow_ != 0) return;
+    // After 2^32 chunks and batches the stamps come round again: no old one may pass for the new.
+    std::fill(sharedPlaces_.begin(), sharedPlaces_.end(), SharedPlace{});
+    sharedStampNow_ = 1;
+}
+
+uint32_t TriangleQueue::copyShared(const ItemStart& start, int index, float*& out) {
+    const uint32_t first = uint32_t(out - start.chunk.vertexFloats.get());
+    out = appendVertex(shared_[index], start.floatsPerVertex, start.streaming, out);
+    sharedPlaces_[index] = {sharedStampNow_, first};
+    return first;
+}
+
+// The hot path: a mesh's triangles, each corner copied into the chunk the first time it is named there.
+void TriangleQueue::addShared(int i0, int i1, int i2, int provoking) {
+    const ItemStart start = beginItem(); // may begin a chunk, which forgets the shared vertices
+    float* out = start.chunk.vertexFloats.get() + start.firstFloat;
+    const uint32_t corner0 = floatOfShared(start, i0, out);
+    const uint32_t corner1 = floatOfShared(start, i1, out);
+    const uint32_t corner2 = floatOfShared(start, i2, out);
+    const uint32_t provokingFloat = start.flat ? floatOfShared(start, provoking, out) : corner0;
+    const size_t recordFloat = size_t(out - start.chunk.vertexFloats.get());
+    out = appendRecord(corner0, corner1, corner2, provokingFloat, start.streaming, out);
+    const float y0 = shared_[i0].y, y1 = shared_[i1].y, y2 = shared_[i2].y;
+    endItem(start.chunk, Chunk::kTriangleItem | Chunk::kShared, recordFloat, out, std::min({y0, y1, y2}),
+            std::max({y0, y1, y2}), start.streaming);
 }
 
 void TriangleQueue::addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
@@ -446,7 +522,7 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
         } else if (kind == Chunk::kTriangleItem && target.simple.usable) {
             i = drawSimpleTriangles(chunk, i, groupBit, rows);
         } else {
-            drawItem(target, item.target, chunk.vertexFloats.get() + item.firstFloat, rows);
+            drawItem(chunk, i, rows);
         }
     }
 }
@@ -456,46 +532,45 @@ size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint
     // The group's triangles of this target from `first` on, up to a batch of them.
     const uint32_t itemTarget = chunk.items[first].target;
     const Target& target = chunk.targets[itemTarget & Chunk::kTargetBits];
-    const int stride = target.floatsPerVertex;
     const float* corners[kSimpleTriangleBatch][3];
     const float* provoking[kSimpleTriangleBatch];
     size_t itemIndex[kSimpleTriangleBatch];
     int count = 0;
+    const float* floats = chunk.vertexFloats.get();
     for (size_t i = first; i < chunk.itemCount && count < kSimpleTriangleBatch; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
         if (item.target != itemTarget) break; // another kind of item, or another target
-        const float* in = chunk.vertexFloats.get() + item.firstFloat;
-        corners[count][0] = in;
-        corners[count][1] = in + stride;
-        corners[count][2] = in + 2 * stride;
-        provoking[count] = in + 3 * stride;
+        const Chunk::CornerRecord record = chunk.cornersOf(item, target.floatsPerVertex);
+        for (int k = 0; k < 3; ++k)
+            corners[count][k] = floats + record.firstFloat[k];
+        provoking[count] = floats + record.firstFloat[3];
         itemIndex[count++] = i;
     }
     const int drawn = drawSimpleTrianglesEightWide(target.simple, corners, provoking, count, rows);
     if (drawn == count) return itemIndex[count - 1];
     // One the set-up leaves to drawTriangle; the batch's later triangles wait for the next batch.
-    const Chunk::Item& generic = chunk.items[itemIndex[drawn]];
-    drawItem(target, generic.target, chunk.vertexFloats.get() + generic.firstFloat, rows);
+    drawItem(chunk, itemIndex[drawn], rows);
     return itemIndex[drawn];
 }
 
-void TriangleQueue::drawItem(const Target& target, uint32_t itemTarget, const float* in,
-                             const RowSubset& rows) const {
-    const uint32_t kind = itemTarget & Chunk::kKindBits;
-    if (kind == Chunk::kLineItem) {
-        drawQueuedLine(target, itemTarget, in, rows);
-        return;
-    }
+void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const {
+    const Chunk::Item& item = chunk.items[itemIndex];
+    const Target& target = chunk.targets[item.target & Chunk::kTargetBits];
+    const uint32_t kind = item.target & Chunk::kKindBits;
+    const float* in = chunk.vertexFloats.get() + item.firstFloat;
     RasterVertex corners[4];
-    const int count = kind == Chunk::kPointItem ? 1 : target.flat ? 4 : 3;
-    for (int k = 0; k < count; ++k)
-        in = readVertex(in, target.floatsPerVertex, &corners[k]);
-    const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
-    if (kind == Chunk::kTriangleItem) {
-        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
-    } else {
+    if (kind == Chunk::kLineItem) {
+        drawQueuedLine(target, item.target, in, rows);
+    } else if (kind == Chunk::kPointItem) {
+        readVertex(in, target.floatsPerVertex, &corners[0]);
         drawPoint(target.state, target.fb, corners[0], rows);
+    } else {
+        const Chunk::CornerRecord record = chunk.cornersOf(item, target.floatsPerVertex);
+        for (int k = 0; k < (target.flat ? 4 : 3); ++k)
+            readVertex(chunk.vertexFloats.get() + record.firstFloat[k], target.floatsPerVertex, &corners[k]);
+        const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
+        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
     }
 }
 

@@ -104,6 +104,12 @@ class TriangleQueue {
     // Queues a copy of the triangle (the provoking vertex matters only for flat shading).
     void add(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
              const RasterVertex& provoking);
+    // The vertices addShared() names by number: `count` of them (a batch's window vertices), unchanged
+    // until the next setSharedVertices or setTarget call.
+    void setSharedVertices(const RasterVertex* vertices, size_t count);
+    // add(shared[i0], shared[i1], shared[i2], shared[provoking]), where a vertex that several
+    // triangles of a chunk name is copied into it once (a mesh's vertex serves about six).
+    void addShared(int i0, int i1, int i2, int provoking);
     // Queues a line, the stipple counter at its start given (drawLine's), and a point; drawn in order
     // with the triangles.
     void addLine(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
@@ -148,6 +154,15 @@ class TriangleQueue {
     // non-temporal store when `streaming`.
     void endItem(Chunk& chunk, uint32_t kind, size_t firstFloat, const float* end, float yMin, float yMax,
                  bool streaming);
+    // Where shared vertex `index` lies in the current chunk, copied there at `out` first if this chunk
+    // does not hold it yet (then `out` moves past it).
+    uint32_t floatOfShared(const ItemStart& start, int index, float*& out) {
+        const SharedPlace place = sharedPlaces_[index];
+        return place.stamp == sharedStampNow_ ? place.firstFloat : copyShared(start, index, out);
+    }
+    uint32_t copyShared(const ItemStart& start, int index, float*& out);
+    // No shared vertex is in the current chunk any more (a new chunk, target or batch).
+    void forgetSharedVertices();
     // Draws the line item (itemTarget: its Item::target) whose vertices start at `in` (addLine's or
     // addOutline's layout).
     void drawQueuedLine(const Target& target, uint32_t itemTarget, const float* in,
@@ -159,8 +174,8 @@ class TriangleQueue {
     // together; returns the index of the last item it drew.
     size_t drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
                                const RowSubset& rows) const;
-    // Any item but a clear, one at a time (itemTarget: its Item::target; `in`: its vertices).
-    void drawItem(const Target& target, uint32_t itemTarget, const float* in, const RowSubset& rows) const;
+    // Item `itemIndex` of `chunk`, any kind but a clear, on its own.
+    void drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const;
     // With the lock held: draws one chunk for one group if any group has one waiting and is idle
     // (`preferredGroup` first, updated to the group drawn). Returns false when there was nothing.
     bool drawWaitingChunk(std::unique_lock<std::mutex>& lock, int& preferredGroup);
@@ -175,6 +190,15 @@ class TriangleQueue {
     const void* targetShadingBlock_ = nullptr;
     size_t targetShadingBlockBytes_ = 0;
     bool targetCopied_ = false;
+    // setSharedVertices' vertices, and where in the current chunk each lies: at firstFloat where its
+    // stamp is sharedStampNow_ (a stamp instead of clearing the table at every chunk).
+    struct SharedPlace {
+        uint32_t stamp = 0;
+        uint32_t firstFloat = 0;
+    };
+    const RasterVertex* shared_ = nullptr;
+    std::vector<SharedPlace> sharedPlaces_;
+    uint32_t sharedStampNow_ = 1;
 
     std::unique_ptr<Chunk> current_; // being filled by the caller
 

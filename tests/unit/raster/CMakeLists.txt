@@ -4,6 +4,7 @@ add_executable(raster_unit_test
   line_point_test.cpp
   line_walk_test.cpp
   queued_outline_test.cpp
+  queued_shared_test.cpp
   blend_stencil_test.cpp
   texture_test.cpp
   wide_primitive_test.cpp
