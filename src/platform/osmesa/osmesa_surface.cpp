@@ -1,7 +1,10 @@
 #include "platform/osmesa/osmesa_context.h"
 
+#include "raster/parallel_raster.h"
+
 #include <GL/osmesa.h>
 
+#include <cstdint>
 #include <cstring>
 
 namespace swgl::platform {
@@ -72,10 +75,24 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
     return true;
 }
 
-void OSMesaSurface::flush(context::Context&) {
+void OSMesaSurface::flush(context::Context& ctx) {
     if (!userBuffer || !framebuffer) return;
-    for (int y = 0; y < height; ++y)
-        copyRowToUser(y);
+    // A large frame's rows are shared out among the context's vertex workers, idle now: on its own
+    // the copy kept the other cores waiting at every glFinish (4 MB at 1024², several per cent of a
+    // small scene's frame).
+    constexpr int kFewestRowsToShare = 64;
+    if (!ctx.workers || ctx.workers->threadCount() == 1 || height < kFewestRowsToShare) {
+        for (int y = 0; y < height; ++y)
+            copyRowToUser(y);
+        return;
+    }
+    const int workerCount = ctx.workers->threadCount();
+    ctx.workers->run([&](int worker) {
+        const int firstRow = int(int64_t(height) * worker / workerCount);
+        const int endRow = int(int64_t(height) * (worker + 1) / workerCount);
+        for (int y = firstRow; y < endRow; ++y)
+            copyRowToUser(y);
+    });
 }
 
 void OSMesaSurface::copyRowToUser(int y) {
