@@ -26,6 +26,10 @@ void clearColor(const RasterState& state, const FramebufferView& fb, const uint8
     std::memcpy(&value, writeBytes, 4);
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int y) {
         uint8_t* row = fb.color + (size_t(y) * size_t(fb.width) + size_t(bounds.x0)) * 4;
+        if (keep == 0) { // every channel written: a fill, without reading the old pixels back
+            std::fill_n(reinterpret_cast<uint32_t*>(row), bounds.x1 - bounds.x0, value);
+            return;
+        }
         for (int x = 0; x < bounds.x1 - bounds.x0; ++x) {
             uint32_t pixel;
             std::memcpy(&pixel, row + 4 * x, 4);
