@@ -263,26 +263,37 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Ra
     drawSolidLine(state, fb, lineTargetOf(state, fb), v0, v1, provoking, rows);
 }
 
-void drawSolidLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
-                   const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
-                   const RowSubset& rows) {
+namespace {
+
+// Whether a solid line has pixels to draw on the rows `rows` owns: usable ends that differ, a colour
+// in range, and (with several workers) a row of this worker's within its reach.
+bool solidLineWanted(const LineTarget& target, const RasterVertex& v0, const RasterVertex& v1,
+                     const RowSubset& rows) {
     if (!isUsableCoordinate(v0.x) || !isUsableCoordinate(v0.y) || !isUsableCoordinate(v1.x) ||
         !isUsableCoordinate(v1.y)) {
-        return;
+        return false;
     }
-    if (!target.colorUsable) return;
-    if (v1.x - v0.x == 0.0f && v1.y - v0.y == 0.0f) return;
+    if (!target.colorUsable) return false;
+    if (v1.x - v0.x == 0.0f && v1.y - v0.y == 0.0f) return false;
     if (rows.workerCount > 1) {
         // A line on none of this worker's rows costs it no setup. Its pixels lie within half its width
         // of the ends across them, the ends move up to a pixel along it, and snapping adds less.
         const float reach = float(target.widthInPixels) / 2 + 2;
         const int yBegin = std::max(0, int(std::min(v0.y, v1.y) - reach));
         const int yEnd = std::max(0, int(std::max(v0.y, v1.y) + reach) + 1);
-        if (!rows.intersects(yBegin, yEnd)) return;
+        if (!rows.intersects(yBegin, yEnd)) return false;
     }
-    const float height = float(fb.height);
-    const LineQuad quad = makeLineQuad({v0.x, height - v0.y}, {v1.x, height - v1.y}, target.widthInPixels);
+    return true;
+}
 
+YDownPoint yDown(const FramebufferView& fb, const RasterVertex& v) {
+    return {v.x, float(fb.height) - v.y};
+}
+
+// The pixels of a wanted line's quad.
+void drawSolidLineQuad(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+                       const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+                       const LineQuad& quad, const RowSubset& rows) {
     // Pixel bounds as llvmpipe computes them (y down): centres at or right of/below the corners'
     // minimum, the y bound one sub-pixel further for the bottom-edge rule. Shifts round towards minus
     // infinity (C++20).
@@ -305,6 +316,42 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Li
         GenericLinePixels pixels(state, fb, line, provoking);
         shadeLineQuad(quad, x0, x1, rowDown0, rowDown1, fb.height, rows, pixels);
     }
+}
+
+} // namespace
+
+void drawSolidLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+                   const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,
+                   const RowSubset& rows) {
+    if (!solidLineWanted(target, v0, v1, rows)) return;
+    const LineQuad quad = makeLineQuad(yDown(fb, v0), yDown(fb, v1), target.widthInPixels);
+    drawSolidLineQuad(state, fb, target, v0, v1, provoking, quad, rows);
+}
+
+void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+                    const SolidLine* lines, int count, const RowSubset& rows) {
+    // The wanted ones' quads four at a time (makeLineQuads), then their pixels in order.
+    const SolidLine* wanted[4];
+    YDownPoint a[4], b[4];
+    int wantedCount = 0;
+    for (int k = 0; k < count; ++k) {
+        const SolidLine& line = lines[k];
+        if (!solidLineWanted(target, *line.v0, *line.v1, rows)) continue;
+        wanted[wantedCount] = &line;
+        a[wantedCount] = yDown(fb, *line.v0);
+        b[wantedCount] = yDown(fb, *line.v1);
+        ++wantedCount;
+    }
+    if (wantedCount == 0) return;
+    for (int k = wantedCount; k < 4; ++k) { // idle lanes repeat a wanted line
+        a[k] = a[0];
+        b[k] = b[0];
+    }
+    LineQuad quads[4];
+    makeLineQuads(a, b, target.widthInPixels, quads);
+    for (int k = 0; k < wantedCount; ++k)
+        drawSolidLineQuad(state, fb, target, *wanted[k]->v0, *wanted[k]->v1, *wanted[k]->provoking, quads[k],
+                          rows);
 }
 
 } // namespace swgl::raster

@@ -175,4 +175,146 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     return quad;
 }
 
+#if defined(__SSE2__)
+
+namespace {
+
+// makeLineQuad's steps in four lanes, a line each: masks are lanes of all ones, pick is a bitwise select
+// as there, and every float operation is the one makeLineQuad does, in its order.
+struct FourLines {
+    using Floats = __m128;
+    static Floats select(Floats mask, Floats whenSet, Floats otherwise) {
+        return _mm_or_ps(_mm_and_ps(mask, whenSet), _mm_andnot_ps(mask, otherwise));
+    }
+    static __m128i select(__m128i mask, __m128i whenSet, __m128i otherwise) {
+        return _mm_or_si128(_mm_and_si128(mask, whenSet), _mm_andnot_si128(mask, otherwise));
+    }
+    static Floats negate(Floats value) { return _mm_xor_ps(value, _mm_set1_ps(-0.0f)); }
+    static Floats absolute(Floats value) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), value); }
+    static Floats nonNegative(Floats value) { return _mm_cmpge_ps(value, _mm_setzero_ps()); }
+    // a == b for masks: not (a xor b).
+    static Floats same(Floats a, Floats b) { return _mm_andnot_ps(_mm_xor_ps(a, b), allSet()); }
+    static Floats allSet() { return _mm_castsi128_ps(_mm_set1_epi32(-1)); }
+    static Floats floorOf(Floats value) {
+        const __m128 truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(value));
+        return _mm_sub_ps(truncated, _mm_and_ps(_mm_cmpgt_ps(truncated, value), _mm_set1_ps(1.0f)));
+    }
+    static __m128i snapHalfAway(Floats value) {
+        const __m128 scaled = _mm_mul_ps(value, _mm_set1_ps(float(kSubpixelOne)));
+        const __m128i truncated = _mm_cvttps_epi32(scaled);
+        const __m128 dropped = _mm_sub_ps(scaled, _mm_cvtepi32_ps(truncated));
+        const __m128i up = _mm_castps_si128(_mm_cmpge_ps(dropped, _mm_set1_ps(0.5f)));
+        const __m128i down = _mm_castps_si128(_mm_cmple_ps(dropped, _mm_set1_ps(-0.5f)));
+        return _mm_add_epi32(_mm_sub_epi32(truncated, up), down);
+    }
+};
+
+struct EndPointLanes {
+    __m128 along, across, fracAcross;
+};
+
+// endLightsPixel in lanes.
+__m128 endLightsPixels(const EndPointLanes& p, __m128 majorDelta, __m128 minorDelta, __m128 slope,
+                       __m128 xMajor, bool first) {
+    using F = FourLines;
+    const __m128 insideDiamond =
+        _mm_cmplt_ps(_mm_add_ps(F::absolute(p.along), F::absolute(p.across)), _mm_set1_ps(0.5f));
+    const __m128 pointsBackwards =
+        F::select(xMajor, F::same(F::nonNegative(p.along), F::nonNegative(F::negate(majorDelta))),
+                  F::same(F::nonNegative(F::negate(p.along)), F::nonNegative(majorDelta)));
+    const __m128 acrossAgrees =
+        F::select(xMajor, F::same(F::nonNegative(F::negate(p.across)), F::nonNegative(minorDelta)),
+                  F::same(F::nonNegative(p.across), F::nonNegative(F::negate(minorDelta))));
+    const __m128 intersect = _mm_add_ps(p.fracAcross, _mm_mul_ps(p.along, slope));
+    const __m128 admitsZero = first ? _mm_setzero_ps() : _mm_andnot_ps(xMajor, F::allSet());
+    const __m128 crosses = _mm_and_ps(_mm_cmplt_ps(intersect, _mm_set1_ps(1.0f)),
+                                      F::select(admitsZero, _mm_cmpge_ps(intersect, _mm_setzero_ps()),
+                                                _mm_cmpgt_ps(intersect, _mm_setzero_ps())));
+    const __m128 decided =
+        first ? _mm_andnot_ps(pointsBackwards, _mm_or_ps(_mm_andnot_ps(acrossAgrees, F::allSet()), crosses))
+              : _mm_and_ps(pointsBackwards, _mm_or_ps(acrossAgrees, crosses));
+    return F::select(insideDiamond, first ? F::allSet() : _mm_setzero_ps(), decided);
+}
+
+} // namespace
+
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
+    using F = FourLines;
+    const __m128 ax = _mm_setr_ps(a[0].x, a[1].x, a[2].x, a[3].x),
+                 ay = _mm_setr_ps(a[0].y, a[1].y, a[2].y, a[3].y);
+    const __m128 bx = _mm_setr_ps(b[0].x, b[1].x, b[2].x, b[3].x),
+                 by = _mm_setr_ps(b[0].y, b[1].y, b[2].y, b[3].y);
+    const __m128 xMajor = _mm_cmpge_ps(F::absolute(_mm_sub_ps(ax, bx)), F::absolute(_mm_sub_ps(ay, by)));
+    __m128 aMajor = F::select(xMajor, ax, ay), aMinor = F::select(xMajor, ay, ax);
+    __m128 bMajor = F::select(xMajor, bx, by), bMinor = F::select(xMajor, by, bx);
+    const __m128 majorDelta = _mm_sub_ps(aMajor, bMajor), minorDelta = _mm_sub_ps(aMinor, bMinor);
+    const __m128 slope = _mm_div_ps(minorDelta, majorDelta);
+    const __m128 half = _mm_set1_ps(0.5f);
+    const __m128 aMinorFraction = _mm_sub_ps(aMinor, F::floorOf(aMinor));
+    const __m128 bMinorFraction = _mm_sub_ps(bMinor, F::floorOf(bMinor));
+    const EndPointLanes start{_mm_sub_ps(_mm_sub_ps(aMajor, F::floorOf(aMajor)), half),
+                              _mm_sub_ps(aMinorFraction, half), aMinorFraction};
+    EndPointLanes end{_mm_sub_ps(_mm_sub_ps(bMajor, F::floorOf(bMajor)), half),
+                      _mm_sub_ps(bMinorFraction, half), bMinorFraction};
+    end.across = F::select(
+        _mm_and_ps(_mm_cmpeq_ps(end.across, _mm_set1_ps(-0.5f)), _mm_cmplt_ps(minorDelta, _mm_setzero_ps())),
+        half, end.across);
+    const __m128 drawStart = endLightsPixels(start, majorDelta, minorDelta, slope, xMajor, true);
+    const __m128 drawEnd = endLightsPixels(end, majorDelta, minorDelta, slope, xMajor, false);
+
+    const __m128 increasing = _mm_cmplt_ps(majorDelta, _mm_setzero_ps());
+    const auto reaches = [&](__m128 along, bool startEnd) {
+        const __m128 forward = startEnd ? increasing : _mm_andnot_ps(increasing, F::allSet());
+        const __m128 zero = _mm_setzero_ps();
+        return F::select(xMajor, F::select(forward, _mm_cmple_ps(along, zero), _mm_cmpgt_ps(along, zero)),
+                         F::select(forward, _mm_cmplt_ps(along, zero), _mm_cmpge_ps(along, zero)));
+    };
+    const __m128 towardsFarSide = F::select(increasing, _mm_set1_ps(-0.5f), half);
+    const auto shiftWhere = [&](__m128 moves, __m128 along) {
+        return F::select(moves, _mm_add_ps(F::negate(along), towardsFarSide), _mm_setzero_ps());
+    };
+    const __m128 startShift = shiftWhere(_mm_xor_ps(reaches(start.along, true), drawStart), start.along);
+    const __m128 endShift = shiftWhere(_mm_xor_ps(reaches(end.along, false), drawEnd), end.along);
+    aMajor = _mm_add_ps(aMajor, startShift);
+    aMinor = _mm_add_ps(aMinor, _mm_mul_ps(startShift, slope));
+    bMajor = _mm_add_ps(bMajor, endShift);
+    bMinor = _mm_add_ps(bMinor, _mm_mul_ps(endShift, slope));
+    const __m128i aMajorFixed = F::snapHalfAway(_mm_sub_ps(aMajor, half));
+    const __m128i aMinorFixed = F::snapHalfAway(_mm_sub_ps(aMinor, half));
+    const __m128i bMajorFixed = F::snapHalfAway(_mm_sub_ps(bMajor, half));
+    const __m128i bMinorFixed = F::snapHalfAway(_mm_sub_ps(bMinor, half));
+    // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
+    const __m128i swapEnds = _mm_castps_si128(F::select(xMajor, _mm_cmplt_ps(majorDelta, _mm_setzero_ps()),
+                                                        _mm_cmpgt_ps(majorDelta, _mm_setzero_ps())));
+    alignas(16) int32_t firstMajor[4], lastMajor[4], firstMinor[4], lastMinor[4], xMajorLanes[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(firstMajor), F::select(swapEnds, bMajorFixed, aMajorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(lastMajor), F::select(swapEnds, aMajorFixed, bMajorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(firstMinor), F::select(swapEnds, bMinorFixed, aMinorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(lastMinor), F::select(swapEnds, aMinorFixed, bMinorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(xMajorLanes), _mm_castps_si128(xMajor));
+    const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
+    for (int k = 0; k < 4; ++k) {
+        LineQuad& quad = out[k];
+        quad.xMajor = xMajorLanes[k] != 0;
+        quad.width = width;
+        int64_t* major = quad.xMajor ? quad.x : quad.y;
+        int64_t* minor = quad.xMajor ? quad.y : quad.x;
+        major[0] = major[3] = firstMajor[k];
+        major[1] = major[2] = lastMajor[k];
+        minor[0] = firstMinor[k] - halfWidth;
+        minor[1] = lastMinor[k] - halfWidth;
+        minor[2] = lastMinor[k] + halfWidth;
+        minor[3] = firstMinor[k] + halfWidth;
+    }
+}
+
+#else
+
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
+    for (int k = 0; k < 4; ++k)
+        out[k] = makeLineQuad(a[k], b[k], width);
+}
+
+#endif
+
 } // namespace swgl::raster

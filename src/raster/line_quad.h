@@ -48,6 +48,10 @@ inline int lineWidthInPixels(float width) {
 // lie within 2^22 of the origin (isUsableCoordinate).
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width);
 
+// makeLineQuad for four lines at once (a[k] to b[k]), in SSE2 lanes: the same quads. Lanes whose line
+// breaks makeLineQuad's conditions give meaningless quads, and nothing else.
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]);
+
 // Edge i of the quad (from corner i to corner i + 1) as an EdgeFunction over y-down pixel centres:
 // covered when >= 0, llvmpipe's fill rule folded in (bottom-edge convention: edges with dcdx < 0, or
 // dcdx == 0 and dcdy < 0, are inclusive). Inline: the walk asks for three edges of every line.

@@ -28,6 +28,16 @@ struct LineTarget {
 
 LineTarget lineTargetOf(const RasterState& state, const FramebufferView& fb);
 
+// A line of drawSolidLines: from v0 to v1, coloured by provoking when flat.
+struct SolidLine {
+    const RasterVertex *v0, *v1, *provoking;
+};
+
+// drawSolidLine (line_stipple.h) for each of `count` (at most 4) lines in turn, with `target` =
+// lineTargetOf(state, fb); their quads made together (makeLineQuads).
+void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
+                    const SolidLine* lines, int count, const RowSubset& rows);
+
 // drawLine (raster.h) with `target` = lineTargetOf(state, fb).
 void drawLine(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
               const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& provoking,

@@ -592,6 +592,17 @@ void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, co
         return;
     }
     const uint32_t edges = itemTarget >> Chunk::kOutlineEdgeShift;
+    if (!target.state.lineStipple) { // the edges' quads set up together
+        SolidLine lines[3];
+        int count = 0;
+        for (const int from : kOutlineEdgeOrder) {
+            if (!((edges >> from) & 1)) continue;
+            const RasterVertex& start = corners[from];
+            lines[count++] = {&start, &corners[(from + 1) % 3], target.flat ? &provoking : &start};
+        }
+        drawSolidLines(target.state, target.fb, target.line, lines, count, rows);
+        return;
+    }
     for (const int from : kOutlineEdgeOrder) {
         if (!((edges >> from) & 1)) continue;
         const RasterVertex& start = corners[from];

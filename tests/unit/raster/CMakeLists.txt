@@ -5,6 +5,7 @@ add_executable(raster_unit_test
   line_walk_test.cpp
   queued_outline_test.cpp
   queued_shared_test.cpp
+  line_quad_lanes_test.cpp
   blend_stencil_test.cpp
   texture_test.cpp
   wide_primitive_test.cpp
