@@ -56,8 +56,8 @@ void lightFragments(const void* lighting, const raster::FragmentInput* input, in
     for (int k = 1; k < count; ++k)
         oneFace = oneFace && (input[k].varyings[data.backFaceVarying] > 0.5f) == backFace;
     // Eight-wide only where it gives lightFragment's bits: float, no colour material (one material).
-    // Eight lanes cost about as much as three fragments one at a time.
-    constexpr int kFewestForEightWide = 3;
+    // Eight lanes (their powers in lanes too) cost about as much as two fragments one at a time.
+    constexpr int kFewestForEightWide = 2;
     if (data.reference || !oneFace || count < kFewestForEightWide || count > kLightingLanes ||
         !hasEightWideLighting(data.prepared)) {
         for (int k = 0; k < count; ++k)
