@@ -7,21 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 
 namespace swgl::lighting_test {
 namespace {
-
-int32_t orderedBits(float value) {
-    int32_t bits;
-    std::memcpy(&bits, &value, sizeof(bits));
-    return bits;
-}
 
 // x^y in double precision, capped and rounded to float as the lighting rounds its powers.
 float roundedPower(float base, float exponent) {
@@ -41,7 +35,9 @@ TEST(LightingPower, NearestFloatToThePower) {
         if (!(x > 0.0f)) continue;
         const float actual = lighting::powerOf(lighting, x, y);
         const float expected = roundedPower(x, y);
-        ASSERT_LE(std::abs(orderedBits(actual) - orderedBits(expected)), 1) << x << "^" << y;
+        // Positive floats in order are their bit patterns in order: one apart is one ulp.
+        ASSERT_LE(std::abs(std::bit_cast<int32_t>(actual) - std::bit_cast<int32_t>(expected)), 1)
+            << x << "^" << y;
         notNearest += actual != expected;
     }
     // A float next to the nearest only where x^y is within ~1e-12 of a midpoint (glibc's powf, which

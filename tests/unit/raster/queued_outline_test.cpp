@@ -53,11 +53,7 @@ std::vector<uint8_t> drawOutlines(const RasterState& state, const std::vector<Ou
         }
     }
     queue.finish();
-    std::vector<uint8_t> bytes = fb.color;
-    for (uint32_t depth : fb.depth)
-        for (int shift : {0, 8, 16, 24})
-            bytes.push_back(uint8_t(depth >> shift));
-    return bytes;
+    return fb.colorAndDepthBytes();
 }
 
 TEST(QueuedOutline, DrawsWhatItsLinesDraw) {

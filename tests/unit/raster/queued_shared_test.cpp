@@ -56,11 +56,7 @@ std::vector<uint8_t> drawTriangles(const RasterState& state, const std::vector<R
         if (i % 97 == 0) queue.addLine(pool[corner[0]], pool[corner[1]], pool[triangle.provoking], 0);
     }
     queue.finish();
-    std::vector<uint8_t> bytes = fb.color;
-    for (uint32_t depth : fb.depth)
-        for (int shift : {0, 8, 16, 24})
-            bytes.push_back(uint8_t(depth >> shift));
-    return bytes;
+    return fb.colorAndDepthBytes();
 }
 
 TEST(QueuedShared, DrawsWhatCopiesDraw) {

@@ -31,6 +31,14 @@ struct TestFramebuffer {
         return n;
     }
     void clearColor() { std::fill(color.begin(), color.end(), uint8_t(0)); }
+    // The colour bytes followed by the depth words' bytes: two drawings compare equal only if both match.
+    std::vector<uint8_t> colorAndDepthBytes() const {
+        std::vector<uint8_t> bytes = color;
+        for (uint32_t word : depth)
+            for (int shift : {0, 8, 16, 24})
+                bytes.push_back(uint8_t(word >> shift));
+        return bytes;
+    }
 };
 
 inline RasterVertex vertex(float x, float y, float z = 0.5f, float r = 1, float g = 1, float b = 1,
