@@ -7,6 +7,10 @@
 #include <bit>
 #include <cmath>
 #include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
 
 namespace swgl::geometry {
 
@@ -123,13 +127,39 @@ uint32_t polygonCodes(const ClipVertex* in, int count, const ClipPlanes& planes)
     return codes;
 }
 
+// Bits 0..5 of clipCodes: outside the view-volume planes, planeDistance's products and sums in its
+// order, four planes a register where SSE2 is (every vertex is tested, often many per draw).
+uint32_t viewVolumeCodes(const Vec4& position) {
+#if defined(__SSE2__)
+    const auto distances = [&position](int firstPlane) {
+        const Vec4* plane = kViewVolumePlanes + firstPlane;
+        const auto column = [plane](float Vec4::*component) {
+            return _mm_setr_ps(plane[0].*component, plane[1].*component, plane[2].*component,
+                               plane[3].*component);
+        };
+        __m128 sum = _mm_mul_ps(_mm_set1_ps(position.x), column(&Vec4::x));
+        sum = _mm_add_ps(sum, _mm_mul_ps(_mm_set1_ps(position.y), column(&Vec4::y)));
+        sum = _mm_add_ps(sum, _mm_mul_ps(_mm_set1_ps(position.z), column(&Vec4::z)));
+        sum = _mm_add_ps(sum, _mm_mul_ps(_mm_set1_ps(position.w), column(&Vec4::w)));
+        // Not inside: not >= 0 (NaN included).
+        return uint32_t(_mm_movemask_ps(_mm_cmpnge_ps(sum, _mm_setzero_ps())));
+    };
+    static_assert(kViewVolumePlaneCount == 6);
+    // Planes 2..5 in the second register; 2 and 3 are the first register's too, the same bits.
+    return distances(0) | distances(2) << 2;
+#else
+    uint32_t codes = 0;
+    for (int plane = 0; plane < kViewVolumePlaneCount; ++plane)
+        if (!(dot(position, kViewVolumePlanes[plane]) >= 0.0f)) codes |= 1u << plane;
+    return codes;
+#endif
+}
+
 } // namespace
 
 uint32_t clipCodes(const ClipVertex& v, const ClipPlanes& planes) {
-    uint32_t codes = 0;
-    for (int plane = 0; plane < kViewVolumePlaneCount; ++plane)
-        if (!(planeDistance(v, planes, plane) >= 0.0f)) codes |= 1u << plane;
-    for (int user = 0; user < kMaxUserClipPlanes; ++user) {
+    uint32_t codes = viewVolumeCodes(v.clipPos);
+    for (int user = 0; planes.enabledUserPlanes != 0 && user < kMaxUserClipPlanes; ++user) {
         const int plane = kViewVolumePlaneCount + user;
         if ((planes.enabledUserPlanes >> user & 1u) && !(planeDistance(v, planes, plane) >= 0.0f))
             codes |= 1u << plane;

@@ -64,6 +64,24 @@ TEST(ClipCodes, BitsFollowGalliumPlaneOrder) {
     EXPECT_NE(clipCodes(makeVertex(0, 0, 0, -1), planes) & kViewVolumeCodes, 0u); // w < 0 is outside
 }
 
+// The view-volume bits against each plane's distance as planeDistance defines it (clip.h: a NaN or -inf
+// distance is outside), for positions with huge, infinite, NaN and signed-zero components, where the
+// plane's zero factors turn inf into NaN.
+TEST(ClipCodes, ViewVolumeBitsAreThePlaneDistancesSigns) {
+    const float specials[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 3.0e38f, -3.0e38f, INFINITY, -INFINITY, NAN};
+    std::mt19937 random(99);
+    std::uniform_real_distribution<float> any(-3.0f, 3.0f);
+    const auto component = [&] { return random() % 3 == 0 ? specials[random() % 10] : any(random); };
+    for (int trial = 0; trial < 100000; ++trial) {
+        const ClipVertex v = makeVertex(component(), component(), component(), component());
+        uint32_t expected = 0;
+        for (int plane = 0; plane < kViewVolumePlaneCount; ++plane)
+            if (!(dot(v.clipPos, kViewVolumePlanes[plane]) >= 0.0f)) expected |= 1u << plane;
+        ASSERT_EQ(clipCodes(v, ClipPlanes{}) & kViewVolumeCodes, expected)
+            << v.clipPos.x << " " << v.clipPos.y << " " << v.clipPos.z << " " << v.clipPos.w;
+    }
+}
+
 TEST(ClipPolygon, InsideTriangleUnchanged) {
     const ClipVertex tri[3] = {makeVertex(-0.5f, -0.5f, 0, 1), makeVertex(0.5f, -0.5f, 0.2f, 1),
                                makeVertex(0, 0.5f, -0.3f, 2)};
