@@ -521,6 +521,9 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
         } else if (kind == Chunk::kTriangleItem && target.simple.usable) {
             i = drawSimpleTriangles(chunk, i, groupBit, rows);
+        } else if (kind == Chunk::kLineItem && !(item.target & Chunk::kOutline) &&
+                   !target.state.lineStipple) {
+            i = drawSolidLineItems(chunk, i, groupBit, rows);
         } else {
             drawItem(chunk, i, rows);
         }
@@ -552,6 +555,32 @@ size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint
     // One the set-up leaves to drawTriangle; the batch's later triangles wait for the next batch.
     drawItem(chunk, itemIndex[drawn], rows);
     return itemIndex[drawn];
+}
+
+size_t TriangleQueue::drawSolidLineItems(const Chunk& chunk, size_t first, uint64_t groupBit,
+                                         const RowSubset& rows) const {
+    // The group's lines of this target from `first` on, up to four, their quads set up together.
+    constexpr int kMostLines = 4;
+    const uint32_t itemTarget = chunk.items[first].target;
+    const Target& target = chunk.targets[itemTarget & Chunk::kTargetBits];
+    RasterVertex ends[kMostLines][2], provoking[kMostLines];
+    SolidLine lines[kMostLines];
+    size_t last = first;
+    int count = 0;
+    for (size_t i = first; i < chunk.itemCount && count < kMostLines; ++i) {
+        const Chunk::Item& item = chunk.items[i];
+        if (!(item.groups & groupBit)) continue;
+        if (item.target != itemTarget) break; // another kind of item, or another target
+        const float* in = chunk.vertexFloats.get() + item.firstFloat;
+        in = readVertex(in, target.floatsPerVertex, &ends[count][0]);
+        in = readVertex(in, target.floatsPerVertex, &ends[count][1]);
+        if (target.flat) readVertex(in, target.floatsPerVertex, &provoking[count]);
+        lines[count] = {&ends[count][0], &ends[count][1], target.flat ? &provoking[count] : &ends[count][0]};
+        ++count;
+        last = i;
+    }
+    drawSolidLines(target.state, target.fb, target.line, lines, count, rows);
+    return last;
 }
 
 void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const {

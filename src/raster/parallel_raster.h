@@ -174,6 +174,10 @@ class TriangleQueue {
     // together; returns the index of the last item it drew.
     size_t drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
                                const RowSubset& rows) const;
+    // Draws the unstippled line item `first` and the group's next ones of its target (up to four),
+    // their quads set up together; returns the index of the last item it drew.
+    size_t drawSolidLineItems(const Chunk& chunk, size_t first, uint64_t groupBit,
+                              const RowSubset& rows) const;
     // Item `itemIndex` of `chunk`, any kind but a clear, on its own.
     void drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const;
     // With the lock held: draws one chunk for one group if any group has one waiting and is idle

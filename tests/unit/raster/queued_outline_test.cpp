@@ -78,5 +78,37 @@ TEST(QueuedOutline, DrawsWhatItsLinesDraw) {
     }
 }
 
+// Plain lines (unstippled, so the queue sets their quads up four at a time) against drawLine one line
+// at a time, straight into the framebuffer.
+TEST(QueuedLines, DrawWhatDrawLineDraws) {
+    std::mt19937 random(78);
+    for (int trial = 0; trial < 40; ++trial) {
+        RasterState state;
+        state.depthTest = true;
+        state.depthFunc = random() % 2 ? CompareFunc::Always : CompareFunc::LessEqual;
+        state.depthWrite = true;
+        state.flatShading = random() % 3 == 0;
+        state.lineWidth = float(1 + random() % 3);
+        state.blend.enabled = random() % 3 == 0; // the generic fragment path too
+        std::vector<Outline> lines;              // corner 0 to corner 1, coloured by provoking when flat
+        for (int i = 0; i < 60; ++i)
+            lines.push_back(randomOutline(random));
+        TestFramebuffer direct(kSide, kSide);
+        for (const Outline& line : lines)
+            drawLine(state, direct.view(), line.corner[0], line.corner[1], line.provoking);
+        for (const int threads : {1, 3}) {
+            TestFramebuffer queued(kSide, kSide);
+            TriangleQueue queue;
+            queue.startThreads(threads);
+            queue.setTarget(state, queued.view(), nullptr, 0);
+            for (const Outline& line : lines)
+                queue.addLine(line.corner[0], line.corner[1], line.provoking, 0);
+            queue.finish();
+            ASSERT_EQ(queued.colorAndDepthBytes(), direct.colorAndDepthBytes())
+                << "trial " << trial << ", " << threads << " threads";
+        }
+    }
+}
+
 } // namespace
 } // namespace swgl::raster
