@@ -4,7 +4,8 @@
 // code (lighting_eight_wide.cpp, four doubles a register) do the same double operations in the same
 // order, so their floats are the same bits. The double result lies within about 1e-12 (relative) of
 // x^y for the exponents GL allows, so its rounding to float is x^y correctly rounded except within
-// that distance of a midpoint between floats (glibc's powf, which this replaces, may be 0.82 ulp off).
+// that distance of a midpoint between floats (glibc's powf, which this replaces, gave the other
+// neighbour about once in a thousand random highlights: tests/unit/lighting/power_test.cpp).
 //
 // Only for a positive normal float x and 0 <= y <= 128 (what GL allows of GL_SHININESS and
 // GL_SPOT_EXPONENT): powerOfSplit takes x split by splitFloat, so that y log2 x lies within
