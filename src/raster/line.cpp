@@ -330,6 +330,8 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Li
 
 void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
                     const SolidLine* lines, int count, const RowSubset& rows) {
+    for (; count > 4; lines += 4, count -= 4)
+        drawSolidLines(state, fb, target, lines, 4, rows);
     // The wanted ones' quads four at a time (makeLineQuads), then their pixels in order.
     const SolidLine* wanted[4];
     YDownPoint a[4], b[4];

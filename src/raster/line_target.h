@@ -33,8 +33,8 @@ struct SolidLine {
     const RasterVertex *v0, *v1, *provoking;
 };
 
-// drawSolidLine (line_stipple.h) for each of `count` (at most 4) lines in turn, with `target` =
-// lineTargetOf(state, fb); their quads made together (makeLineQuads).
+// drawSolidLine (line_stipple.h) for each of `count` lines in turn, with `target` =
+// lineTargetOf(state, fb); the quads of four at a time made together (makeLineQuads).
 void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
                     const SolidLine* lines, int count, const RowSubset& rows);
 
