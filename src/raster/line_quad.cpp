@@ -23,14 +23,31 @@ struct FourCoordinates {
     float value[4];
 };
 
-// std::floor of each: truncation, stepped down by one where it rounded a negative value up.
+#if defined(__SSE2__)
+// std::floor of each lane: truncation, stepped down by one where it rounded a negative value up.
+__m128 floorLanes(__m128 value) {
+    const __m128 truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(value));
+    const __m128 roundedUp = _mm_cmpgt_ps(truncated, value);
+    return _mm_sub_ps(truncated, _mm_and_ps(roundedUp, _mm_set1_ps(1.0f)));
+}
+
+// std::round(value * 256) of each lane (snapHalfAway below).
+__m128i snapLanesHalfAway(__m128 value) {
+    const __m128 scaled = _mm_mul_ps(value, _mm_set1_ps(float(kSubpixelOne)));
+    const __m128i truncated = _mm_cvttps_epi32(scaled);
+    const __m128 dropped = _mm_sub_ps(scaled, _mm_cvtepi32_ps(truncated));
+    // The comparisons' all-ones lanes are -1: subtract the upward step, add the downward one.
+    const __m128i up = _mm_castps_si128(_mm_cmpge_ps(dropped, _mm_set1_ps(0.5f)));
+    const __m128i down = _mm_castps_si128(_mm_cmple_ps(dropped, _mm_set1_ps(-0.5f)));
+    return _mm_add_epi32(_mm_sub_epi32(truncated, up), down);
+}
+#endif
+
+// std::floor of each.
 FourCoordinates floorOf(const FourCoordinates& in) {
     FourCoordinates out;
 #if defined(__SSE2__)
-    const __m128 value = _mm_loadu_ps(in.value);
-    const __m128 truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(value));
-    const __m128 roundedUp = _mm_cmpgt_ps(truncated, value);
-    _mm_storeu_ps(out.value, _mm_sub_ps(truncated, _mm_and_ps(roundedUp, _mm_set1_ps(1.0f))));
+    _mm_storeu_ps(out.value, floorLanes(_mm_loadu_ps(in.value)));
 #else
     for (int i = 0; i < 4; ++i)
         out.value[i] = std::floor(in.value[i]);
@@ -43,14 +60,8 @@ FourCoordinates floorOf(const FourCoordinates& in) {
 // float is an integer.
 void snapHalfAway(const FourCoordinates& in, int64_t out[4]) {
 #if defined(__SSE2__)
-    const __m128 scaled = _mm_mul_ps(_mm_loadu_ps(in.value), _mm_set1_ps(float(kSubpixelOne)));
-    const __m128i truncated = _mm_cvttps_epi32(scaled);
-    const __m128 dropped = _mm_sub_ps(scaled, _mm_cvtepi32_ps(truncated));
-    // The comparisons' all-ones lanes are -1: subtract the upward step, add the downward one.
-    const __m128i up = _mm_castps_si128(_mm_cmpge_ps(dropped, _mm_set1_ps(0.5f)));
-    const __m128i down = _mm_castps_si128(_mm_cmple_ps(dropped, _mm_set1_ps(-0.5f)));
     int32_t snapped[4];
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(snapped), _mm_add_epi32(_mm_sub_epi32(truncated, up), down));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(snapped), snapLanesHalfAway(_mm_loadu_ps(in.value)));
     for (int i = 0; i < 4; ++i)
         out[i] = snapped[i];
 #else
@@ -195,18 +206,6 @@ struct FourLines {
     // a == b for masks: not (a xor b).
     static Floats same(Floats a, Floats b) { return _mm_andnot_ps(_mm_xor_ps(a, b), allSet()); }
     static Floats allSet() { return _mm_castsi128_ps(_mm_set1_epi32(-1)); }
-    static Floats floorOf(Floats value) {
-        const __m128 truncated = _mm_cvtepi32_ps(_mm_cvttps_epi32(value));
-        return _mm_sub_ps(truncated, _mm_and_ps(_mm_cmpgt_ps(truncated, value), _mm_set1_ps(1.0f)));
-    }
-    static __m128i snapHalfAway(Floats value) {
-        const __m128 scaled = _mm_mul_ps(value, _mm_set1_ps(float(kSubpixelOne)));
-        const __m128i truncated = _mm_cvttps_epi32(scaled);
-        const __m128 dropped = _mm_sub_ps(scaled, _mm_cvtepi32_ps(truncated));
-        const __m128i up = _mm_castps_si128(_mm_cmpge_ps(dropped, _mm_set1_ps(0.5f)));
-        const __m128i down = _mm_castps_si128(_mm_cmple_ps(dropped, _mm_set1_ps(-0.5f)));
-        return _mm_add_epi32(_mm_sub_epi32(truncated, up), down);
-    }
 };
 
 struct EndPointLanes {
@@ -250,11 +249,11 @@ void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, Line
     const __m128 majorDelta = _mm_sub_ps(aMajor, bMajor), minorDelta = _mm_sub_ps(aMinor, bMinor);
     const __m128 slope = _mm_div_ps(minorDelta, majorDelta);
     const __m128 half = _mm_set1_ps(0.5f);
-    const __m128 aMinorFraction = _mm_sub_ps(aMinor, F::floorOf(aMinor));
-    const __m128 bMinorFraction = _mm_sub_ps(bMinor, F::floorOf(bMinor));
-    const EndPointLanes start{_mm_sub_ps(_mm_sub_ps(aMajor, F::floorOf(aMajor)), half),
+    const __m128 aMinorFraction = _mm_sub_ps(aMinor, floorLanes(aMinor));
+    const __m128 bMinorFraction = _mm_sub_ps(bMinor, floorLanes(bMinor));
+    const EndPointLanes start{_mm_sub_ps(_mm_sub_ps(aMajor, floorLanes(aMajor)), half),
                               _mm_sub_ps(aMinorFraction, half), aMinorFraction};
-    EndPointLanes end{_mm_sub_ps(_mm_sub_ps(bMajor, F::floorOf(bMajor)), half),
+    EndPointLanes end{_mm_sub_ps(_mm_sub_ps(bMajor, floorLanes(bMajor)), half),
                       _mm_sub_ps(bMinorFraction, half), bMinorFraction};
     end.across = F::select(
         _mm_and_ps(_mm_cmpeq_ps(end.across, _mm_set1_ps(-0.5f)), _mm_cmplt_ps(minorDelta, _mm_setzero_ps())),
@@ -279,10 +278,10 @@ void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, Line
     aMinor = _mm_add_ps(aMinor, _mm_mul_ps(startShift, slope));
     bMajor = _mm_add_ps(bMajor, endShift);
     bMinor = _mm_add_ps(bMinor, _mm_mul_ps(endShift, slope));
-    const __m128i aMajorFixed = F::snapHalfAway(_mm_sub_ps(aMajor, half));
-    const __m128i aMinorFixed = F::snapHalfAway(_mm_sub_ps(aMinor, half));
-    const __m128i bMajorFixed = F::snapHalfAway(_mm_sub_ps(bMajor, half));
-    const __m128i bMinorFixed = F::snapHalfAway(_mm_sub_ps(bMinor, half));
+    const __m128i aMajorFixed = snapLanesHalfAway(_mm_sub_ps(aMajor, half));
+    const __m128i aMinorFixed = snapLanesHalfAway(_mm_sub_ps(aMinor, half));
+    const __m128i bMajorFixed = snapLanesHalfAway(_mm_sub_ps(bMajor, half));
+    const __m128i bMinorFixed = snapLanesHalfAway(_mm_sub_ps(bMinor, half));
     // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
     const __m128i swapEnds = _mm_castps_si128(F::select(xMajor, _mm_cmplt_ps(majorDelta, _mm_setzero_ps()),
                                                         _mm_cmpgt_ps(majorDelta, _mm_setzero_ps())));
