@@ -530,25 +530,33 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     }
 }
 
-size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
-                                          const RowSubset& rows) const {
-    // The group's triangles of this target from `first` on, up to a batch of them.
+int TriangleQueue::runOfTarget(const Chunk& chunk, size_t first, uint64_t groupBit, int most,
+                               size_t itemIndex[]) {
     const uint32_t itemTarget = chunk.items[first].target;
-    const Target& target = chunk.targets[itemTarget & Chunk::kTargetBits];
-    const float* corners[kSimpleTriangleBatch][3];
-    const float* provoking[kSimpleTriangleBatch];
-    size_t itemIndex[kSimpleTriangleBatch];
     int count = 0;
-    const float* floats = chunk.vertexFloats.get();
-    for (size_t i = first; i < chunk.itemCount && count < kSimpleTriangleBatch; ++i) {
+    for (size_t i = first; i < chunk.itemCount && count < most; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
         if (item.target != itemTarget) break; // another kind of item, or another target
-        const Chunk::CornerRecord record = chunk.cornersOf(item, target.floatsPerVertex);
-        for (int k = 0; k < 3; ++k)
-            corners[count][k] = floats + record.firstFloat[k];
-        provoking[count] = floats + record.firstFloat[3];
         itemIndex[count++] = i;
+    }
+    return count;
+}
+
+size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
+                                          const RowSubset& rows) const {
+    // The group's triangles of this target from `first` on, up to a batch of them.
+    const Target& target = chunk.targets[chunk.items[first].target & Chunk::kTargetBits];
+    const float* corners[kSimpleTriangleBatch][3];
+    const float* provoking[kSimpleTriangleBatch];
+    size_t itemIndex[kSimpleTriangleBatch];
+    const int count = runOfTarget(chunk, first, groupBit, kSimpleTriangleBatch, itemIndex);
+    const float* floats = chunk.vertexFloats.get();
+    for (int n = 0; n < count; ++n) {
+        const Chunk::CornerRecord record = chunk.cornersOf(chunk.items[itemIndex[n]], target.floatsPerVertex);
+        for (int k = 0; k < 3; ++k)
+            corners[n][k] = floats + record.firstFloat[k];
+        provoking[n] = floats + record.firstFloat[3];
     }
     const int drawn = drawSimpleTrianglesEightWide(target.simple, corners, provoking, count, rows);
     if (drawn == count) return itemIndex[count - 1];
@@ -561,26 +569,20 @@ size_t TriangleQueue::drawSolidLineItems(const Chunk& chunk, size_t first, uint6
                                          const RowSubset& rows) const {
     // The group's lines of this target from `first` on, up to four, their quads set up together.
     constexpr int kMostLines = 4;
-    const uint32_t itemTarget = chunk.items[first].target;
-    const Target& target = chunk.targets[itemTarget & Chunk::kTargetBits];
+    const Target& target = chunk.targets[chunk.items[first].target & Chunk::kTargetBits];
     RasterVertex ends[kMostLines][2], provoking[kMostLines];
     SolidLine lines[kMostLines];
-    size_t last = first;
-    int count = 0;
-    for (size_t i = first; i < chunk.itemCount && count < kMostLines; ++i) {
-        const Chunk::Item& item = chunk.items[i];
-        if (!(item.groups & groupBit)) continue;
-        if (item.target != itemTarget) break; // another kind of item, or another target
-        const float* in = chunk.vertexFloats.get() + item.firstFloat;
-        in = readVertex(in, target.floatsPerVertex, &ends[count][0]);
-        in = readVertex(in, target.floatsPerVertex, &ends[count][1]);
-        if (target.flat) readVertex(in, target.floatsPerVertex, &provoking[count]);
-        lines[count] = {&ends[count][0], &ends[count][1], target.flat ? &provoking[count] : &ends[count][0]};
-        ++count;
-        last = i;
+    size_t itemIndex[kMostLines];
+    const int count = runOfTarget(chunk, first, groupBit, kMostLines, itemIndex);
+    for (int n = 0; n < count; ++n) {
+        const float* in = chunk.vertexFloats.get() + chunk.items[itemIndex[n]].firstFloat;
+        in = readVertex(in, target.floatsPerVertex, &ends[n][0]);
+        in = readVertex(in, target.floatsPerVertex, &ends[n][1]);
+        if (target.flat) readVertex(in, target.floatsPerVertex, &provoking[n]);
+        lines[n] = {&ends[n][0], &ends[n][1], target.flat ? &provoking[n] : &ends[n][0]};
     }
     drawSolidLines(target.state, target.fb, target.line, lines, count, rows);
-    return last;
+    return itemIndex[count - 1];
 }
 
 void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const {

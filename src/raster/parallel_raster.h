@@ -170,6 +170,9 @@ class TriangleQueue {
     void submitCurrentChunk();
     uint64_t groupMaskOf(float yMin, float yMax) const;
     void drawChunk(const Chunk& chunk, int group) const;
+    // Item `first` (one of this group's) and the group's next items with the same Item::target, at most
+    // `most`: their indices into itemIndex; returns how many.
+    static int runOfTarget(const Chunk& chunk, size_t first, uint64_t groupBit, int most, size_t itemIndex[]);
     // Draws the simple triangle item `first` and the group's next ones of its target, set up
     // together; returns the index of the last item it drew.
     size_t drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
