@@ -200,24 +200,10 @@ void shadeLineQuad(const LineQuad& quad, int64_t x0, int64_t x1, int64_t rowDown
     }
 }
 
-// The eight-wide path for a line one pixel wide (line_eight_wide.h); false when it leaves the line to
-// the scalar walk.
-struct PixelBox {
-    int64_t x0, x1, rowDown0, rowDown1;
-};
-bool drawThinLine(const RasterState& state, const SimpleLineTarget& target, const LineParameter& parameter,
-                  const RasterVertex& provoking, const LineQuad& quad, const PixelBox& box,
-                  const RowSubset& rows) {
-    ThinLine line;
+// A thin line's parameter, depth and colour for the eight-wide path (line_eight_wide.h).
+void setShading(const RasterState& state, const SimpleLineTarget& target, const LineParameter& parameter,
+                const RasterVertex& provoking, ThinLine& line) {
     line.target = &target;
-    line.xMajor = quad.xMajor;
-    line.majorBegin = quad.xMajor ? box.x0 : box.rowDown0;
-    line.majorEnd = quad.xMajor ? box.x1 : box.rowDown1;
-    line.minorBegin = quad.xMajor ? box.rowDown0 : box.x0;
-    line.minorEnd = quad.xMajor ? box.rowDown1 : box.x1;
-    if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
-    const std::optional<LineEdges> edges = lineEdgesOf(quad);
-    if (!edges) return true;
     line.majorStart = parameter.majorStart;
     line.majorDelta = parameter.majorDelta;
     line.depthStart = parameter.depthStart;
@@ -229,6 +215,25 @@ bool drawThinLine(const RasterState& state, const SimpleLineTarget& target, cons
     if (target.flat)
         for (int channel = 0; channel < 4; ++channel)
             line.flatColor[channel] = floatToUnorm8(provoking.varyings[state.colorVarying + channel]);
+}
+
+// The eight-wide path for a line one pixel wide; false when it leaves the line to the scalar walk.
+struct PixelBox {
+    int64_t x0, x1, rowDown0, rowDown1;
+};
+bool drawThinLine(const RasterState& state, const SimpleLineTarget& target, const LineParameter& parameter,
+                  const RasterVertex& provoking, const LineQuad& quad, const PixelBox& box,
+                  const RowSubset& rows) {
+    ThinLine line;
+    line.xMajor = quad.xMajor;
+    line.majorBegin = quad.xMajor ? box.x0 : box.rowDown0;
+    line.majorEnd = quad.xMajor ? box.x1 : box.rowDown1;
+    line.minorBegin = quad.xMajor ? box.rowDown0 : box.x0;
+    line.minorEnd = quad.xMajor ? box.rowDown1 : box.x1;
+    if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    const std::optional<LineEdges> edges = lineEdgesOf(quad);
+    if (!edges) return true;
+    setShading(state, target, parameter, provoking, line);
     return drawThinLineEightWide(line, *edges, rows);
 }
 
@@ -349,11 +354,20 @@ void drawSolidLines(const RasterState& state, const FramebufferView& fb, const L
         a[k] = a[0];
         b[k] = b[0];
     }
-    LineQuad quads[4];
+    LineQuadLanes quads;
     makeLineQuads(a, b, target.widthInPixels, quads);
-    for (int k = 0; k < wantedCount; ++k)
-        drawSolidLineQuad(state, fb, target, *wanted[k]->v0, *wanted[k]->v1, *wanted[k]->provoking, quads[k],
-                          rows);
+    // One pixel wide: the walks set up in lanes too, each line then drawn in order.
+    ThinLine thin[4];
+    ThinLineStart starts[4];
+    const int setUp = target.thin ? setUpThinLines(quads, target.clip, fb.height, thin, starts) : 0;
+    for (int k = 0; k < wantedCount; ++k) {
+        const SolidLine& line = *wanted[k];
+        if ((setUp >> k) & 1) {
+            setShading(state, target.pixels, LineParameter(*line.v0, *line.v1), *line.provoking, thin[k]);
+            if (drawThinLineFrom(thin[k], starts[k], rows)) continue;
+        }
+        drawSolidLineQuad(state, fb, target, *line.v0, *line.v1, *line.provoking, quads.quad(k), rows);
+    }
 }
 
 } // namespace swgl::raster

@@ -8,6 +8,7 @@
 
 #include "raster/fixed_point.h"
 
+#include <bit>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
@@ -85,8 +86,28 @@ uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
 } // namespace
 
 bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows) {
+    if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    const MajorRange live = liveMajors(edges, line.majorBegin, line.majorEnd);
+    if (live.begin >= live.end) return true;
+    const FirstCovered first(edges.lowerSide, live.begin);
+    ThinLineStart start;
+    start.liveBegin = live.begin;
+    start.liveEnd = live.end;
+    start.minor0 = int32_t(first.minor());
+    start.value0 = double(first.value());
+    start.stepMajor = double(first.edge().stepMajor);
+    start.stepMinor = double(first.edge().stepMinor);
+    // The walk's doubles are exact only for integers below 2^53 (drawThinLineFrom).
+    const int64_t stepBound =
+        (live.end - live.begin + kLanes) * (std::abs(first.edge().stepMajor) + first.edge().stepMinor);
+    if (live.end - live.begin > (int64_t(1) << 24) || stepBound >= (int64_t(1) << 50)) return false;
+    return drawThinLineFrom(line, start, rows);
+}
+
+bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const RowSubset& rows) {
     const SimpleLineTarget& target = *line.target;
     if (line.majorBegin >= line.majorEnd || line.minorBegin >= line.minorEnd) return true;
+    if (start.liveBegin >= start.liveEnd) return true;
     // Pixel indices are 32-bit lanes (and the gather's offsets).
     if (int64_t(target.rowWidth) * target.height > INT32_MAX) return false;
     // The rows the box spans (GL, upwards), and which of their bands are this worker's.
@@ -99,22 +120,17 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
     const __m256i owned =
         _mm256_set1_epi32(everyRowOwned ? 0 : int(ownedBands(rows, firstBand, lastBand - firstBand + 1)));
 
-    const MajorRange live = liveMajors(edges, line.majorBegin, line.majorEnd);
-    if (live.begin >= live.end) return true;
-    // The lower side's first covered minor at major live.begin + k is minor0 - floor((value0 + k stepMajor)
-    // / stepMinor), value0 in [0, stepMinor) being its edge value at (live.begin, minor0): the closed
-    // form of FirstCovered's additions, every step's independent of the others' (a walker carried
-    // from block to block made each block wait for the previous one's division). Numerators and
-    // products are integers, exact in doubles below 2^53, and then so is the floor of their quotient:
-    // a line too long for that bound is left to the scalar walk.
-    const FirstCovered first(edges.lowerSide, live.begin);
-    const int64_t stepMajor = first.edge().stepMajor, stepMinor = first.edge().stepMinor;
-    const int64_t stepBound = (live.end - live.begin + kLanes) * (std::abs(stepMajor) + stepMinor);
-    if (live.end - live.begin > (int64_t(1) << 24) || stepBound >= (int64_t(1) << 50)) return false;
-    const int32_t minor0 = int32_t(first.minor());
-    const __m256d value0 = _mm256_set1_pd(double(first.value()));
-    const __m256d stepMajorLanes = _mm256_set1_pd(double(stepMajor));
-    const __m256d stepMinorLanes = _mm256_set1_pd(double(stepMinor));
+    // The lower side's first covered minor at major liveBegin + k is minor0 - floor((value0 + k
+    // stepMajor) / stepMinor), value0 in [0, stepMinor) being its edge value at (liveBegin, minor0): the
+    // closed form of FirstCovered's additions, every step's independent of the others' (a walker
+    // carried from block to block made each block wait for the previous one's division). Numerators
+    // and products are integers, exact in doubles below 2^53 (the callers' bounds), and then so is the
+    // floor of their quotient.
+    const MajorRange live{start.liveBegin, start.liveEnd};
+    const int32_t minor0 = start.minor0;
+    const __m256d value0 = _mm256_set1_pd(start.value0);
+    const __m256d stepMajorLanes = _mm256_set1_pd(start.stepMajor);
+    const __m256d stepMinorLanes = _mm256_set1_pd(start.stepMinor);
     const __m256d laneSteps[2] = {_mm256_setr_pd(0.0, 1.0, 2.0, 3.0), _mm256_setr_pd(4.0, 5.0, 6.0, 7.0)};
     const auto acrossAt = [&](__m256d stepsFromStart) {
         const __m256d numerator = _mm256_add_pd(value0, _mm256_mul_pd(stepsFromStart, stepMajorLanes));
@@ -192,9 +208,129 @@ bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const R
     return true;
 }
 
+namespace {
+
+// Four lines in 64-bit lanes: every value below is an integer under 2^53, so each double operation is
+// exact.
+__m256d selectLanes(__m256d mask, __m256d whenSet, __m256d otherwise) {
+    return _mm256_blendv_pd(otherwise, whenSet, mask);
+}
+
+// floor(value / 256): the pixel of a 1/256-pixel coordinate (a power of two: the product is exact).
+__m256d pixelOf(__m256d subpixels) {
+    return _mm256_floor_pd(_mm256_mul_pd(subpixels, _mm256_set1_pd(1.0 / kSubpixelOne)));
+}
+
+__m256d lanesOf(const int32_t values[4]) {
+    return _mm256_cvtepi32_pd(_mm_load_si128(reinterpret_cast<const __m128i*>(values)));
+}
+
+} // namespace
+
+// In its major and minor coordinates (those of LineQuadLanes), a quad one pixel wide has end edges
+// that do not step across, so each admits the steps on one side of an end's major coordinate: an
+// x-major line the pixel centres p (in 1/256 pixels, 256 p) with lastMajor <= 256 p < firstMajor, a
+// y-major one those with firstMajor < 256 p <= lastMajor (quadEdge's fill rule). Those are the box's
+// majors when the ends lie in that order, and none otherwise: the live steps are the box's. The lower
+// side is edge 0, whose value at step p and minor q is s E - e, E = (firstMinor - lastMinor) (firstMajor
+// - 256 p) - (firstMajor - lastMajor) (firstMinor - h - 256 q), s = 1 (x-major) or -1, e = 1 when the
+// edge is exclusive (x-major with firstMinor >= lastMinor). It is evaluated from an origin near the
+// line, which keeps every product below 2^53 for lines shorter than 4096 pixels.
+int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height, ThinLine lines[4],
+                   ThinLineStart starts[4]) {
+    const __m256d firstMajor = lanesOf(quads.firstMajor), lastMajor = lanesOf(quads.lastMajor);
+    const __m256d firstMinor = lanesOf(quads.firstMinor), lastMinor = lanesOf(quads.lastMinor);
+    const __m256d xMajor = _mm256_castsi256_pd(
+        _mm256_cvtepi32_epi64(_mm_load_si128(reinterpret_cast<const __m128i*>(quads.xMajor))));
+    const __m256d halfWidth = _mm256_set1_pd(double(int64_t(quads.width) * kSubpixelOne / 2));
+    const __m256d one = _mm256_set1_pd(1.0), subpixelOne = _mm256_set1_pd(double(kSubpixelOne));
+    const __m256d majorDelta = _mm256_sub_pd(firstMajor, lastMajor);
+    const __m256d minorDelta = _mm256_sub_pd(firstMinor, lastMinor);
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    const __m256d extentBound = _mm256_set1_pd(double(int64_t(1) << 20)); // 4096 pixels
+    const __m256d exact =
+        _mm256_and_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, majorDelta), extentBound, _CMP_LT_OQ),
+                      _mm256_cmp_pd(_mm256_andnot_pd(sign, minorDelta), extentBound, _CMP_LT_OQ));
+
+    // The box, as drawSolidLineQuad bounds it: centres at or after the corners' least coordinate, rows
+    // (y down) one sub-pixel further for the bottom-edge rule.
+    const __m256d columnBias = _mm256_set1_pd(double(kSubpixelOne - 1)), rowBias = subpixelOne;
+    const __m256d majorBias = selectLanes(xMajor, columnBias, rowBias);
+    const __m256d minorBias = selectLanes(xMajor, rowBias, columnBias);
+    const __m256d clipColumns[2] = {_mm256_set1_pd(clip.x0), _mm256_set1_pd(clip.x1)};
+    const __m256d clipRows[2] = {_mm256_set1_pd(height - clip.y1), _mm256_set1_pd(height - clip.y0)};
+    const __m256d lowMajor = selectLanes(xMajor, lastMajor, firstMajor);
+    const __m256d highMajor = selectLanes(xMajor, firstMajor, lastMajor);
+    const __m256d majorBegin = _mm256_max_pd(selectLanes(xMajor, clipColumns[0], clipRows[0]),
+                                             pixelOf(_mm256_add_pd(lowMajor, majorBias)));
+    const __m256d majorEnd = _mm256_min_pd(selectLanes(xMajor, clipColumns[1], clipRows[1]),
+                                           pixelOf(_mm256_add_pd(highMajor, majorBias)));
+    const __m256d minorBegin = _mm256_max_pd(
+        selectLanes(xMajor, clipRows[0], clipColumns[0]),
+        pixelOf(_mm256_add_pd(_mm256_sub_pd(_mm256_min_pd(firstMinor, lastMinor), halfWidth), minorBias)));
+    const __m256d minorEnd = _mm256_min_pd(
+        selectLanes(xMajor, clipRows[1], clipColumns[1]),
+        pixelOf(_mm256_add_pd(_mm256_add_pd(_mm256_max_pd(firstMinor, lastMinor), halfWidth), minorBias)));
+    const __m256d live = _mm256_cmp_pd(majorBegin, majorEnd, _CMP_LT_OQ);
+
+    // Edge 0 from the origin (majorBegin, originMinor).
+    const __m256d side = selectLanes(xMajor, one, _mm256_sub_pd(_mm256_setzero_pd(), one));
+    const __m256d exclusive =
+        _mm256_and_pd(_mm256_and_pd(xMajor, _mm256_cmp_pd(firstMinor, lastMinor, _CMP_GE_OQ)), one);
+    const __m256d originMinor = pixelOf(firstMinor);
+    const __m256d alongFromOrigin = _mm256_sub_pd(firstMajor, _mm256_mul_pd(subpixelOne, majorBegin));
+    const __m256d acrossFromOrigin =
+        _mm256_sub_pd(_mm256_sub_pd(firstMinor, halfWidth), _mm256_mul_pd(subpixelOne, originMinor));
+    const __m256d atOrigin =
+        _mm256_sub_pd(_mm256_mul_pd(side, _mm256_sub_pd(_mm256_mul_pd(minorDelta, alongFromOrigin),
+                                                        _mm256_mul_pd(majorDelta, acrossFromOrigin))),
+                      exclusive);
+    const __m256d stepMajor =
+        _mm256_mul_pd(side, _mm256_mul_pd(minorDelta, _mm256_set1_pd(-double(kSubpixelOne))));
+    // Positive on live lanes; the others divide by one.
+    const __m256d stepMinor =
+        selectLanes(live, _mm256_mul_pd(side, _mm256_mul_pd(majorDelta, subpixelOne)), one);
+    const __m256d across = _mm256_floor_pd(_mm256_div_pd(atOrigin, stepMinor));
+    const __m256d value0 = _mm256_sub_pd(atOrigin, _mm256_mul_pd(stepMinor, across));
+    const __m256d minor0 = _mm256_sub_pd(originMinor, across);
+
+    alignas(32) double values[9][4];
+    const __m256d results[9] = {majorBegin, majorEnd,  minorBegin, minorEnd, minor0,
+                                value0,     stepMajor, stepMinor,  live};
+    for (int i = 0; i < 9; ++i)
+        _mm256_store_pd(values[i], results[i]);
+    const int exactLanes = _mm256_movemask_pd(exact);
+    for (int k = 0; k < 4; ++k) {
+        if (!((exactLanes >> k) & 1)) continue; // its values may not even fit the integers
+        ThinLine& line = lines[k];
+        line.xMajor = quads.xMajor[k] != 0;
+        line.majorBegin = int64_t(values[0][k]);
+        line.majorEnd = int64_t(values[1][k]);
+        line.minorBegin = int64_t(values[2][k]);
+        line.minorEnd = int64_t(values[3][k]);
+        ThinLineStart& start = starts[k];
+        const bool isLive = std::bit_cast<uint64_t>(values[8][k]) != 0;
+        start.liveBegin = line.majorBegin;
+        start.liveEnd = isLive ? line.majorEnd : line.majorBegin;
+        start.minor0 = isLive ? int32_t(values[4][k]) : 0;
+        start.value0 = values[5][k];
+        start.stepMajor = values[6][k];
+        start.stepMinor = values[7][k];
+    }
+    return exactLanes;
+}
+
 #else
 
 bool drawThinLineEightWide(const ThinLine&, const LineEdges&, const RowSubset&) {
+    return false;
+}
+
+int setUpThinLines(const LineQuadLanes&, const PixelBounds&, int, ThinLine[4], ThinLineStart[4]) {
+    return 0;
+}
+
+bool drawThinLineFrom(const ThinLine&, const ThinLineStart&, const RowSubset&) {
     return false;
 }
 

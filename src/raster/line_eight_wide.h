@@ -23,9 +23,28 @@ struct ThinLine {
     const SimpleLineTarget* target; // the framebuffer and the state's choices
 };
 
+// Where a thin line's walk starts: the steps [liveBegin, liveEnd) both end edges admit (within the
+// box), the lower side's first covered minor at liveBegin and its edge value there (in [0, stepMinor)),
+// and the side's steps (AxisEdge), all integers.
+struct ThinLineStart {
+    int64_t liveBegin = 0, liveEnd = 0;
+    int32_t minor0 = 0;
+    double value0 = 0.0, stepMajor = 0.0, stepMinor = 1.0;
+};
+
 // Draws the line's pixels on the rows `rows` owns, walking its quad's `edges`. Returns
 // false, drawing nothing, without AVX2 or when the line spans more bands of rows than it tracks; the
 // caller then walks it one step at a time.
 bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows);
+
+// The box (ThinLine's majorBegin .. minorEnd, within `clip`, in a framebuffer `height` rows high) and
+// the start of the walk of each of four one-pixel-wide quads, computed in lanes; bit k of the result
+// says lane k's are set (0 without AVX2, or for a lane whose line is 4096 pixels long or more, as the
+// lanes' double-precision arithmetic is exact only below that). The same as drawThinLineEightWide's.
+int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height, ThinLine lines[4],
+                   ThinLineStart starts[4]);
+
+// drawThinLineEightWide for a line whose walk setUpThinLines started.
+bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const RowSubset& rows);
 
 } // namespace swgl::raster

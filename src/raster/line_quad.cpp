@@ -120,6 +120,27 @@ struct EndPoint {
     return pick(insideDiamond, first, decided);
 }
 
+// The quad of snapped ends (major and minor coordinates, first from the end llvmpipe starts at), as
+// LineQuadLanes lays its corners out.
+LineQuad quadOfEnds(bool xMajor, int width, int64_t firstMajor, int64_t lastMajor, int64_t firstMinor,
+                    int64_t lastMinor) {
+    LineQuad quad;
+    quad.xMajor = xMajor;
+    quad.width = width;
+    // Stored one corner coordinate at a time: gathered into arrays first, the compiler copied them with
+    // 16-byte loads of pairs just stored as 8-byte words, which stall (store forwarding fails).
+    int64_t* major = xMajor ? quad.x : quad.y;
+    int64_t* minor = xMajor ? quad.y : quad.x;
+    const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
+    major[0] = major[3] = firstMajor;
+    major[1] = major[2] = lastMajor;
+    minor[0] = firstMinor - halfWidth;
+    minor[1] = lastMinor - halfWidth;
+    minor[2] = lastMinor + halfWidth;
+    minor[3] = firstMinor + halfWidth;
+    return quad;
+}
+
 } // namespace
 
 // Coordinates are swapped for y-major lines so that one routine handles both; llvmpipe's y-major code
@@ -157,33 +178,12 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
     aMinor += startShift * slope;
     bMajor += endShift;
     bMinor += endShift * slope;
-    const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
     int64_t snapped[4];
     snapHalfAway({{aMajor - 0.5f, aMinor - 0.5f, bMajor - 0.5f, bMinor - 0.5f}}, snapped);
-    const int64_t aMajorFixed = snapped[0], aMinorFixed = snapped[1], bMajorFixed = snapped[2],
-                  bMinorFixed = snapped[3];
     // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
     const bool swapEnds = xMajor ? majorDelta < 0.0f : majorDelta > 0.0f;
-    const int64_t firstMajor = swapEnds ? bMajorFixed : aMajorFixed,
-                  lastMajor = swapEnds ? aMajorFixed : bMajorFixed;
-    const int64_t firstMinor = swapEnds ? bMinorFixed : aMinorFixed,
-                  lastMinor = swapEnds ? aMinorFixed : bMinorFixed;
-    LineQuad quad;
-    quad.xMajor = xMajor;
-    quad.width = width;
-    // Stored one corner coordinate at a time: gathered into arrays first, the compiler copied them with
-    // 16-byte loads of pairs just stored as 8-byte words, which stall (store forwarding fails).
-    int64_t* major = xMajor ? quad.x : quad.y;
-    int64_t* minor = xMajor ? quad.y : quad.x;
-    major[0] = firstMajor;
-    major[1] = lastMajor;
-    major[2] = lastMajor;
-    major[3] = firstMajor;
-    minor[0] = firstMinor - halfWidth;
-    minor[1] = lastMinor - halfWidth;
-    minor[2] = lastMinor + halfWidth;
-    minor[3] = firstMinor + halfWidth;
-    return quad;
+    return quadOfEnds(xMajor, width, snapped[swapEnds ? 2 : 0], snapped[swapEnds ? 0 : 2],
+                      snapped[swapEnds ? 3 : 1], snapped[swapEnds ? 1 : 3]);
 }
 
 #if defined(__SSE2__)
@@ -237,7 +237,7 @@ __m128 endLightsPixels(const EndPointLanes& p, __m128 majorDelta, __m128 minorDe
 
 } // namespace
 
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out) {
     using F = FourLines;
     const __m128 ax = _mm_setr_ps(a[0].x, a[1].x, a[2].x, a[3].x),
                  ay = _mm_setr_ps(a[0].y, a[1].y, a[2].y, a[3].y);
@@ -285,35 +285,44 @@ void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, Line
     // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
     const __m128i swapEnds = _mm_castps_si128(F::select(xMajor, _mm_cmplt_ps(majorDelta, _mm_setzero_ps()),
                                                         _mm_cmpgt_ps(majorDelta, _mm_setzero_ps())));
-    alignas(16) int32_t firstMajor[4], lastMajor[4], firstMinor[4], lastMinor[4], xMajorLanes[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(firstMajor), F::select(swapEnds, bMajorFixed, aMajorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(lastMajor), F::select(swapEnds, aMajorFixed, bMajorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(firstMinor), F::select(swapEnds, bMinorFixed, aMinorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(lastMinor), F::select(swapEnds, aMinorFixed, bMinorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(xMajorLanes), _mm_castps_si128(xMajor));
-    const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
-    for (int k = 0; k < 4; ++k) {
-        LineQuad& quad = out[k];
-        quad.xMajor = xMajorLanes[k] != 0;
-        quad.width = width;
-        int64_t* major = quad.xMajor ? quad.x : quad.y;
-        int64_t* minor = quad.xMajor ? quad.y : quad.x;
-        major[0] = major[3] = firstMajor[k];
-        major[1] = major[2] = lastMajor[k];
-        minor[0] = firstMinor[k] - halfWidth;
-        minor[1] = lastMinor[k] - halfWidth;
-        minor[2] = lastMinor[k] + halfWidth;
-        minor[3] = firstMinor[k] + halfWidth;
-    }
+    out.width = width;
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.firstMajor),
+                    F::select(swapEnds, bMajorFixed, aMajorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.lastMajor), F::select(swapEnds, aMajorFixed, bMajorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.firstMinor),
+                    F::select(swapEnds, bMinorFixed, aMinorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.lastMinor), F::select(swapEnds, aMinorFixed, bMinorFixed));
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.xMajor), _mm_castps_si128(xMajor));
 }
 
 #else
 
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
-    for (int k = 0; k < 4; ++k)
-        out[k] = makeLineQuad(a[k], b[k], width);
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out) {
+    out.width = width;
+    for (int k = 0; k < 4; ++k) {
+        const LineQuad quad = makeLineQuad(a[k], b[k], width);
+        const int64_t* major = quad.xMajor ? quad.x : quad.y;
+        const int64_t* minor = quad.xMajor ? quad.y : quad.x;
+        const int64_t halfWidth = int64_t(width) * kSubpixelOne / 2;
+        out.firstMajor[k] = int32_t(major[0]);
+        out.lastMajor[k] = int32_t(major[1]);
+        out.firstMinor[k] = int32_t(minor[0] + halfWidth);
+        out.lastMinor[k] = int32_t(minor[1] + halfWidth);
+        out.xMajor[k] = quad.xMajor ? -1 : 0;
+    }
 }
 
 #endif
+
+LineQuad LineQuadLanes::quad(int k) const {
+    return quadOfEnds(xMajor[k] != 0, width, firstMajor[k], lastMajor[k], firstMinor[k], lastMinor[k]);
+}
+
+void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
+    LineQuadLanes lanes;
+    makeLineQuads(a, b, width, lanes);
+    for (int k = 0; k < 4; ++k)
+        out[k] = lanes.quad(k);
+}
 
 } // namespace swgl::raster
