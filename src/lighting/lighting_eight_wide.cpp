@@ -116,6 +116,12 @@ struct FourDoubles {
 // power_kernel.h's x^y in every lane (splitFloat's steps on eight floats, then four doubles at a time);
 // lanes whose base is not a positive normal float get a meaningless value.
 Lanes usualPower(Lanes base, float exponent) {
+    if (isWholeExponent(exponent)) {
+        const int whole = int(exponent);
+        const __m256d low = wholePower<FourDoubles>(_mm256_cvtps_pd(_mm256_castps256_ps128(base)), whole);
+        const __m256d high = wholePower<FourDoubles>(_mm256_cvtps_pd(_mm256_extractf128_ps(base, 1)), whole);
+        return _mm256_set_m128(_mm256_cvtpd_ps(high), _mm256_cvtpd_ps(low));
+    }
     const __m256i bits = _mm256_castps_si256(base);
     const __m256i mantissaBits =
         _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x7FFFFF)), _mm256_set1_epi32(0x3F800000));

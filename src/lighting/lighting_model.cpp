@@ -48,6 +48,7 @@ struct ScalarDoubles {
 template <class Real> Real powerAsMesa(Real base, Real exponent) {
     if constexpr (std::is_same_v<Real, float>) {
         if (isUsualPower(base, exponent)) {
+            if (isWholeExponent(exponent)) return float(wholePower<ScalarDoubles>(base, int(exponent)));
             const SplitFloat split = splitFloat(base);
             return float(powerOfSplit<ScalarDoubles>(split.mantissa, split.binaryExponent, exponent));
         }

@@ -9,7 +9,7 @@
 //
 // Only for a positive normal float x and 0 <= y <= 128 (what GL allows of GL_SHININESS and
 // GL_SPOT_EXPONENT): powerOfSplit takes x split by splitFloat, so that y log2 x lies within
-// [-126 * 128, 128 * 128].
+// [-126 * 128, 128 * 128]. A whole y (the usual shininess) goes by repeated squaring (wholePower).
 //
 // D provides: Real; set1, add, sub, mul, div, min, max; roundToNearest (ties to even); powerOfTwo
 // (2^n for a Real holding a whole n in [-1022, 1023]).
@@ -117,6 +117,26 @@ inline SplitFloat splitFloat(float x) {
         split.binaryExponent += 1;
     }
     return split;
+}
+
+// x^n for a whole n in [0, 128] by repeated squaring in double precision, capped as powerOfSplit caps:
+// at most 14 products, each rounded to 53 bits, so within about n 2^-53 (relative) of x^n, and its
+// float the nearest but about once in 10^7 for the usual shininess (a few times as often at 128), in
+// a third of the series' operations. Intermediate squares that underflow or overflow the double range
+// belong to results that are 0 or the cap as floats.
+template <class D> typename D::Real wholePower(typename D::Real base, int whole) {
+    using Real = typename D::Real;
+    Real result = D::set1(1.0), square = base;
+    for (int n = whole; n != 0; n >>= 1) {
+        if (n & 1) result = D::mul(result, square);
+        square = D::mul(square, square);
+    }
+    return D::min(result, D::set1(double(FLT_MAX)));
+}
+
+// Whether y is whole and in [0, 128], so that wholePower computes x^y.
+inline bool isWholeExponent(float exponent) {
+    return exponent >= 0.0f && exponent <= 128.0f && float(int(exponent)) == exponent;
 }
 
 // Whether x and y are the ones powerOfSplit is for.

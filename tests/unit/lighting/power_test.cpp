@@ -45,6 +45,29 @@ TEST(LightingPower, NearestFloatToThePower) {
     EXPECT_LE(notNearest, kSamples / 100000);
 }
 
+// Whole exponents (the usual shininess) go by repeated squaring in double: as near, for highlight
+// cosines close to 1 as well as anywhere.
+TEST(LightingPower, NearestFloatForWholeExponents) {
+    const lighting::PreparedLighting lighting;
+    std::mt19937 random(54321);
+    std::uniform_real_distribution<float> nearOne(0.9f, 1.0f), anywhere(0.0f, 1.0f);
+    std::uniform_int_distribution<int> wholeExponent(0, 128);
+    int notNearest = 0;
+    constexpr int kSamples = 1000000;
+    for (int i = 0; i < kSamples; ++i) {
+        const float x = i % 2 == 0 ? nearOne(random) : std::ldexp(anywhere(random), -int(i % 9));
+        const float y = float(wholeExponent(random));
+        if (!(x > 0.0f)) continue;
+        const float actual = lighting::powerOf(lighting, x, y);
+        const float expected = roundedPower(x, y);
+        ASSERT_LE(std::abs(std::bit_cast<int32_t>(actual) - std::bit_cast<int32_t>(expected)), 1)
+            << x << "^" << y;
+        notNearest += actual != expected;
+    }
+    // Off only within ~n 2^-53 of a midpoint: expected well under once in these 10^6.
+    EXPECT_LE(notNearest, 2);
+}
+
 TEST(LightingPower, ExactWhereThePowerIsAFloat) {
     const lighting::PreparedLighting lighting;
     for (const float x : {1e-30f, 0.1f, 0.5f, 0.9999f, 1.0f, 3.0f, 1e30f})
