@@ -22,24 +22,36 @@ float roundedPower(float base, float exponent) {
     return float(std::min(std::pow(double(base), double(exponent)), double(FLT_MAX)));
 }
 
-TEST(LightingPower, NearestFloatToThePower) {
+constexpr int kSamples = 1000000;
+
+// How many of kSamples powers x^y (x = nextBase(i), then y = nextExponent(i)) are not the nearest
+// float; a failure for any further off than the next float.
+template <class Base, class Exponent> int notNearestCount(Base nextBase, Exponent nextExponent) {
     const lighting::PreparedLighting lighting;
-    std::mt19937 random(12345);
-    std::uniform_real_distribution<float> cosine(0.0f, 1.0f), exponent(0.0f, 128.0f);
-    std::uniform_int_distribution<int> wholeExponent(0, 128);
     int notNearest = 0;
-    constexpr int kSamples = 1000000;
     for (int i = 0; i < kSamples; ++i) {
-        const float x = i % 7 == 0 ? std::ldexp(cosine(random), -int(i % 40)) : cosine(random);
-        const float y = i % 2 == 0 ? float(wholeExponent(random)) : exponent(random);
+        const float x = nextBase(i);
+        const float y = nextExponent(i);
         if (!(x > 0.0f)) continue;
         const float actual = lighting::powerOf(lighting, x, y);
         const float expected = roundedPower(x, y);
         // Positive floats in order are their bit patterns in order: one apart is one ulp.
-        ASSERT_LE(std::abs(std::bit_cast<int32_t>(actual) - std::bit_cast<int32_t>(expected)), 1)
-            << x << "^" << y;
+        if (std::abs(std::bit_cast<int32_t>(actual) - std::bit_cast<int32_t>(expected)) > 1) {
+            ADD_FAILURE() << x << "^" << y << " = " << actual << ", not " << expected;
+            return kSamples;
+        }
         notNearest += actual != expected;
     }
+    return notNearest;
+}
+
+TEST(LightingPower, NearestFloatToThePower) {
+    std::mt19937 random(12345);
+    std::uniform_real_distribution<float> cosine(0.0f, 1.0f), exponent(0.0f, 128.0f);
+    std::uniform_int_distribution<int> wholeExponent(0, 128);
+    const int notNearest = notNearestCount(
+        [&](int i) { return i % 7 == 0 ? std::ldexp(cosine(random), -int(i % 40)) : cosine(random); },
+        [&](int i) { return i % 2 == 0 ? float(wholeExponent(random)) : exponent(random); });
     // A float next to the nearest only where x^y is within ~1e-12 of a midpoint (glibc's powf, which
     // this replaced, is 1 ulp off at about 1 in 1000 of these; this one at 1 in 10^6).
     EXPECT_LE(notNearest, kSamples / 100000);
@@ -48,22 +60,12 @@ TEST(LightingPower, NearestFloatToThePower) {
 // Whole exponents (the usual shininess) go by repeated squaring in double: as near, for highlight
 // cosines close to 1 as well as anywhere.
 TEST(LightingPower, NearestFloatForWholeExponents) {
-    const lighting::PreparedLighting lighting;
     std::mt19937 random(54321);
     std::uniform_real_distribution<float> nearOne(0.9f, 1.0f), anywhere(0.0f, 1.0f);
     std::uniform_int_distribution<int> wholeExponent(0, 128);
-    int notNearest = 0;
-    constexpr int kSamples = 1000000;
-    for (int i = 0; i < kSamples; ++i) {
-        const float x = i % 2 == 0 ? nearOne(random) : std::ldexp(anywhere(random), -int(i % 9));
-        const float y = float(wholeExponent(random));
-        if (!(x > 0.0f)) continue;
-        const float actual = lighting::powerOf(lighting, x, y);
-        const float expected = roundedPower(x, y);
-        ASSERT_LE(std::abs(std::bit_cast<int32_t>(actual) - std::bit_cast<int32_t>(expected)), 1)
-            << x << "^" << y;
-        notNearest += actual != expected;
-    }
+    const int notNearest = notNearestCount(
+        [&](int i) { return i % 2 == 0 ? nearOne(random) : std::ldexp(anywhere(random), -int(i % 9)); },
+        [&](int) { return float(wholeExponent(random)); });
     // Off only within ~n 2^-53 of a midpoint: expected well under once in these 10^6.
     EXPECT_LE(notNearest, 2);
 }
