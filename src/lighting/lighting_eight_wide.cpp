@@ -155,9 +155,8 @@ Lanes powerBySquaring(Lanes base, int whole) {
 // a subnormal or infinite base, or an exponent beyond GL's range) through powerOf one lane at a time.
 Lanes powerWhere(const PreparedLighting& lighting, Lanes wanted, Lanes base, float exponent) {
     const Lanes positive = greaterThan(base, _mm256_setzero_ps());
-    const int whole = int(exponent);
-    if (lighting.powersBySquaring && float(whole) == exponent && whole >= 0 && whole <= 128)
-        return _mm256_and_ps(_mm256_and_ps(wanted, positive), powerBySquaring(base, whole));
+    if (lighting.powersBySquaring && isWholeExponent(exponent))
+        return _mm256_and_ps(_mm256_and_ps(wanted, positive), powerBySquaring(base, int(exponent)));
     Lanes usual = _mm256_setzero_ps();
     if (exponent >= 0.0f && exponent <= 128.0f)
         usual = _mm256_and_ps(_mm256_cmp_ps(base, broadcast(FLT_MIN), _CMP_GE_OQ),

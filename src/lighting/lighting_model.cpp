@@ -59,12 +59,10 @@ template <class Real> Real powerAsMesa(Real base, Real exponent) {
 // x^n by repeated squaring, for the fast accuracy mode: the same as powerAsMesa up to a few ulps
 // (each squaring rounds) when n is whole and at most 128; otherwise powerAsMesa itself.
 template <class Real> Real power(const BasicPreparedLighting<Real>& lighting, Real base, Real exponent) {
-    const int whole = int(exponent);
-    if (!lighting.powersBySquaring || Real(whole) != exponent || whole < 0 || whole > 128 ||
-        !(base > Real(0)))
+    if (!lighting.powersBySquaring || !isWholeExponent(exponent) || !(base > Real(0)))
         return powerAsMesa(base, exponent);
     Real result = 1, square = base;
-    for (int n = whole; n != 0; n >>= 1) {
+    for (int n = int(exponent); n != 0; n >>= 1) {
         if (n & 1) result *= square;
         square *= square;
     }

@@ -134,9 +134,10 @@ template <class D> typename D::Real wholePower(typename D::Real base, int whole)
     return D::min(result, D::set1(double(FLT_MAX)));
 }
 
-// Whether y is whole and in [0, 128], so that wholePower computes x^y.
-inline bool isWholeExponent(float exponent) {
-    return exponent >= 0.0f && exponent <= 128.0f && float(int(exponent)) == exponent;
+// Whether y is whole and in [0, 128], so that wholePower (or the fast mode's float squaring) computes
+// x^y. The range is tested first: converting a larger y to int would be undefined.
+template <class Real> bool isWholeExponent(Real exponent) {
+    return exponent >= Real(0) && exponent <= Real(128) && Real(int(exponent)) == exponent;
 }
 
 // Whether x and y are the ones powerOfSplit is for.

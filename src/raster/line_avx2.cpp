@@ -8,7 +8,6 @@
 
 #include "raster/fixed_point.h"
 
-#include <bit>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
@@ -294,10 +293,10 @@ int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int heig
     const __m256d value0 = _mm256_sub_pd(atOrigin, _mm256_mul_pd(stepMinor, across));
     const __m256d minor0 = _mm256_sub_pd(originMinor, across);
 
-    alignas(32) double values[9][4];
-    const __m256d results[9] = {majorBegin, majorEnd,  minorBegin, minorEnd, minor0,
-                                value0,     stepMajor, stepMinor,  live};
-    for (int i = 0; i < 9; ++i)
+    alignas(32) double values[8][4];
+    const __m256d results[8] = {majorBegin, majorEnd, minorBegin, minorEnd,
+                                minor0,     value0,   stepMajor,  stepMinor};
+    for (int i = 0; i < 8; ++i)
         _mm256_store_pd(values[i], results[i]);
     const int exactLanes = _mm256_movemask_pd(exact);
     for (int k = 0; k < 4; ++k) {
@@ -309,10 +308,10 @@ int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int heig
         line.minorBegin = int64_t(values[2][k]);
         line.minorEnd = int64_t(values[3][k]);
         ThinLineStart& start = starts[k];
-        const bool isLive = std::bit_cast<uint64_t>(values[8][k]) != 0;
-        start.liveBegin = line.majorBegin;
-        start.liveEnd = isLive ? line.majorEnd : line.majorBegin;
-        start.minor0 = isLive ? int32_t(values[4][k]) : 0;
+        start.liveBegin = line.majorBegin; // the live steps are the box's (none when it is empty)
+        start.liveEnd = line.majorEnd;
+        // Off a live lane the first minor may lie far out, beyond 32 bits; it is never read there.
+        start.minor0 = line.majorBegin < line.majorEnd ? int32_t(values[4][k]) : 0;
         start.value0 = values[5][k];
         start.stepMajor = values[6][k];
         start.stepMinor = values[7][k];
