@@ -123,7 +123,8 @@ struct TriangleQueue::Chunk {
     // A line item holding a triangle's outline (addOutline), bit k of the field at kOutlineEdgeShift
     // set when the edge from corner k is drawn; the target index lies below.
     static constexpr uint32_t kOutline = 1u << 29, kOutlineEdgeShift = 26, kTargetBits = (1u << 26) - 1;
-    // A triangle item whose firstFloat leads to a CornerRecord (addShared).
+    // A triangle item whose firstFloat leads to a CornerRecord (addShared). kOutline's bit: that one
+    // means something on line items only.
     static constexpr uint32_t kShared = 1u << 29;
 
     void clear() {
