@@ -180,6 +180,10 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
     shading.lightFragment = perPixel ? lighting::lightFragment : nullptr;
     shading.lightFragments = perPixel ? lighting::lightFragments : nullptr;
     shading.lighting = perPixel ? &pipeline.perPixelLighting : nullptr;
+    const bool lanes = perPixel && lighting::hasLightingLanes(pipeline.perPixelLighting);
+    shading.lightLanes = lanes ? lighting::lightFragmentLanes : nullptr;
+    shading.eyePositionVarying = geometry::kEyePositionVarying;
+    shading.eyeNormalVarying = geometry::kEyeNormalVarying;
     shading.enabled = fogPerFragment || colorSum || perPixel || shading.texture.enabled;
     const bool twoSide = lighting.enabled && lighting.prepared.twoSide;
     pipeline.clipVaryingCount =

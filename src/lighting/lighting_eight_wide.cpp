@@ -92,6 +92,18 @@ Vec3Lanes normalizeUsual(const Vec3Lanes& v, LaneState& state) {
     return scale(v, reciprocal(_mm256_sqrt_ps(lengthSquared)));
 }
 
+// normalize() in lanes: v * (1 / |v|), or v itself where |v| is not above 0.
+Vec3Lanes normalizeOrKeep(const Vec3Lanes& v) {
+    const Lanes length = _mm256_sqrt_ps(dot(v, v));
+    return select(greaterThan(length, broadcast(0.0f)), scale(v, reciprocal(length)), v);
+}
+
+// value > 0 ? min(value, 1) : 0 (NaN: 0), lane by lane.
+Lanes clampToUnit(Lanes value) {
+    return select(greaterThan(value, broadcast(0.0f)), _mm256_min_ps(value, broadcast(1.0f)),
+                  broadcast(0.0f));
+}
+
 // power_kernel.h's policy for four doubles a register.
 struct FourDoubles {
     using Real = __m256d;
@@ -294,6 +306,20 @@ void evaluateLightingEightWide(const PreparedLighting& lighting, const Material&
     }
 }
 
+void lightPixelsEightWide(const PreparedLighting& lighting, const Material& material,
+                          const EightVertices& interpolated, EightLitColors* out) {
+    EightVertices vertices = interpolated;
+    const Vec3Lanes normal = normalizeOrKeep(loadLanes(vertices.normalX, vertices.normalY, vertices.normalZ));
+    _mm256_storeu_ps(vertices.normalX, normal.x);
+    _mm256_storeu_ps(vertices.normalY, normal.y);
+    _mm256_storeu_ps(vertices.normalZ, normal.z);
+    evaluateLightingEightWide(lighting, material, vertices, out);
+    for (int c = 0; c < 4; ++c) {
+        _mm256_storeu_ps(out->primary[c], clampToUnit(_mm256_loadu_ps(out->primary[c])));
+        _mm256_storeu_ps(out->secondary[c], clampToUnit(_mm256_loadu_ps(out->secondary[c])));
+    }
+}
+
 #else
 
 bool hasEightWideLighting(const PreparedLighting&) {
@@ -302,6 +328,8 @@ bool hasEightWideLighting(const PreparedLighting&) {
 
 void evaluateLightingEightWide(const PreparedLighting&, const Material&, const EightVertices&,
                                EightLitColors*) {}
+
+void lightPixelsEightWide(const PreparedLighting&, const Material&, const EightVertices&, EightLitColors*) {}
 
 #endif
 

@@ -34,4 +34,10 @@ bool hasEightWideLighting(const PreparedLighting& lighting);
 void evaluateLightingEightWide(const PreparedLighting& lighting, const Material& material,
                                const EightVertices& vertices, EightLitColors* out);
 
+// Per-pixel lighting of eight fragments: `interpolated` holds their eye positions and normals as
+// interpolated; each normal is renormalized as normalize() does (a zero normal stays as it is), the
+// lanes are lit as evaluateLightingEightWide lights them, and the colours clamped to [0, 1] (NaN: 0).
+void lightPixelsEightWide(const PreparedLighting& lighting, const Material& material,
+                          const EightVertices& interpolated, EightLitColors* out);
+
 } // namespace swgl::lighting

@@ -51,36 +51,57 @@ void lightFragment(const void* lighting, const raster::FragmentInput& input, flo
 void lightFragments(const void* lighting, const raster::FragmentInput* input, int count, float (*primary)[4],
                     float (*secondary)[4]) {
     const auto& data = *static_cast<const PerPixelLighting*>(lighting);
-    const bool backFace = count > 0 && input[0].varyings[data.backFaceVarying] > 0.5f;
-    bool oneFace = true;
-    for (int k = 1; k < count; ++k)
-        oneFace = oneFace && (input[k].varyings[data.backFaceVarying] > 0.5f) == backFace;
-    // Eight-wide only where it gives lightFragment's bits: float, no colour material (one material).
+    // The lanes light front faces (with one-sided lighting no fragment is marked as a back face).
+    bool anyBackFace = false;
+    for (int k = 0; k < count; ++k)
+        anyBackFace = anyBackFace || input[k].varyings[data.backFaceVarying] > 0.5f;
     // Eight lanes (their powers in lanes too) cost about as much as two fragments one at a time.
-    constexpr int kFewestForEightWide = 2;
-    if (data.reference || !oneFace || count < kFewestForEightWide || count > kLightingLanes ||
-        !hasEightWideLighting(data.prepared)) {
+    constexpr int kFewestForLanes = 2;
+    if (count < kFewestForLanes || count > raster::kFragmentBatch || anyBackFace || !hasLightingLanes(data)) {
         for (int k = 0; k < count; ++k)
             lightFragment(lighting, input[k], primary[k], secondary[k]);
         return;
     }
-    EightVertices lanes;
-    for (int lane = 0; lane < kLightingLanes; ++lane) {
+    raster::LitLanesInput lanes;
+    for (int lane = 0; lane < raster::kFragmentBatch; ++lane) {
         const float* varyings = input[std::min(lane, count - 1)].varyings;
-        // lightAt's normal: renormalized in float, flipped for a back face.
-        Vec3 normal = normalize(varyingVec3(varyings, data.eyeNormalVarying));
-        if (backFace) normal = normal * -1.0f;
-        const Vec3 eyePos = varyingVec3(varyings, data.eyePositionVarying);
-        lanes.eyeX[lane] = eyePos.x, lanes.eyeY[lane] = eyePos.y, lanes.eyeZ[lane] = eyePos.z;
-        lanes.normalX[lane] = normal.x, lanes.normalY[lane] = normal.y, lanes.normalZ[lane] = normal.z;
+        lanes.eyeX[lane] = varyings[data.eyePositionVarying];
+        lanes.eyeY[lane] = varyings[data.eyePositionVarying + 1];
+        lanes.eyeZ[lane] = varyings[data.eyePositionVarying + 2];
+        lanes.normalX[lane] = varyings[data.eyeNormalVarying];
+        lanes.normalY[lane] = varyings[data.eyeNormalVarying + 1];
+        lanes.normalZ[lane] = varyings[data.eyeNormalVarying + 2];
     }
-    EightLitColors lit;
-    evaluateLightingEightWide(data.prepared, data.material[backFace ? 1 : 0], lanes, &lit);
+    raster::LitLanesOutput lit;
+    lightFragmentLanes(lighting, lanes, &lit);
     for (int k = 0; k < count; ++k) {
         for (int c = 0; c < 4; ++c) {
-            primary[k][c] = clamp01(lit.primary[c][k]);
-            secondary[k][c] = clamp01(lit.secondary[c][k]);
+            primary[k][c] = lit.primary[c][k];
+            secondary[k][c] = lit.secondary[c][k];
         }
+    }
+}
+
+bool hasLightingLanes(const PerPixelLighting& lighting) {
+    static_assert(raster::kFragmentBatch == kLightingLanes);
+    return !lighting.reference && hasEightWideLighting(lighting.prepared);
+}
+
+void lightFragmentLanes(const void* lighting, const raster::LitLanesInput& input,
+                        raster::LitLanesOutput* output) {
+    const auto& data = *static_cast<const PerPixelLighting*>(lighting);
+    EightVertices interpolated;
+    std::copy_n(input.eyeX, kLightingLanes, interpolated.eyeX);
+    std::copy_n(input.eyeY, kLightingLanes, interpolated.eyeY);
+    std::copy_n(input.eyeZ, kLightingLanes, interpolated.eyeZ);
+    std::copy_n(input.normalX, kLightingLanes, interpolated.normalX);
+    std::copy_n(input.normalY, kLightingLanes, interpolated.normalY);
+    std::copy_n(input.normalZ, kLightingLanes, interpolated.normalZ);
+    EightLitColors lit;
+    lightPixelsEightWide(data.prepared, data.material[0], interpolated, &lit);
+    for (int c = 0; c < 4; ++c) {
+        std::copy_n(lit.primary[c], kLightingLanes, output->primary[c]);
+        std::copy_n(lit.secondary[c], kLightingLanes, output->secondary[c]);
     }
 }
 

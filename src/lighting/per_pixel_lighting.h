@@ -25,8 +25,15 @@ struct PerPixelLighting {
 void lightFragment(const void* lighting, const raster::FragmentInput& input, float primary[4],
                    float secondary[4]);
 // A raster::PerPixelLightingBatchFn: lightFragment for several fragments, eight at a time where
-// evaluateLightingEightWide covers the state and the fragments share a face.
+// hasLightingLanes says so.
 void lightFragments(const void* lighting, const raster::FragmentInput* input, int count, float (*primary)[4],
                     float (*secondary)[4]);
+
+// Whether lightFragmentLanes serves this state: evaluateLightingEightWide covers it (one-sided, so
+// every fragment takes the front material and its normal as interpolated), and not the reference mode.
+bool hasLightingLanes(const PerPixelLighting& lighting);
+// A raster::PerPixelLightingLanesFn, where hasLightingLanes: lightFragment's colours, eight lanes at once.
+void lightFragmentLanes(const void* lighting, const raster::LitLanesInput& input,
+                        raster::LitLanesOutput* output);
 
 } // namespace swgl::lighting

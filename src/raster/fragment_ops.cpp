@@ -88,11 +88,14 @@ bool compareDepth(CompareFunc func, uint32_t fragmentDepth, uint32_t storedDepth
 }
 
 bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb) {
+    return !state.shading.enabled && isSimpleAfterShading(state, fb);
+}
+
+bool isSimpleAfterShading(const RasterState& state, const FramebufferView& fb) {
     const bool allChannels =
         state.colorWrite[0] && state.colorWrite[1] && state.colorWrite[2] && state.colorWrite[3];
-    return fb.color && allChannels && !state.shading.enabled && !state.alphaTest &&
-           !(state.stencil.enabled && fb.stencil) && !state.logicOpEnabled && !state.blend.enabled &&
-           !state.polygonStipple;
+    return fb.color && allChannels && !state.alphaTest && !(state.stencil.enabled && fb.stencil) &&
+           !state.logicOpEnabled && !state.blend.enabled && !state.polygonStipple;
 }
 
 bool earlyDepthTest(const RasterState& state, const FramebufferView& fb) {

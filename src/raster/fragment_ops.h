@@ -35,6 +35,9 @@ struct Fragment {
 // stipple). Those fragments take shortcuts (simple_span.h for triangles, line.cpp's for lines) that
 // store exactly what writeFragment() would, without its per-fragment branches.
 bool isSimpleFragmentPath(const RasterState& state, const FramebufferView& fb);
+// The same but for the per-fragment shading, which may be on: after it, the depth test and a plain
+// colour write are all.
+bool isSimpleAfterShading(const RasterState& state, const FramebufferView& fb);
 
 // True when the depth test may run before interpolation and shading: no alpha test and no stencil
 // test, the only earlier stages that can discard a fragment or that depend on the depth result.

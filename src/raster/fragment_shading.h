@@ -27,6 +27,22 @@ constexpr int kFragmentBatch = 8;
 using PerPixelLightingBatchFn = void (*)(const void* lighting, const FragmentInput* input, int count,
                                          float (*primary)[4], float (*secondary)[4]);
 
+// Per-pixel lighting of kFragmentBatch fragments at once, where the lighting reads nothing but their
+// eye-space positions and normals (FragmentShading::lightLanes): those, interpolated (the normals not
+// yet renormalized), one array per coordinate.
+struct LitLanesInput {
+    float eyeX[kFragmentBatch], eyeY[kFragmentBatch], eyeZ[kFragmentBatch];
+    float normalX[kFragmentBatch], normalY[kFragmentBatch], normalZ[kFragmentBatch];
+};
+
+// primary[c][lane] and secondary[c][lane]: what PerPixelLightingFn gives that lane's fragment.
+struct LitLanesOutput {
+    float primary[4][kFragmentBatch], secondary[4][kFragmentBatch];
+};
+
+using PerPixelLightingLanesFn = void (*)(const void* lighting, const LitLanesInput& input,
+                                         LitLanesOutput* output);
+
 enum class FogMode : uint8_t { Linear, Exp, Exp2 };
 
 struct FogParams {
@@ -50,6 +66,10 @@ struct FragmentShading {
     PerPixelLightingFn lightFragment = nullptr;
     PerPixelLightingBatchFn lightFragments = nullptr; // set with lightFragment
     const void* lighting = nullptr;
+    // Also set where the lighting is one-sided, without colour material, and runs in lanes: then the
+    // eye position and normal varyings (xyz each) are all it reads.
+    PerPixelLightingLanesFn lightLanes = nullptr;
+    int eyePositionVarying = -1, eyeNormalVarying = -1;
 
     TextureStage texture; // texture unit 0 (texture.h)
     FogParams fog;

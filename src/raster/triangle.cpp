@@ -3,6 +3,7 @@
 // (plane.h), evaluated at pixel centres; depth linear in window space, varyings perspective-correct
 // through 1/w when asked.
 
+#include "raster/compare.h"
 #include "raster/edge.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
@@ -237,6 +238,96 @@ void shadeLitSpan(const RasterState& state, const FramebufferView& fb, const Tri
     }
 }
 
+// Per-pixel lighting in lanes (FragmentShading::lightLanes) where the fragments need nothing else:
+// no texture, no fog, then the depth test and a plain colour write (isSimpleAfterShading). Pixels that
+// pass the depth test wait with their depth, eight at a time; only their eye positions and normals
+// are interpolated, and the colour sum and the writes store what LitFragmentBatch would.
+class LitLanesBatch {
+  public:
+    LitLanesBatch(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup)
+        : state_(state), fb_(fb), setup_(setup) {}
+    ~LitLanesBatch() { write(); }
+
+    // Queues the fragment where `passes` (without a branch on it: coverage and depth are unpredictable).
+    void addWhere(bool passes, int px, int py, uint32_t depth24) {
+        x_[count_] = px, y_[count_] = py, depth24_[count_] = depth24;
+        count_ += passes ? 1 : 0;
+        if (count_ == kFragmentBatch) write();
+    }
+
+    void write() {
+        if (count_ == 0) return;
+        for (int lane = count_; lane < kFragmentBatch; ++lane) // spare lanes repeat the last fragment
+            x_[lane] = x_[count_ - 1], y_[lane] = y_[count_ - 1];
+        const FragmentShading& shading = state_.shading;
+        LitLanesOutput lit;
+        shading.lightLanes(shading.lighting, interpolated(), &lit);
+        for (int k = 0; k < count_; ++k) {
+            const size_t pixel = size_t(y_[k]) * size_t(fb_.width) + size_t(x_[k]);
+            if (state_.depthTest && fb_.depth && state_.depthWrite)
+                fb_.depth[pixel] = (fb_.depth[pixel] & ~kDepthMax) | depth24_[k];
+            // shadeLitFragment's colour sum, then writeColor's conversion.
+            const float rgba[4] = {lit.primary[0][k] + lit.secondary[0][k],
+                                   lit.primary[1][k] + lit.secondary[1][k],
+                                   lit.primary[2][k] + lit.secondary[2][k], lit.primary[3][k]};
+            uint8_t* color = fb_.color + pixel * 4;
+            for (int c = 0; c < 4; ++c)
+                color[c] = floatToUnorm8(rgba[c]);
+        }
+        count_ = 0;
+    }
+
+  private:
+    // interpolateVaryings' values of the eye position and normal, lane by lane.
+    LitLanesInput interpolated() const {
+        const int eye = state_.shading.eyePositionVarying, normal = state_.shading.eyeNormalVarying;
+        float w[kFragmentBatch];
+        for (int lane = 0; lane < kFragmentBatch; ++lane)
+            w[lane] = setup_.perspective ? 1.0f / setup_.invW.at(x_[lane], y_[lane]) : 1.0f;
+        auto interpolate = [&](int varying, float* out) {
+            const Plane& plane = setup_.varyings[varying];
+            for (int lane = 0; lane < kFragmentBatch; ++lane) {
+                const float value = plane.at(x_[lane], y_[lane]);
+                out[lane] = setup_.perspective ? value * w[lane] : value;
+            }
+        };
+        LitLanesInput input;
+        interpolate(eye, input.eyeX), interpolate(eye + 1, input.eyeY), interpolate(eye + 2, input.eyeZ);
+        interpolate(normal, input.normalX), interpolate(normal + 1, input.normalY);
+        interpolate(normal + 2, input.normalZ);
+        return input;
+    }
+
+    const RasterState& state_;
+    const FramebufferView& fb_;
+    const TriangleSetup& setup_;
+    int x_[kFragmentBatch], y_[kFragmentBatch];
+    uint32_t depth24_[kFragmentBatch];
+    int count_ = 0;
+};
+
+// Whether a smooth triangle's fragments take LitLanesBatch.
+bool isLitLanesPath(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup) {
+    const FragmentShading& shading = state.shading;
+    const int read = setup.varyingCount;
+    return shading.enabled && shading.lightLanes && !shading.texture.enabled && !shading.fog.enabled &&
+           !setup.flat && shading.eyePositionVarying >= 0 && shading.eyePositionVarying + 3 <= read &&
+           shading.eyeNormalVarying >= 0 && shading.eyeNormalVarying + 3 <= read &&
+           isSimpleAfterShading(state, fb);
+}
+
+// shadeLitSpan through `batch`.
+void shadeLitLanesSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup,
+                       int py, int x0, int x1, LitLanesBatch& batch) {
+    const uint32_t* depthRow =
+        (state.depthTest && fb.depth) ? fb.depth + size_t(py) * size_t(fb.width) : nullptr;
+    for (int px = x0; px < x1; ++px) {
+        const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
+        batch.addWhere(!depthRow || compareUnsigned(state.depthFunc, depth24, depthRow[px] & kDepthMax), px,
+                       py, depth24);
+    }
+}
+
 } // namespace
 
 int triangleVaryingCount(const RasterState& state) {
@@ -310,8 +401,12 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         shadeSmallTriangleWide(triangleSpan, small, bounds, rows);
         return;
     }
-    const bool litPerPixel = !simple && state.shading.enabled && state.shading.lightFragments;
-    std::optional<LitFragmentBatch> litFragments; // written out when drawTriangle returns
+    const bool litInLanes = !simple && isLitLanesPath(state, fb, setup);
+    const bool litPerPixel = !simple && !litInLanes && state.shading.enabled && state.shading.lightFragments;
+    // Both written out when drawTriangle returns.
+    std::optional<LitLanesBatch> litLanes;
+    std::optional<LitFragmentBatch> litFragments;
+    if (litInLanes) litLanes.emplace(state, fb, setup);
     if (litPerPixel) litFragments.emplace(state, fb);
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
         int64_t x0 = bounds.x0, x1 = bounds.x1;
@@ -320,6 +415,8 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         if (x0 >= x1) return;
         if (simple)
             shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, int(x0), int(x1));
+        else if (litInLanes)
+            shadeLitLanesSpan(state, fb, setup, py, int(x0), int(x1), *litLanes);
         else if (litPerPixel)
             shadeLitSpan(state, fb, setup, py, int(x0), int(x1), *litFragments);
         else

@@ -171,5 +171,57 @@ TEST(EightWideLighting, FragmentBatchesMatchOneFragmentAtATime) {
     }
 }
 
+// The rasterizer's lanes (lightFragmentLanes: interpolated eye positions and normals, no varyings)
+// against lightFragment on the same fragments, bit for bit, wherever hasLightingLanes holds; the
+// normals as interpolated: shorter than unit length, now and then zero, tiny (squares that underflow)
+// or NaN.
+TEST(EightWideLighting, PixelLanesMatchOneFragmentAtATime) {
+    SceneGenerator generator(1214);
+    constexpr int kColor = 0, kEyePosition = 4, kEyeNormal = 8, kBackFace = 11, kVaryings = 12;
+    int scenesInLanes = 0;
+    for (int sceneIndex = 0; sceneIndex < 200; ++sceneIndex) {
+        LightingScene scene = generator.scene();
+        scene.colorMaterial = false;
+        lighting::PerPixelLighting data;
+        data.prepared = prepare(scene);
+        data.material[0] = scene.material[0];
+        data.material[1] = scene.material[1];
+        data.colorVarying = kColor;
+        data.eyePositionVarying = kEyePosition;
+        data.eyeNormalVarying = kEyeNormal;
+        data.backFaceVarying = kBackFace;
+        if (!lighting::hasLightingLanes(data)) continue;
+        ++scenesInLanes;
+        raster::LitLanesInput lanes;
+        float varyings[raster::kFragmentBatch][kVaryings];
+        for (int lane = 0; lane < raster::kFragmentBatch; ++lane) {
+            const TestVertex vertex = randomVertex(generator, scene);
+            Vec3 normal = vertex.normal * generator.uniform(0.2f, 1.0f);
+            if (generator.uniform(0, 16) < 1) normal = normal * 1.0e-25f;
+            const float values[kVaryings] = {
+                0,        0,        0,        0, vertex.eyePos.x, vertex.eyePos.y, vertex.eyePos.z, 0,
+                normal.x, normal.y, normal.z, 0};
+            std::memcpy(varyings[lane], values, sizeof(values));
+            lanes.eyeX[lane] = vertex.eyePos.x, lanes.eyeY[lane] = vertex.eyePos.y;
+            lanes.eyeZ[lane] = vertex.eyePos.z;
+            lanes.normalX[lane] = normal.x, lanes.normalY[lane] = normal.y, lanes.normalZ[lane] = normal.z;
+        }
+        raster::LitLanesOutput lit;
+        lighting::lightFragmentLanes(&data, lanes, &lit);
+        for (int lane = 0; lane < raster::kFragmentBatch; ++lane) {
+            float expectedPrimary[4], expectedSecondary[4];
+            lighting::lightFragment(&data, {lane, 0, varyings[lane]}, expectedPrimary, expectedSecondary);
+            for (int c = 0; c < 4; ++c) {
+                ASSERT_EQ(bitsOf(lit.primary[c][lane]), bitsOf(expectedPrimary[c]))
+                    << "scene " << sceneIndex << " lane " << lane;
+                ASSERT_EQ(bitsOf(lit.secondary[c][lane]), bitsOf(expectedSecondary[c]))
+                    << "scene " << sceneIndex << " lane " << lane;
+            }
+        }
+    }
+    if (scenesInLanes == 0) GTEST_SKIP() << "no AVX2 here";
+    EXPECT_GT(scenesInLanes, 50);
+}
+
 } // namespace
 } // namespace swgl::lighting_test
