@@ -7,6 +7,7 @@ add_library(swgl_raster STATIC
   line.cpp
   line_avx2.cpp
   line_quad.cpp
+  lit_lanes_batch.cpp
   parallel_raster.cpp
   pixel_rect.cpp
   point.cpp

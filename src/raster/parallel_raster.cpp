@@ -1,6 +1,7 @@
 #include "raster/parallel_raster.h"
 
 #include "raster/line_target.h"
+#include "raster/lit_lanes_batch.h"
 #include "raster/simple_span.h"
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <system_error>
 #include <type_traits>
 
@@ -85,6 +87,7 @@ struct TriangleQueue::Target {
     int floatsPerVertex = 4; // x, y, z, 1/w, the varyings the rasterizer reads, padding to a multiple of 4
     bool flat = false;       // a fourth vertex, the provoking one, follows each triangle
     SimpleTriangleTarget simple; // its triangles' fast path, when usable
+    bool litLanes = false;       // usesLitLanes: its triangles may share a LitLanesBatch
     LineTarget line;             // what its state decides for every line
 };
 
@@ -327,6 +330,7 @@ TriangleQueue::Chunk& TriangleQueue::chunkForNextTriangle() {
     target.floatsPerVertex = 4 + (triangleVaryingCount(target.state) + 3) / 4 * 4;
     target.flat = target.state.flatShading;
     target.simple = simpleTriangleTargetOf(target.state, target.fb);
+    target.litLanes = usesLitLanes(target.state, target.fb);
     target.line = lineTargetOf(target.state, target.fb);
     targetCopied_ = true;
     return chunk;
@@ -513,12 +517,26 @@ void TriangleQueue::finish() {
 void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
     const RowSubset rows{group, groupCount_, bandShift_};
     const uint64_t groupBit = uint64_t(1) << group;
+    // Shared by the per-pixel lit triangles of one target in a row; flushed before anything else draws.
+    std::optional<LitLanesBatch> litLanes;
+    const Target* litLanesTarget = nullptr;
     for (size_t i = 0; i < chunk.itemCount; ++i) {
         const Chunk::Item& item = chunk.items[i];
         if (!(item.groups & groupBit)) continue;
         const uint32_t kind = item.target & Chunk::kKindBits;
         const Target& target = chunk.targets[item.target & Chunk::kTargetBits];
-        if (kind == Chunk::kClearItem) {
+        const bool litTriangle = kind == Chunk::kTriangleItem && target.litLanes;
+        if (litLanesTarget && (!litTriangle || litLanesTarget != &target)) {
+            litLanes.reset(); // written out
+            litLanesTarget = nullptr;
+        }
+        if (litTriangle) {
+            if (!litLanesTarget) {
+                litLanes.emplace(target.state, target.fb);
+                litLanesTarget = &target;
+            }
+            drawItem(chunk, i, rows, &*litLanes);
+        } else if (kind == Chunk::kClearItem) {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
         } else if (kind == Chunk::kTriangleItem && target.simple.usable) {
             i = drawSimpleTriangles(chunk, i, groupBit, rows);
@@ -586,7 +604,8 @@ size_t TriangleQueue::drawSolidLineItems(const Chunk& chunk, size_t first, uint6
     return itemIndex[count - 1];
 }
 
-void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const {
+void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows,
+                             LitLanesBatch* litLanes) const {
     const Chunk::Item& item = chunk.items[itemIndex];
     const Target& target = chunk.targets[item.target & Chunk::kTargetBits];
     const uint32_t kind = item.target & Chunk::kKindBits;
@@ -602,7 +621,7 @@ void TriangleQueue::drawItem(const Chunk& chunk, size_t itemIndex, const RowSubs
         for (int k = 0; k < (target.flat ? 4 : 3); ++k)
             readVertex(chunk.vertexFloats.get() + record.firstFloat[k], target.floatsPerVertex, &corners[k]);
         const RasterVertex& provoking = target.flat ? corners[3] : corners[0];
-        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows);
+        drawTriangle(target.state, target.fb, corners[0], corners[1], corners[2], provoking, rows, litLanes);
     }
 }
 

@@ -181,8 +181,10 @@ class TriangleQueue {
     // their quads set up together; returns the index of the last item it drew.
     size_t drawSolidLineItems(const Chunk& chunk, size_t first, uint64_t groupBit,
                               const RowSubset& rows) const;
-    // Item `itemIndex` of `chunk`, any kind but a clear, on its own.
-    void drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows) const;
+    // Item `itemIndex` of `chunk`, any kind but a clear, on its own; a per-pixel lit triangle's
+    // fragments go to litLanes when given (drawTriangle).
+    void drawItem(const Chunk& chunk, size_t itemIndex, const RowSubset& rows,
+                  LitLanesBatch* litLanes = nullptr) const;
     // With the lock held: draws one chunk for one group if any group has one waiting and is idle
     // (`preferredGroup` first, updated to the group drawn). Returns false when there was nothing.
     bool drawWaitingChunk(std::unique_lock<std::mutex>& lock, int& preferredGroup);

@@ -203,11 +203,15 @@ struct RowSubset {
 // nothing is drawn).
 int triangleVaryingCount(const RasterState& state);
 
+class LitLanesBatch;
+
 // Fills the triangle with GL's rules (see triangle.cpp for the sub-pixel grid and tie rule).
-// `provoking` supplies the varyings when state.flatShading is set.
+// `provoking` supplies the varyings when state.flatShading is set. Where usesLitLanes(state, fb)
+// (lit_lanes_batch.h) the fragments go to `litLanes` when given (the caller flushes it), else to a
+// batch of the triangle's own.
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
-                  const RowSubset& rows = {});
+                  const RowSubset& rows = {}, LitLanesBatch* litLanes = nullptr);
 
 // A line of state.lineWidth (line.cpp) and a point of state.pointSize (point.cpp), writing only the
 // rows of `rows`.

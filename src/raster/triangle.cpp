@@ -7,6 +7,7 @@
 #include "raster/edge.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
+#include "raster/lit_lanes_batch.h"
 #include "raster/plane.h"
 #include "raster/polygon_offset.h"
 #include "raster/raster.h"
@@ -238,93 +239,24 @@ void shadeLitSpan(const RasterState& state, const FramebufferView& fb, const Tri
     }
 }
 
-// Per-pixel lighting in lanes (FragmentShading::lightLanes) where the fragments need nothing else:
-// no texture, no fog, then the depth test and a plain colour write (isSimpleAfterShading). Pixels that
-// pass the depth test wait with their depth, eight at a time; only their eye positions and normals
-// are interpolated, and the colour sum and the writes store what LitFragmentBatch would.
-class LitLanesBatch {
-  public:
-    LitLanesBatch(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup)
-        : state_(state), fb_(fb), setup_(setup) {}
-    ~LitLanesBatch() { write(); }
-
-    // Queues the fragment where `passes` (without a branch on it: coverage and depth are unpredictable).
-    void addWhere(bool passes, int px, int py, uint32_t depth24) {
-        x_[count_] = px, y_[count_] = py, depth24_[count_] = depth24;
-        count_ += passes ? 1 : 0;
-        if (count_ == kFragmentBatch) write();
-    }
-
-    void write() {
-        if (count_ == 0) return;
-        for (int lane = count_; lane < kFragmentBatch; ++lane) // spare lanes repeat the last fragment
-            x_[lane] = x_[count_ - 1], y_[lane] = y_[count_ - 1];
-        const FragmentShading& shading = state_.shading;
-        LitLanesOutput lit;
-        shading.lightLanes(shading.lighting, interpolated(), &lit);
-        for (int k = 0; k < count_; ++k) {
-            const size_t pixel = size_t(y_[k]) * size_t(fb_.width) + size_t(x_[k]);
-            if (state_.depthTest && fb_.depth && state_.depthWrite)
-                fb_.depth[pixel] = (fb_.depth[pixel] & ~kDepthMax) | depth24_[k];
-            // shadeLitFragment's colour sum, then writeColor's conversion.
-            const float rgba[4] = {lit.primary[0][k] + lit.secondary[0][k],
-                                   lit.primary[1][k] + lit.secondary[1][k],
-                                   lit.primary[2][k] + lit.secondary[2][k], lit.primary[3][k]};
-            uint8_t* color = fb_.color + pixel * 4;
-            for (int c = 0; c < 4; ++c)
-                color[c] = floatToUnorm8(rgba[c]);
-        }
-        count_ = 0;
-    }
-
-  private:
-    // interpolateVaryings' values of the eye position and normal, lane by lane.
-    LitLanesInput interpolated() const {
-        const int eye = state_.shading.eyePositionVarying, normal = state_.shading.eyeNormalVarying;
-        float w[kFragmentBatch];
-        for (int lane = 0; lane < kFragmentBatch; ++lane)
-            w[lane] = setup_.perspective ? 1.0f / setup_.invW.at(x_[lane], y_[lane]) : 1.0f;
-        auto interpolate = [&](int varying, float* out) {
-            const Plane& plane = setup_.varyings[varying];
-            for (int lane = 0; lane < kFragmentBatch; ++lane) {
-                const float value = plane.at(x_[lane], y_[lane]);
-                out[lane] = setup_.perspective ? value * w[lane] : value;
-            }
-        };
-        LitLanesInput input;
-        interpolate(eye, input.eyeX), interpolate(eye + 1, input.eyeY), interpolate(eye + 2, input.eyeZ);
-        interpolate(normal, input.normalX), interpolate(normal + 1, input.normalY);
-        interpolate(normal + 2, input.normalZ);
-        return input;
-    }
-
-    const RasterState& state_;
-    const FramebufferView& fb_;
-    const TriangleSetup& setup_;
-    int x_[kFragmentBatch], y_[kFragmentBatch];
-    uint32_t depth24_[kFragmentBatch];
-    int count_ = 0;
-};
-
-// Whether a smooth triangle's fragments take LitLanesBatch.
-bool isLitLanesPath(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup) {
-    const FragmentShading& shading = state.shading;
-    const int read = setup.varyingCount;
-    return shading.enabled && shading.lightLanes && !shading.texture.enabled && !shading.fog.enabled &&
-           !setup.flat && shading.eyePositionVarying >= 0 && shading.eyePositionVarying + 3 <= read &&
-           shading.eyeNormalVarying >= 0 && shading.eyeNormalVarying + 3 <= read &&
-           isSimpleAfterShading(state, fb);
-}
-
-// shadeLitSpan through `batch`.
+// shadeLitSpan through a LitLanesBatch: interpolateVaryings' values of the eye position and normal alone.
 void shadeLitLanesSpan(const RasterState& state, const FramebufferView& fb, const TriangleSetup& setup,
                        int py, int x0, int x1, LitLanesBatch& batch) {
     const uint32_t* depthRow =
         (state.depthTest && fb.depth) ? fb.depth + size_t(py) * size_t(fb.width) : nullptr;
+    const Plane* eyePlanes = &setup.varyings[state.shading.eyePositionVarying];
+    const Plane* normalPlanes = &setup.varyings[state.shading.eyeNormalVarying];
     for (int px = x0; px < x1; ++px) {
         const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
-        batch.addWhere(!depthRow || compareUnsigned(state.depthFunc, depth24, depthRow[px] & kDepthMax), px,
-                       py, depth24);
+        if (depthRow && !compareUnsigned(state.depthFunc, depth24, depthRow[px] & kDepthMax)) continue;
+        const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
+        float eyePosition[3], normal[3];
+        for (int i = 0; i < 3; ++i) {
+            const float eyeValue = eyePlanes[i].at(px, py), normalValue = normalPlanes[i].at(px, py);
+            eyePosition[i] = setup.perspective ? eyeValue * w : eyeValue;
+            normal[i] = setup.perspective ? normalValue * w : normalValue;
+        }
+        batch.add(px, py, depth24, eyePosition, normal);
     }
 }
 
@@ -361,7 +293,7 @@ SimpleTriangleTarget simpleTriangleTargetOf(const RasterState& state, const Fram
 
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
-                  const RowSubset& rows) {
+                  const RowSubset& rows, LitLanesBatch* litLanes) {
     SnappedPoint p[3];
     if (!snapPoint(v0.x, v0.y, &p[0]) || !snapPoint(v1.x, v1.y, &p[1]) || !snapPoint(v2.x, v2.y, &p[2])) {
         return;
@@ -401,12 +333,12 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         shadeSmallTriangleWide(triangleSpan, small, bounds, rows);
         return;
     }
-    const bool litInLanes = !simple && isLitLanesPath(state, fb, setup);
+    const bool litInLanes = !simple && usesLitLanes(state, fb);
     const bool litPerPixel = !simple && !litInLanes && state.shading.enabled && state.shading.lightFragments;
-    // Both written out when drawTriangle returns.
-    std::optional<LitLanesBatch> litLanes;
+    // Written out when drawTriangle returns, but for the caller's litLanes.
+    std::optional<LitLanesBatch> ownLitLanes;
     std::optional<LitFragmentBatch> litFragments;
-    if (litInLanes) litLanes.emplace(state, fb, setup);
+    if (litInLanes && !litLanes) litLanes = &ownLitLanes.emplace(state, fb);
     if (litPerPixel) litFragments.emplace(state, fb);
     rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
         int64_t x0 = bounds.x0, x1 = bounds.x1;

@@ -250,5 +250,90 @@ TEST(QueuedDrawing, RandomStateChangesGiveTheSameBytesQueuedOrNotOnOneOrThreeThr
     EXPECT_GT(drawnPixels, int(oneThread.size() / 4 / 2));
 }
 
+// Per-pixel lit triangles of one draw call share batches of eight fragments across triangles
+// (raster::LitLanesBatch: depth written as fragments pass, colours later, in order). Random overlapping
+// GL_PHONG_WIN triangles in perspective under several depth states, with unlit quads drawn among
+// them, must give the same bytes as the one-fragment-at-a-time path, which blending with (GL_ONE,
+// GL_ZERO) takes without changing a value.
+std::vector<uint8_t> drawPhongTriangles(bool blendOneZero) {
+    setenv("SWGL_THREADS", "3", 1);
+    constexpr int kSide = 96;
+    std::vector<uint8_t> pixels(kSide * kSide * 4);
+    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    EXPECT_TRUE(OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, kSide, kSide));
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glClearColor(0.1f, 0.2f, 0.3f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (blendOneZero) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ZERO);
+    }
+    glShadeModel(GL_PHONG_WIN);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    const float pointLight[4] = {0.5f, 1, 0, 1}, spotDirection[3] = {0, 0, -1}, shininess = 20;
+    const float specular[4] = {1, 1, 1, 1}, diffuse[4] = {0.8f, 0.5f, 0.3f, 0.7f};
+    glLightfv(GL_LIGHT1, GL_POSITION, pointLight);
+    glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, spotDirection);
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 60);
+    glLightfv(GL_LIGHT1, GL_SPECULAR, specular);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+    glMaterialf(GL_FRONT, GL_SHININESS, shininess);
+    std::mt19937 random(4321);
+    auto uniform = [&](float low, float high) {
+        return std::uniform_real_distribution<float>(low, high)(random);
+    };
+    const GLenum depthFuncs[] = {GL_LESS, GL_LEQUAL, GL_ALWAYS, GL_GREATER};
+    for (int draw = 0; draw < 40; ++draw) {
+        glEnable(GL_LIGHTING);
+        const bool depthTest = draw % 5 != 4;
+        if (depthTest) {
+            glEnable(GL_DEPTH_TEST);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+        }
+        glDepthFunc(depthFuncs[(draw / 5) % 4]);
+        glDepthMask(draw % 3 != 2);
+        // Tiny triangles piled on one spot (a few pixels each: a batch holds fragments of several
+        // of them on the same pixels), and a large one now and then.
+        const float centreX = uniform(-1, 1), centreY = uniform(-1, 1);
+        glBegin(GL_TRIANGLES);
+        for (int triangle = 0; triangle < 60; ++triangle) {
+            const float reach = triangle % 20 == 19 ? 2.0f : 0.3f;
+            for (int vertex = 0; vertex < 3; ++vertex) {
+                const float z = uniform(-4.5f, -3.5f);
+                glNormal3f(uniform(-1, 1), uniform(-1, 1), uniform(0.2f, 1));
+                glVertex3f(centreX + uniform(-reach, reach), centreY + uniform(-reach, reach), z);
+            }
+        }
+        glEnd();
+        // An unlit quad over the same spot, drawn after the lit triangles queued before it.
+        glDisable(GL_LIGHTING);
+        glColor3f(uniform(0, 1), uniform(0, 1), uniform(0, 1));
+        const float z = uniform(-4.5f, -3.5f);
+        glBegin(GL_QUADS);
+        glVertex3f(centreX - 0.2f, centreY - 0.2f, z), glVertex3f(centreX + 0.2f, centreY - 0.2f, z);
+        glVertex3f(centreX + 0.2f, centreY + 0.2f, z), glVertex3f(centreX - 0.2f, centreY + 0.2f, z);
+        glEnd();
+    }
+    glFinish();
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context);
+    unsetenv("SWGL_THREADS");
+    return pixels;
+}
+
+TEST(QueuedDrawing, PerPixelLitTrianglesInLanesGiveTheBytesOfOneFragmentAtATime) {
+    const std::vector<uint8_t> lanes = drawPhongTriangles(false);
+    EXPECT_EQ(lanes, drawPhongTriangles(true));
+    int drawnPixels = 0; // not the clear colour (26, 51, 77)
+    for (size_t i = 0; i < lanes.size(); i += 4)
+        drawnPixels += lanes[i] != 26 || lanes[i + 1] != 51 || lanes[i + 2] != 77;
+    EXPECT_GT(drawnPixels, int(lanes.size() / 4 / 4));
+}
+
 } // namespace
 } // namespace swgl::test
