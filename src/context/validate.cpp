@@ -141,12 +141,15 @@ int rasterVaryingCount(bool perPixel, bool colorSum, bool fog, bool texture) {
 
 // The groups of four varyings (pipeline.h's layout) below rasterVaryingCount that no fragment stage
 // reads: the back-face colours always (facing copied the chosen ones into the front slots), and each
-// stage's inputs when the stage is off. Per-pixel lighting makes its own secondary colour.
-uint32_t unreadVaryingGroups(bool perPixel, bool colorSum, bool fog, bool texture) {
-    static_assert(geometry::kTexCoordVarying == 4 && geometry::kSecondaryColorVarying == 8 &&
-                  geometry::kFogDistanceVarying == 12 && geometry::kBackColorVarying == 13 &&
-                  geometry::kEyePositionVarying == 21 && geometry::kEyeNormalVarying == 24);
+// stage's inputs when the stage is off. Per-pixel lighting makes its own colours: it reads the
+// vertex colour only for colour material.
+uint32_t unreadVaryingGroups(bool perPixel, bool colorMaterial, bool colorSum, bool fog, bool texture) {
+    static_assert(geometry::kColorVarying == 0 && geometry::kTexCoordVarying == 4 &&
+                  geometry::kSecondaryColorVarying == 8 && geometry::kFogDistanceVarying == 12 &&
+                  geometry::kBackColorVarying == 13 && geometry::kEyePositionVarying == 21 &&
+                  geometry::kEyeNormalVarying == 24);
     uint32_t unread = 1u << 4; // varyings 16..19: back colours
+    if (perPixel && !colorMaterial) unread |= 1u << 0;
     if (!texture) unread |= 1u << 1;
     if (!colorSum || perPixel) unread |= 1u << 2;
     if (!fog) unread |= 1u << 3; // 12 fog distance, 13..15 back colour
@@ -190,8 +193,8 @@ void deriveShading(const Context& ctx, geometry::PipelineState& pipeline) {
         (twoSide || perPixel) ? geometry::kVaryingCount : geometry::kRasterVaryingCount;
     pipeline.raster.numVaryings =
         rasterVaryingCount(perPixel, colorSum, fogPerFragment, shading.texture.enabled);
-    pipeline.raster.unreadVaryingGroups =
-        unreadVaryingGroups(perPixel, colorSum, fogPerFragment, shading.texture.enabled);
+    pipeline.raster.unreadVaryingGroups = unreadVaryingGroups(
+        perPixel, lighting.prepared.colorMaterial, colorSum, fogPerFragment, shading.texture.enabled);
 }
 
 } // namespace

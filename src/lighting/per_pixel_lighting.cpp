@@ -36,8 +36,10 @@ void lightFragment(const void* lighting, const raster::FragmentInput& input, flo
     const bool backFace = varyings[data.backFaceVarying] > 0.5f;
     const Vec3 normal = varyingVec3(varyings, data.eyeNormalVarying);
     const Vec3 eyePos = varyingVec3(varyings, data.eyePositionVarying);
-    const Vec4 vertexColor{varyings[data.colorVarying], varyings[data.colorVarying + 1],
-                           varyings[data.colorVarying + 2], varyings[data.colorVarying + 3]};
+    // Without colour material the rasterizer does not interpolate the vertex colour (nothing reads it).
+    const float* color = varyings + data.colorVarying;
+    const Vec4 vertexColor =
+        data.prepared.colorMaterial ? Vec4{color[0], color[1], color[2], color[3]} : Vec4{0, 0, 0, 0};
     const Material material =
         effectiveMaterial(data.prepared, data.material[backFace ? 1 : 0], backFace, vertexColor);
     const LitColor lit = data.reference ? lightAt(data.referencePrepared, material, eyePos, normal, backFace)
