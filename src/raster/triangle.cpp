@@ -18,7 +18,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
 
 namespace swgl::raster {
 
@@ -333,27 +332,38 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         shadeSmallTriangleWide(triangleSpan, small, bounds, rows);
         return;
     }
-    const bool litInLanes = !simple && usesLitLanes(state, fb);
-    const bool litPerPixel = !simple && !litInLanes && state.shading.enabled && state.shading.lightFragments;
-    // Written out when drawTriangle returns, but for the caller's litLanes.
-    std::optional<LitLanesBatch> ownLitLanes;
-    std::optional<LitFragmentBatch> litFragments;
-    if (litInLanes && !litLanes) litLanes = &ownLitLanes.emplace(state, fb);
-    if (litPerPixel) litFragments.emplace(state, fb);
-    rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
-        int64_t x0 = bounds.x0, x1 = bounds.x1;
-        for (const EdgeFunction& edge : edges)
-            clipSpanToEdge(edge.atRow(py), edge.stepX, &x0, &x1);
-        if (x0 >= x1) return;
-        if (simple)
-            shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, int(x0), int(x1));
-        else if (litInLanes)
-            shadeLitLanesSpan(state, fb, setup, py, int(x0), int(x1), *litLanes);
-        else if (litPerPixel)
-            shadeLitSpan(state, fb, setup, py, int(x0), int(x1), *litFragments);
-        else
-            shadeSpan(state, fb, setup, py, int(x0), int(x1));
-    });
+    // Each row's span of covered pixels, to `shade(py, x0, x1)`.
+    const auto forEachSpan = [&](const auto& shade) {
+        rows.forEachOwnedRow(bounds.y0, bounds.y1, [&](int py) {
+            int64_t x0 = bounds.x0, x1 = bounds.x1;
+            for (const EdgeFunction& edge : edges)
+                clipSpanToEdge(edge.atRow(py), edge.stepX, &x0, &x1);
+            if (x0 < x1) shade(py, int(x0), int(x1));
+        });
+    };
+    // Each batch lives in its own branch: an empty std::optional of one was zeroed (a kilobyte of
+    // stores) on every triangle of the generic path.
+    if (simple) {
+        forEachSpan([&](int py, int x0, int x1) {
+            shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, x0, x1);
+        });
+    } else if (usesLitLanes(state, fb)) {
+        const auto shadeInto = [&](LitLanesBatch& batch) {
+            forEachSpan(
+                [&](int py, int x0, int x1) { shadeLitLanesSpan(state, fb, setup, py, x0, x1, batch); });
+        };
+        if (litLanes) {
+            shadeInto(*litLanes); // the caller writes it out
+        } else {
+            LitLanesBatch ownBatch(state, fb); // written out when drawTriangle returns
+            shadeInto(ownBatch);
+        }
+    } else if (state.shading.enabled && state.shading.lightFragments) {
+        LitFragmentBatch batch(state, fb); // written out when drawTriangle returns
+        forEachSpan([&](int py, int x0, int x1) { shadeLitSpan(state, fb, setup, py, x0, x1, batch); });
+    } else {
+        forEachSpan([&](int py, int x0, int x1) { shadeSpan(state, fb, setup, py, x0, x1); });
+    }
 }
 
 } // namespace swgl::raster
