@@ -1,5 +1,7 @@
 #include "raster/texture.h"
 
+#include "raster/fixed_point.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,11 +23,19 @@ struct Texel {
     float rgba[4];
 };
 
+// i modulo size in [0, size): a mask for the usual power-of-two sizes (two's complement gives the same
+// for negative i), else one division.
+int repeatIndex(int i, int size) {
+    if ((size & (size - 1)) == 0) return i & (size - 1);
+    const int remainder = i % size;
+    return remainder < 0 ? remainder + size : remainder;
+}
+
 // Integer coordinate i in [0, size) after the wrap, or -1 for "use the border colour".
 int wrapIndex(int i, int size, TextureWrap wrap) {
     switch (wrap) {
     case TextureWrap::Repeat:
-        return ((i % size) + size) % size;
+        return repeatIndex(i, size);
     case TextureWrap::ClampToBorder:
         return i < 0 || i >= size ? -1 : i;
     case TextureWrap::Clamp: // CLAMP's texels outside the image are border texels (section 3.8.8)
@@ -59,6 +69,16 @@ const uint8_t* texelBytes(const TextureView& view, int i, int j) {
     return view.texels + (static_cast<size_t>(j) * view.width + i) * 4;
 }
 
+// k / 255.0f for every byte k, looked up: the same floats without a division a channel.
+struct UnormToFloat {
+    float value[256];
+    constexpr UnormToFloat() : value() {
+        for (int k = 0; k < 256; ++k)
+            value[k] = float(k) / 255.0f;
+    }
+};
+constexpr UnormToFloat kUnormToFloat;
+
 Texel fetch(const TextureView& view, int i, int j) {
     Texel texel;
     if (i < 0 || j < 0) {
@@ -67,7 +87,7 @@ Texel fetch(const TextureView& view, int i, int j) {
     }
     const uint8_t* bytes = texelBytes(view, i, j);
     for (int c = 0; c < 4; ++c)
-        texel.rgba[c] = bytes[c] / 255.0f;
+        texel.rgba[c] = kUnormToFloat.value[bytes[c]];
     return texel;
 }
 
@@ -106,8 +126,9 @@ int lerp8(int a, int b, int weight) {
 }
 
 Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
-    const int u = static_cast<int>(std::nearbyint(limitScaled(s * view.width) * 256.0f)) - 128;
-    const int v = static_cast<int>(std::nearbyint(limitScaled(t * view.height) * 256.0f)) - 128;
+    // Within 2^28 after limitScaled: the conversion rounds to nearest even, as nearbyint does.
+    const int u = roundToNearestEven(limitScaled(s * view.width) * 256.0f) - 128;
+    const int v = roundToNearestEven(limitScaled(t * view.height) * 256.0f) - 128;
     const int weightS = u & 255, weightT = v & 255;
     const int i0 = wrapIndex(u >> 8, view.width, view.wrapS),
               i1 = wrapIndex((u >> 8) + 1, view.width, view.wrapS);
@@ -118,7 +139,7 @@ Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
     Texel texel;
     for (int k = 0; k < 4; ++k) {
         const int bottom = lerp8(a[k], b[k], weightS), top = lerp8(c[k], d[k], weightS);
-        texel.rgba[k] = lerp8(bottom, top, weightT) / 255.0f;
+        texel.rgba[k] = kUnormToFloat.value[lerp8(bottom, top, weightT)];
     }
     return texel;
 }
