@@ -45,7 +45,10 @@ bool checkTargetAndLevel(Context& ctx, GLenum target, GLint level) {
     return true;
 }
 
-TextureObject& boundTexture(Context& ctx) {
+// The bound 2D texture, about to be changed: queued triangles read texels in place (the queue copies
+// all else they read), so those drawn before the change are finished first.
+TextureObject& boundTextureToChange(Context& ctx) {
+    finishQueuedDrawing(ctx);
     return ctx.textures.bind(ctx.texture.binding2D);
 }
 
@@ -148,7 +151,7 @@ void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, 
     const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border) || !checkSourceFormat(ctx, format, type)) return;
-    TextureImage& image = boundTexture(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx).levels[level];
     image.width = width;
     image.height = height;
     image.internalFormat = static_cast<GLenum>(internalFormat);
@@ -161,7 +164,7 @@ void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, 
 void texSubImage2D(Context& ctx, GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
                    GLenum format, GLenum type, const Texels& rgba) {
     if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
-    TextureImage& image = boundTexture(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx).levels[level];
     if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
     const bool inside = x >= 0 && y >= 0 && width >= 0 && height >= 0 && width <= image.width - x &&
                         height <= image.height - y;
@@ -196,7 +199,7 @@ void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFor
     const raster::TextureBaseFormat* base = findBaseFormat(internalFormat);
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border)) return;
-    TextureImage& image = boundTexture(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx).levels[level];
     image.width = width;
     image.height = height;
     image.internalFormat = internalFormat;
@@ -210,7 +213,7 @@ void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFor
 void copyTexSubImage2D(Context& ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
                        GLsizei width, GLsizei height) {
     if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
-    TextureImage& image = boundTexture(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx).levels[level];
     if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
     const bool inside = xoffset >= 0 && yoffset >= 0 && width >= 0 && height >= 0 &&
                         width <= image.width - xoffset && height <= image.height - yoffset;
@@ -237,6 +240,7 @@ void glDeleteTextures(GLsizei n, const GLuint* textures) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         if (n < 0) return setError(ctx, GL_INVALID_VALUE);
+        finishQueuedDrawing(ctx); // queued triangles may read the texels of the textures deleted
         for (GLsizei i = 0; textures && i < n; ++i) {
             // Deleting the bound texture binds 0 in its place (GL 1.5 section 3.8.12).
             if (textures[i] == ctx.texture.binding2D) ctx.texture.binding2D = 0;

@@ -292,9 +292,6 @@ class PrimitiveSink {
         triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
     }
 
-    // Puts everything queued into the framebuffer (textured draws: the queue does not copy textures).
-    void flushTriangles() { triangles_.finish(); }
-
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
         triangles_.addPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
@@ -572,8 +569,6 @@ void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
         assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
     }
-    // The queue copies everything its triangles read except textures, which may change after this.
-    if (state.raster.shading.texture.enabled) sink.flushTriangles();
 }
 
 } // namespace swgl::geometry

@@ -81,9 +81,10 @@ constexpr int kOutlineEdgeOrder[3] = {2, 0, 1};
 //
 // Everything a queued triangle needs is copied into the queue: its vertices (only the varyings the
 // rasterizer reads), its RasterState and FramebufferView, and the block the state's per-pixel
-// lighting function reads. Textures are not copied: the caller finishes a textured draw before
-// returning. The framebuffer's storage must stay until finish(), which whoever reads or writes the
-// framebuffer other than through the queue calls first.
+// lighting function reads. Textures are not copied: their texels, like the framebuffer's storage, must
+// stay as they are until finish(), which whoever changes or frees a texture (glTexImage2D and the
+// like, glDeleteTextures) or reads or writes the framebuffer other than through the queue calls
+// first.
 class TriangleQueue {
   public:
     TriangleQueue();

@@ -141,6 +141,39 @@ TEST_F(QueuedDrawingTest, TextureChangedAfterADrawLeavesThatDraw) {
     glDeleteTextures(1, &texture);
 }
 
+// Queued triangles read their texels in place: a texture given new storage (glTexImage2D of another
+// size) or deleted after a draw, its memory reused by a new texture, does not reach that draw's pixels.
+TEST_F(QueuedDrawingTest, TextureReplacedOrDeletedAfterADrawLeavesThatDraw) {
+    const auto makeTexture = [](int side, const uint8_t rgba[4]) {
+        std::vector<uint8_t> texels(size_t(side) * side * 4);
+        for (size_t i = 0; i < texels.size(); ++i)
+            texels[i] = rgba[i % 4];
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, side, side, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    };
+    const uint8_t red[4] = {255, 0, 0, 255}, green[4] = {0, 255, 0, 255}, blue[4] = {0, 0, 255, 255};
+    GLuint first = 0;
+    glGenTextures(1, &first);
+    glBindTexture(GL_TEXTURE_2D, first);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    makeTexture(64, red);
+    glEnable(GL_TEXTURE_2D);
+    glColor3f(1, 1, 1);
+    fillRect(0, 0, kSize / 4, kSize);
+    makeTexture(2, green); // new storage
+    fillRect(kSize / 4, 0, kSize / 2, kSize);
+    glDeleteTextures(1, &first);
+    GLuint second = 0;
+    glGenTextures(1, &second);
+    glBindTexture(GL_TEXTURE_2D, second);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    makeTexture(64, blue);
+    fillRect(kSize / 2, 0, kSize, kSize);
+    EXPECT_EQ(pixelAt(5, 30), (std::array<uint8_t, 4>{255, 0, 0, 255}));
+    EXPECT_EQ(pixelAt(20, 30), (std::array<uint8_t, 4>{0, 255, 0, 255}));
+    EXPECT_EQ(pixelAt(50, 30), (std::array<uint8_t, 4>{0, 0, 255, 255}));
+    glDeleteTextures(1, &second);
+}
+
 // Per-pixel lighting reads its lights while the queue draws: a light changed after a draw does not
 // reach that draw's pixels.
 TEST_F(QueuedDrawingTest, LightChangedAfterAPerPixelLitDrawLeavesThatDraw) {
