@@ -6,6 +6,7 @@ Scene* makeLitSpheres(long triangles);
 Scene* makeColouredLights(long lights);
 Scene* makeFog(long triangles);
 Scene* makePhong(long triangles);
+Scene* makeTextured(long triangles);
 Scene* makeFill(long resolution);
 Scene* makeFeatureOff(long feature);
 Scene* makeOutlined(long triangles);
@@ -21,6 +22,7 @@ const std::vector<SceneKind>& sceneKinds() {
         {"lights", "coloured point lights (1..8)", 8, false, makeColouredLights},
         {"fog", "triangles", 200'000, false, makeFog},
         {"phong", "triangles", 200'000, false, makePhong},
+        {"textured", "triangles", 200'000, false, makeTextured},
         {"feature_off", "feature switched off (0 none .. 8, bench/README.md)", 0, false, makeFeatureOff},
         {"outlined", "triangles", 50'000, false, makeOutlined},
         {"gears", "unused", 0, false, makeGears},

@@ -1,5 +1,6 @@
-// Lit-geometry scenes: a 16x16 grid of tessellated spheres drawn with glDrawElements, and 20 layers of
-// lit full-screen quads (fill rate).
+// Lit-geometry scenes: a 16x16 grid of tessellated spheres drawn with glDrawElements (plain, fogged,
+// per-pixel lit, textured, outlined, with a feature off), and 20 layers of lit full-screen quads (fill
+// rate).
 #include "lights.h"
 #include "mesh.h"
 #include "scene.h"
@@ -8,6 +9,7 @@
 #include <GL/glext.h>
 
 #include <cmath>
+#include <vector>
 
 namespace bench {
 
@@ -36,6 +38,7 @@ struct GridOptions {
     Lights lights = Lights::three;
     int lightCount = 3;
     bool fog = false;
+    bool textured = false;
     bool phong = false;
     bool outlined = false; // each sphere's triangle edges drawn again as black lines (GL_LINE mode)
     Feature off = Feature::none;
@@ -94,6 +97,7 @@ class SphereGrid : public Scene {
         glShadeModel(GL_SMOOTH);
         if (options_.phong) facts.note = usePhong();
         if (options_.fog) useFog();
+        if (options_.textured) useTexture();
         switchOff(options_.off);
         if (options_.outlined) {
             // The filled faces pushed back a little, so the outlines on them pass the depth test.
@@ -147,6 +151,33 @@ class SphereGrid : public Scene {
         if (glGetError() == GL_NO_ERROR) return "GL_PHONG_WIN";
         glShadeModel(GL_SMOOTH);
         return "GL_PHONG_WIN unsupported: drew GL_SMOOTH";
+    }
+
+    // A 64x64 checkerboard of 8-texel squares (white and a bluish grey), filtered linearly and
+    // modulating the lit colour; s and t from the object's x and y (two repeats across a sphere).
+    static void useTexture() {
+        constexpr int kSide = 64, kSquare = 8;
+        const unsigned char grey[4] = {60, 100, 140, 255};
+        std::vector<unsigned char> texels(kSide * kSide * 4);
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x)
+                for (int c = 0; c < 4; ++c)
+                    texels[(y * kSide + x) * 4 + c] = ((x / kSquare + y / kSquare) & 1) ? 255 : grey[c];
+        GLuint texture = 0;
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, kSide, kSide, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        const GLfloat planeS[4] = {2, 0, 0, 0}, planeT[4] = {0, 2, 0, 0};
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        glTexGenfv(GL_S, GL_OBJECT_PLANE, planeS);
+        glTexGenfv(GL_T, GL_OBJECT_PLANE, planeT);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        glEnable(GL_TEXTURE_2D);
     }
 
     static void useFog() {
@@ -215,6 +246,9 @@ Scene* makeColouredLights(long lights) {
 }
 Scene* makeFog(long triangles) {
     return new SphereGrid({.triangles = triangles, .fog = true});
+}
+Scene* makeTextured(long triangles) {
+    return new SphereGrid({.triangles = triangles, .textured = true});
 }
 Scene* makePhong(long triangles) {
     return new SphereGrid({.triangles = triangles, .phong = true});

@@ -4,8 +4,8 @@
 # threads or wider SIMD must never change a pixel.
 # Inputs: BENCH (swgl_bench), LIB_DIR (our libraries), OUT (a scratch folder), VARIABLE, VALUES (two or more).
 # A third word in a case is swgl_bench's --hints value (fastest: the accuracy modes' code paths).
-set(cases "lit_spheres 50000" "fill 1024" "phong 50000" "fog 50000" "gears 0" "tiny 50000" "elements 100000"
-          "outlined 50000" "lit_spheres 50000 fastest" "fog 50000 fastest")
+set(cases "lit_spheres 50000" "fill 1024" "phong 50000" "fog 50000" "textured 50000" "gears 0" "tiny 50000"
+          "elements 100000" "outlined 50000" "lit_spheres 50000 fastest" "fog 50000 fastest")
 file(MAKE_DIRECTORY ${OUT})
 set(failures "")
 foreach(case IN LISTS cases)
