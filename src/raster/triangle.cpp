@@ -7,6 +7,7 @@
 #include "raster/edge.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment_ops.h"
+#include "raster/fragment_shading.h"
 #include "raster/lit_lanes_batch.h"
 #include "raster/plane.h"
 #include "raster/polygon_offset.h"
@@ -171,6 +172,29 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
         if (earlyDepth && !depthTestPasses(state, fb, px, py, fragment.depth24)) continue;
         if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, interpolated);
         writeFragment(state, fb, fragment);
+    }
+}
+
+// shadeSpan where the shading is followed by nothing but the depth test and a plain colour write
+// (isSimpleAfterShading): the depth is tested and written and the colour stored here, as writeFragment
+// would, without its per-fragment branches on the other operations.
+void shadeSpanSimpleAfterShading(const RasterState& state, const FramebufferView& fb,
+                                 const TriangleSetup& setup, int py, int x0, int x1) {
+    float interpolated[kMaxVaryings];
+    const float* varyings = setup.flat ? setup.flatVaryings : interpolated;
+    const size_t rowStart = size_t(py) * size_t(fb.width);
+    uint32_t* depthRow = (state.depthTest && fb.depth) ? fb.depth + rowStart : nullptr;
+    uint8_t* colorRow = fb.color + rowStart * 4;
+    for (int px = x0; px < x1; ++px) {
+        const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
+        if (depthRow && !compareUnsigned(state.depthFunc, depth24, depthRow[px] & kDepthMax)) continue;
+        if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, interpolated);
+        float rgba[4];
+        shadeFragment(state.shading, {px, py, varyings}, rgba);
+        if (depthRow && state.depthWrite) depthRow[px] = (depthRow[px] & ~kDepthMax) | depth24;
+        uint8_t* pixel = colorRow + size_t(px) * 4;
+        for (int c = 0; c < 4; ++c)
+            pixel[c] = floatToUnorm8(rgba[c]);
     }
 }
 
@@ -361,6 +385,9 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
     } else if (state.shading.enabled && state.shading.lightFragments) {
         LitFragmentBatch batch(state, fb); // written out when drawTriangle returns
         forEachSpan([&](int py, int x0, int x1) { shadeLitSpan(state, fb, setup, py, x0, x1, batch); });
+    } else if (state.shading.enabled && isSimpleAfterShading(state, fb)) {
+        forEachSpan(
+            [&](int py, int x0, int x1) { shadeSpanSimpleAfterShading(state, fb, setup, py, x0, x1); });
     } else {
         forEachSpan([&](int py, int x0, int x1) { shadeSpan(state, fb, setup, py, x0, x1); });
     }

@@ -283,12 +283,33 @@ TEST(QueuedDrawing, RandomStateChangesGiveTheSameBytesQueuedOrNotOnOneOrThreeThr
     EXPECT_GT(drawnPixels, int(oneThread.size() / 4 / 2));
 }
 
-// Per-pixel lit triangles of one draw call share batches of eight fragments across triangles
-// (raster::LitLanesBatch: depth written as fragments pass, colours later, in order). Random overlapping
-// GL_PHONG_WIN triangles in perspective under several depth states, with unlit quads drawn among
-// them, must give the same bytes as the one-fragment-at-a-time path, which blending with (GL_ONE,
-// GL_ZERO) takes without changing a value.
-std::vector<uint8_t> drawPhongTriangles(bool blendOneZero) {
+// Two of the rasterizer's shortcuts keep to writeFragment's results: per-pixel lit triangles of one
+// draw call share batches of eight fragments across triangles (raster::LitLanesBatch: depth written as
+// fragments pass, colours later, in order), and textured, fogged, colour-summed fragments followed by
+// nothing but the depth test store their colour directly. Random overlapping triangles in perspective
+// under several depth states, with unlit quads drawn among them, must give the same bytes as the
+// one-fragment-at-a-time path, which blending with (GL_ONE, GL_ZERO) takes without changing a value.
+enum class Shading { phong, texturedFogged };
+void useTextureFogAndColorSum() {
+    const uint8_t texels[4 * 4 * 4] = {255, 255, 255, 255, 40,  90,  200, 255, 200, 60,  30,  128, 10,
+                                       250, 10,  255, 90,  40,  160, 255, 255, 0,   0,   255, 0,   0,
+                                       255, 255, 128, 128, 128, 0,   30,  200, 90,  255, 5,   5,   5,
+                                       255, 250, 250, 0,   255, 60,  70,  80,  90,  255, 128, 0,   255,
+                                       0,   128, 255, 255, 77,  77,  77,  255, 200, 100, 50,  25};
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glFogf(GL_FOG_DENSITY, 0.2f);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+}
+
+std::vector<uint8_t> drawShadedTriangles(Shading shading, bool blendOneZero) {
     setenv("SWGL_THREADS", "3", 1);
     constexpr int kSide = 96;
     std::vector<uint8_t> pixels(kSide * kSide * 4);
@@ -303,7 +324,11 @@ std::vector<uint8_t> drawPhongTriangles(bool blendOneZero) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ZERO);
     }
-    glShadeModel(GL_PHONG_WIN);
+    if (shading == Shading::phong) {
+        glShadeModel(GL_PHONG_WIN);
+    } else {
+        useTextureFogAndColorSum();
+    }
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHT1);
     const float pointLight[4] = {0.5f, 1, 0, 1}, spotDirection[3] = {0, 0, -1}, shininess = 20;
@@ -339,6 +364,7 @@ std::vector<uint8_t> drawPhongTriangles(bool blendOneZero) {
             for (int vertex = 0; vertex < 3; ++vertex) {
                 const float z = uniform(-4.5f, -3.5f);
                 glNormal3f(uniform(-1, 1), uniform(-1, 1), uniform(0.2f, 1));
+                glTexCoord2f(uniform(-2, 2), uniform(-2, 2));
                 glVertex3f(centreX + uniform(-reach, reach), centreY + uniform(-reach, reach), z);
             }
         }
@@ -359,13 +385,21 @@ std::vector<uint8_t> drawPhongTriangles(bool blendOneZero) {
     return pixels;
 }
 
-TEST(QueuedDrawing, PerPixelLitTrianglesInLanesGiveTheBytesOfOneFragmentAtATime) {
-    const std::vector<uint8_t> lanes = drawPhongTriangles(false);
-    EXPECT_EQ(lanes, drawPhongTriangles(true));
+void expectTheBytesOfOneFragmentAtATime(Shading shading) {
+    const std::vector<uint8_t> shortcut = drawShadedTriangles(shading, false);
+    EXPECT_EQ(shortcut, drawShadedTriangles(shading, true));
     int drawnPixels = 0; // not the clear colour (26, 51, 77)
-    for (size_t i = 0; i < lanes.size(); i += 4)
-        drawnPixels += lanes[i] != 26 || lanes[i + 1] != 51 || lanes[i + 2] != 77;
-    EXPECT_GT(drawnPixels, int(lanes.size() / 4 / 4));
+    for (size_t i = 0; i < shortcut.size(); i += 4)
+        drawnPixels += shortcut[i] != 26 || shortcut[i + 1] != 51 || shortcut[i + 2] != 77;
+    EXPECT_GT(drawnPixels, int(shortcut.size() / 4 / 4));
+}
+
+TEST(QueuedDrawing, PerPixelLitTrianglesInLanesGiveTheBytesOfOneFragmentAtATime) {
+    expectTheBytesOfOneFragmentAtATime(Shading::phong);
+}
+
+TEST(QueuedDrawing, TexturedFoggedTrianglesStoredDirectlyGiveTheBytesOfOneFragmentAtATime) {
+    expectTheBytesOfOneFragmentAtATime(Shading::texturedFogged);
 }
 
 } // namespace
