@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 // Sampling of texture unit 0 the way llvmpipe (Mesa 22) does it, measured with throwaway OSMesa probes
 // on random 4x4 RGBA8 textures over stretched quads (every pixel, every channel exact):
@@ -121,9 +126,11 @@ bool usesEightBitPath(const TextureView& view) {
     return simple(view.wrapS) && simple(view.wrapT);
 }
 
+#if !defined(__SSE2__)
 int lerp8(int a, int b, int weight) {
     return (a * 256 + (b - a) * weight + 128) >> 8;
 }
+#endif
 
 Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
     // Within 2^28 after limitScaled: the conversion rounds to nearest even, as nearbyint does.
@@ -137,10 +144,30 @@ Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
     const uint8_t *a = texelBytes(view, i0, j0), *b = texelBytes(view, i1, j0);
     const uint8_t *c = texelBytes(view, i0, j1), *d = texelBytes(view, i1, j1);
     Texel texel;
+#if defined(__SSE2__)
+    // lerp8 on the four channels at once: a * 256 + (b - a) * weight is one multiply-add of the 16-bit
+    // pairs (a, b - a) and (256, weight) into 32 bits; the same integers, and k / 255.0f in lanes.
+    const __m128i zero = _mm_setzero_si128();
+    const auto channels = [&](const uint8_t* texelAddress) {
+        int word;
+        std::memcpy(&word, texelAddress, 4);
+        return _mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero); // four 16-bit channels
+    };
+    const auto lerpLanes = [&](__m128i from, __m128i to, int weight) { // 16-bit in, 32-bit out
+        const __m128i pairs = _mm_unpacklo_epi16(from, _mm_sub_epi16(to, from));
+        const __m128i factors = _mm_set1_epi32((weight << 16) | 256);
+        return _mm_srai_epi32(_mm_add_epi32(_mm_madd_epi16(pairs, factors), _mm_set1_epi32(128)), 8);
+    };
+    const __m128i bottom = lerpLanes(channels(a), channels(b), weightS);
+    const __m128i top = lerpLanes(channels(c), channels(d), weightS);
+    const __m128i filtered = lerpLanes(_mm_packs_epi32(bottom, zero), _mm_packs_epi32(top, zero), weightT);
+    _mm_storeu_ps(texel.rgba, _mm_div_ps(_mm_cvtepi32_ps(filtered), _mm_set1_ps(255.0f)));
+#else
     for (int k = 0; k < 4; ++k) {
         const int bottom = lerp8(a[k], b[k], weightS), top = lerp8(c[k], d[k], weightS);
         texel.rgba[k] = kUnormToFloat.value[lerp8(bottom, top, weightT)];
     }
+#endif
     return texel;
 }
 

@@ -97,7 +97,7 @@ TEST(TextureLinear, RepeatAndClampToEdgeUseEightBitWeights) {
                 float color[4] = {0, 0, 0, 0};
                 applyTexture(texture.stage, s, t, color);
                 for (int c = 0; c < 4; ++c)
-                    ASSERT_EQ(std::lround(color[c] * 255.0f), eightBitBilinear(texture, s, t, c))
+                    ASSERT_EQ(color[c], float(eightBitBilinear(texture, s, t, c)) / 255.0f)
                         << "s " << s << " t " << t << " channel " << c;
             }
     }
