@@ -42,7 +42,11 @@ void shadeLitFragment(const FragmentShading& shading, const FragmentInput& input
     if (shading.texture.enabled && shading.texCoordVarying >= 0) {
         const float* stpq = varyings + shading.texCoordVarying;
         const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;
-        applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, rgbaOut);
+        if (q == 1.0f) { // the usual q: the same quotients without two divisions
+            applyTexture(shading.texture, stpq[0], stpq[1], rgbaOut);
+        } else {
+            applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, rgbaOut);
+        }
     }
     // Colour sum (3.9): the secondary colour is added to RGB. Mesa leaves the sum unclamped until the
     // colour is written, so fog blends the unclamped sum (measured on a fogged highlight).
