@@ -124,22 +124,29 @@ TEST(EightWideLighting, LeavesTwoSidedColourMaterialAndReflectionModelToTheScala
     EXPECT_FALSE(lighting::hasEightWideLighting(prepare(reflection)));
 }
 
+// Where the per-pixel lighting tests keep a fragment's varyings: colour, eye position, normal, face.
+constexpr int kColor = 0, kEyePosition = 4, kEyeNormal = 8, kBackFace = 11, kVaryings = 12;
+
+lighting::PerPixelLighting perPixelLightingOf(const LightingScene& scene) {
+    lighting::PerPixelLighting data;
+    data.prepared = prepare(scene);
+    data.material[0] = scene.material[0];
+    data.material[1] = scene.material[1];
+    data.colorVarying = kColor;
+    data.eyePositionVarying = kEyePosition;
+    data.eyeNormalVarying = kEyeNormal;
+    data.backFaceVarying = kBackFace;
+    return data;
+}
+
 // The per-pixel lighting of GL_PHONG_WIN fragments in batches (lightFragments) against one at a time
 // (lightFragment): the same clamped colours, bit for bit, front and back faces, batches of 1 to 8.
 TEST(EightWideLighting, FragmentBatchesMatchOneFragmentAtATime) {
     SceneGenerator generator(1213);
-    constexpr int kColor = 0, kEyePosition = 4, kEyeNormal = 8, kBackFace = 11, kVaryings = 12;
     for (int sceneIndex = 0; sceneIndex < 200; ++sceneIndex) {
         LightingScene scene = generator.scene();
         scene.colorMaterial = generator.coin() && generator.coin(); // mostly off: the eight-wide case
-        lighting::PerPixelLighting data;
-        data.prepared = prepare(scene);
-        data.material[0] = scene.material[0];
-        data.material[1] = scene.material[1];
-        data.colorVarying = kColor;
-        data.eyePositionVarying = kEyePosition;
-        data.eyeNormalVarying = kEyeNormal;
-        data.backFaceVarying = kBackFace;
+        const lighting::PerPixelLighting data = perPixelLightingOf(scene);
         const int count = 1 + sceneIndex % raster::kFragmentBatch;
         const bool backFace = generator.coin();
         float varyings[raster::kFragmentBatch][kVaryings];
@@ -177,19 +184,11 @@ TEST(EightWideLighting, FragmentBatchesMatchOneFragmentAtATime) {
 // or NaN.
 TEST(EightWideLighting, PixelLanesMatchOneFragmentAtATime) {
     SceneGenerator generator(1214);
-    constexpr int kColor = 0, kEyePosition = 4, kEyeNormal = 8, kBackFace = 11, kVaryings = 12;
     int scenesInLanes = 0;
     for (int sceneIndex = 0; sceneIndex < 200; ++sceneIndex) {
         LightingScene scene = generator.scene();
         scene.colorMaterial = false;
-        lighting::PerPixelLighting data;
-        data.prepared = prepare(scene);
-        data.material[0] = scene.material[0];
-        data.material[1] = scene.material[1];
-        data.colorVarying = kColor;
-        data.eyePositionVarying = kEyePosition;
-        data.eyeNormalVarying = kEyeNormal;
-        data.backFaceVarying = kBackFace;
+        const lighting::PerPixelLighting data = perPixelLightingOf(scene);
         if (!lighting::hasLightingLanes(data)) continue;
         ++scenesInLanes;
         raster::LitLanesInput lanes;
