@@ -208,7 +208,7 @@ class LitLanesBatch;
 // Fills the triangle with GL's rules (see triangle.cpp for the sub-pixel grid and tie rule).
 // `provoking` supplies the varyings when state.flatShading is set. Where usesLitLanes(state, fb)
 // (lit_lanes_batch.h) the fragments go to `litLanes` when given (the caller flushes it), else to a
-// batch of the triangle's own.
+// batch of the triangle's own; a caller gives `litLanes` only where usesLitLanes holds.
 void drawTriangle(const RasterState& state, const FramebufferView& fb, const RasterVertex& v0,
                   const RasterVertex& v1, const RasterVertex& v2, const RasterVertex& provoking,
                   const RowSubset& rows = {}, LitLanesBatch* litLanes = nullptr);

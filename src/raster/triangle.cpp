@@ -371,7 +371,7 @@ void drawTriangle(const RasterState& state, const FramebufferView& fb, const Ras
         forEachSpan([&](int py, int x0, int x1) {
             shadeSimpleSpan(state, setup, onRow(triangleSpan, fb, py), py, x0, x1);
         });
-    } else if (usesLitLanes(state, fb)) {
+    } else if (litLanes || usesLitLanes(state, fb)) { // the queue passes a batch only where it holds
         const auto shadeInto = [&](LitLanesBatch& batch) {
             forEachSpan(
                 [&](int py, int x0, int x1) { shadeLitLanesSpan(state, fb, setup, py, x0, x1, batch); });
