@@ -318,11 +318,4 @@ LineQuad LineQuadLanes::quad(int k) const {
     return quadOfEnds(xMajor[k] != 0, width, firstMajor[k], lastMajor[k], firstMinor[k], lastMinor[k]);
 }
 
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]) {
-    LineQuadLanes lanes;
-    makeLineQuads(a, b, width, lanes);
-    for (int k = 0; k < 4; ++k)
-        out[k] = lanes.quad(k);
-}
-
 } // namespace swgl::raster

@@ -62,7 +62,6 @@ struct LineQuadLanes {
 // makeLineQuad for four lines at once (a[k] to b[k]), in SSE2 lanes: the same quads. Lanes whose line
 // breaks makeLineQuad's conditions give meaningless quads, and nothing else.
 void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out);
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuad out[4]);
 
 // Edge i of the quad (from corner i to corner i + 1) as an EdgeFunction over y-down pixel centres:
 // covered when >= 0, llvmpipe's fill rule folded in (bottom-edge convention: edges with dcdx < 0, or

@@ -57,17 +57,17 @@ TEST(LineQuadLanes, SameQuadsAsOneAtATime) {
             b[k] = randomEnd(random, a[k], range);
             if (a[k].x == b[k].x && a[k].y == b[k].y) b[k].x += 1.0f; // makeLineQuad wants distinct ends
         }
-        LineQuad lanes[4];
-        makeLineQuads(a, b, width, lanes);
+        LineQuadLanes quads;
+        makeLineQuads(a, b, width, quads);
         for (int k = 0; k < 4; ++k) {
-            const LineQuad one = makeLineQuad(a[k], b[k], width);
-            ASSERT_EQ(lanes[k].xMajor, one.xMajor) << trial;
-            ASSERT_EQ(lanes[k].width, one.width) << trial;
+            const LineQuad lane = quads.quad(k), one = makeLineQuad(a[k], b[k], width);
+            ASSERT_EQ(lane.xMajor, one.xMajor) << trial;
+            ASSERT_EQ(lane.width, one.width) << trial;
             for (int corner = 0; corner < 4; ++corner) {
-                ASSERT_EQ(lanes[k].x[corner], one.x[corner])
+                ASSERT_EQ(lane.x[corner], one.x[corner])
                     << "trial " << trial << " (" << a[k].x << ", " << a[k].y << ") to (" << b[k].x << ", "
                     << b[k].y << ")";
-                ASSERT_EQ(lanes[k].y[corner], one.y[corner]) << trial;
+                ASSERT_EQ(lane.y[corner], one.y[corner]) << trial;
             }
         }
     }
