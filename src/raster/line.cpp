@@ -335,11 +335,11 @@ void drawSolidLine(const RasterState& state, const FramebufferView& fb, const Li
 
 void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
                     const SolidLine* lines, int count, const RowSubset& rows) {
-    for (; count > 4; lines += 4, count -= 4)
-        drawSolidLines(state, fb, target, lines, 4, rows);
-    // The wanted ones' quads four at a time (makeLineQuads), then their pixels in order.
-    const SolidLine* wanted[4];
-    YDownPoint a[4], b[4];
+    for (; count > kLineLanes; lines += kLineLanes, count -= kLineLanes)
+        drawSolidLines(state, fb, target, lines, kLineLanes, rows);
+    // The wanted ones' quads made together (makeLineQuads), then their pixels in order.
+    const SolidLine* wanted[kLineLanes];
+    YDownPoint a[kLineLanes], b[kLineLanes];
     int wantedCount = 0;
     for (int k = 0; k < count; ++k) {
         const SolidLine& line = lines[k];
@@ -350,15 +350,15 @@ void drawSolidLines(const RasterState& state, const FramebufferView& fb, const L
         ++wantedCount;
     }
     if (wantedCount == 0) return;
-    for (int k = wantedCount; k < 4; ++k) { // idle lanes repeat a wanted line
+    for (int k = wantedCount; k < kLineLanes; ++k) { // idle lanes repeat a wanted line
         a[k] = a[0];
         b[k] = b[0];
     }
     LineQuadLanes quads;
     makeLineQuads(a, b, target.widthInPixels, quads);
     // One pixel wide: the walks set up in lanes too, each line then drawn in order.
-    ThinLine thin[4];
-    ThinLineStart starts[4];
+    ThinLine thin[kLineLanes];
+    ThinLineStart starts[kLineLanes];
     const int setUp = target.thin ? setUpThinLines(quads, target.clip, fb.height, thin, starts) : 0;
     for (int k = 0; k < wantedCount; ++k) {
         const SolidLine& line = *wanted[k];

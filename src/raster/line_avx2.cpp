@@ -7,6 +7,7 @@
 #include "raster/line_eight_wide.h"
 
 #include "raster/fixed_point.h"
+#include "raster/line_quad_lanes.h"
 
 #include <climits>
 #include <cstdlib>
@@ -224,8 +225,6 @@ __m256d lanesOf(const int32_t values[4]) {
     return _mm256_cvtepi32_pd(_mm_load_si128(reinterpret_cast<const __m128i*>(values)));
 }
 
-} // namespace
-
 // In its major and minor coordinates (those of LineQuadLanes), a quad one pixel wide has end edges
 // that do not step across, so each admits the steps on one side of an end's major coordinate: an
 // x-major line the pixel centres p (in 1/256 pixels, 256 p) with lastMajor <= 256 p < firstMajor, a
@@ -234,13 +233,16 @@ __m256d lanesOf(const int32_t values[4]) {
 // side is edge 0, whose value at step p and minor q is s E - e, E = (firstMinor - lastMinor) (firstMajor
 // - 256 p) - (firstMajor - lastMajor) (firstMinor - h - 256 q), s = 1 (x-major) or -1, e = 1 when the
 // edge is exclusive (x-major with firstMinor >= lastMinor). It is evaluated from an origin near the
-// line, which keeps every product below 2^53 for lines shorter than 4096 pixels.
-int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height, ThinLine lines[4],
-                   ThinLineStart starts[4]) {
-    const __m256d firstMajor = lanesOf(quads.firstMajor), lastMajor = lanesOf(quads.lastMajor);
-    const __m256d firstMinor = lanesOf(quads.firstMinor), lastMinor = lanesOf(quads.lastMinor);
+// line, which keeps every product below 2^53 for lines shorter than 4096 pixels. setUpThinLines' lanes
+// first .. first + 3.
+int setUpFourThinLines(const LineQuadLanes& quads, int first, const PixelBounds& clip, int height,
+                       ThinLine lines[4], ThinLineStart starts[4]) {
+    const __m256d firstMajor = lanesOf(quads.firstMajor + first),
+                  lastMajor = lanesOf(quads.lastMajor + first);
+    const __m256d firstMinor = lanesOf(quads.firstMinor + first),
+                  lastMinor = lanesOf(quads.lastMinor + first);
     const __m256d xMajor = _mm256_castsi256_pd(
-        _mm256_cvtepi32_epi64(_mm_load_si128(reinterpret_cast<const __m128i*>(quads.xMajor))));
+        _mm256_cvtepi32_epi64(_mm_load_si128(reinterpret_cast<const __m128i*>(quads.xMajor + first))));
     const __m256d halfWidth = _mm256_set1_pd(double(int64_t(quads.width) * kSubpixelOne / 2));
     const __m256d one = _mm256_set1_pd(1.0), subpixelOne = _mm256_set1_pd(double(kSubpixelOne));
     const __m256d majorDelta = _mm256_sub_pd(firstMajor, lastMajor);
@@ -302,7 +304,7 @@ int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int heig
     for (int k = 0; k < 4; ++k) {
         if (!((exactLanes >> k) & 1)) continue; // its values may not even fit the integers
         ThinLine& line = lines[k];
-        line.xMajor = quads.xMajor[k] != 0;
+        line.xMajor = quads.xMajor[first + k] != 0;
         line.majorBegin = int64_t(values[0][k]);
         line.majorEnd = int64_t(values[1][k]);
         line.minorBegin = int64_t(values[2][k]);
@@ -319,14 +321,82 @@ int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int heig
     return exactLanes;
 }
 
+// QuadLanes' policy for eight AVX2 lanes.
+struct EightLines {
+    using Floats = __m256;
+    using Ints = __m256i;
+    static constexpr int kWidth = 8;
+    static Floats set1(float value) { return _mm256_set1_ps(value); }
+    static Floats add(Floats a, Floats b) { return _mm256_add_ps(a, b); }
+    static Floats sub(Floats a, Floats b) { return _mm256_sub_ps(a, b); }
+    static Floats mul(Floats a, Floats b) { return _mm256_mul_ps(a, b); }
+    static Floats div(Floats a, Floats b) { return _mm256_div_ps(a, b); }
+    static Floats less(Floats a, Floats b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+    static Floats lessEqual(Floats a, Floats b) { return _mm256_cmp_ps(a, b, _CMP_LE_OS); }
+    static Floats greater(Floats a, Floats b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
+    static Floats greaterEqual(Floats a, Floats b) { return _mm256_cmp_ps(a, b, _CMP_GE_OS); }
+    static Floats equal(Floats a, Floats b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+    static Floats bitAnd(Floats a, Floats b) { return _mm256_and_ps(a, b); }
+    static Floats bitOr(Floats a, Floats b) { return _mm256_or_ps(a, b); }
+    static Floats bitXor(Floats a, Floats b) { return _mm256_xor_ps(a, b); }
+    static Floats andNot(Floats a, Floats b) { return _mm256_andnot_ps(a, b); }
+    static Floats floor(Floats value) { return _mm256_floor_ps(value); }
+    // std::round(value * 256): truncate, then step away from zero where the dropped part is a half or
+    // more (line_quad.cpp's snapHalfAway; the comparisons' all-ones lanes are -1).
+    static Ints snapHalfAway(Floats value) {
+        const __m256 scaled = _mm256_mul_ps(value, _mm256_set1_ps(float(kSubpixelOne)));
+        const __m256i truncated = _mm256_cvttps_epi32(scaled);
+        const __m256 dropped = _mm256_sub_ps(scaled, _mm256_cvtepi32_ps(truncated));
+        const __m256i up = _mm256_castps_si256(_mm256_cmp_ps(dropped, _mm256_set1_ps(0.5f), _CMP_GE_OS));
+        const __m256i down = _mm256_castps_si256(_mm256_cmp_ps(dropped, _mm256_set1_ps(-0.5f), _CMP_LE_OS));
+        return _mm256_add_epi32(_mm256_sub_epi32(truncated, up), down);
+    }
+    static Ints asInts(Floats mask) { return _mm256_castps_si256(mask); }
+    static Ints selectInts(Ints mask, Ints whenSet, Ints otherwise) {
+        return _mm256_or_si256(_mm256_and_si256(mask, whenSet), _mm256_andnot_si256(mask, otherwise));
+    }
+    static void loadPoints(const YDownPoint* points, Floats& x, Floats& y) {
+        // x0 y0 x1 y1 ... as two vectors of four points, then their evens and odds.
+        const __m256 low = _mm256_loadu_ps(&points[0].x), high = _mm256_loadu_ps(&points[4].x);
+        const __m256 evens = _mm256_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0));
+        const __m256 odds = _mm256_shuffle_ps(low, high, _MM_SHUFFLE(3, 1, 3, 1));
+        // The shuffles work within 128-bit halves: points 0 1 4 5 2 3 6 7; put them in order.
+        x = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(evens), _MM_SHUFFLE(3, 1, 2, 0)));
+        y = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(odds), _MM_SHUFFLE(3, 1, 2, 0)));
+    }
+    static void storeInts(int32_t* out, Ints value) {
+        _mm256_store_si256(reinterpret_cast<__m256i*>(out), value);
+    }
+};
+
+} // namespace
+
+int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height,
+                   ThinLine lines[kLineLanes], ThinLineStart starts[kLineLanes]) {
+    static_assert(kLineLanes == 8);
+    return setUpFourThinLines(quads, 0, clip, height, lines, starts) |
+           setUpFourThinLines(quads, 4, clip, height, lines + 4, starts + 4) << 4;
+}
+
+bool makeLineQuadsEightWide(const YDownPoint a[kLineLanes], const YDownPoint b[kLineLanes],
+                            LineQuadLanes& out) {
+    QuadLanes<EightLines>::make(a, b, 0, out);
+    return true;
+}
+
 #else
 
 bool drawThinLineEightWide(const ThinLine&, const LineEdges&, const RowSubset&) {
     return false;
 }
 
-int setUpThinLines(const LineQuadLanes&, const PixelBounds&, int, ThinLine[4], ThinLineStart[4]) {
+int setUpThinLines(const LineQuadLanes&, const PixelBounds&, int, ThinLine[kLineLanes],
+                   ThinLineStart[kLineLanes]) {
     return 0;
+}
+
+bool makeLineQuadsEightWide(const YDownPoint[kLineLanes], const YDownPoint[kLineLanes], LineQuadLanes&) {
+    return false;
 }
 
 bool drawThinLineFrom(const ThinLine&, const ThinLineStart&, const RowSubset&) {

@@ -37,12 +37,17 @@ struct ThinLineStart {
 // caller then walks it one step at a time.
 bool drawThinLineEightWide(const ThinLine& line, const LineEdges& edges, const RowSubset& rows);
 
+// makeLineQuads' lanes in AVX2 (out.width already set); false, doing nothing, where this build has no
+// AVX2. Call only where hasEightWidePath() (simple_span.h) holds.
+bool makeLineQuadsEightWide(const YDownPoint a[kLineLanes], const YDownPoint b[kLineLanes],
+                            LineQuadLanes& out);
+
 // The box (ThinLine's majorBegin .. minorEnd, within `clip`, in a framebuffer `height` rows high) and
-// the start of the walk of each of four one-pixel-wide quads, computed in lanes; bit k of the result
+// the start of the walk of each of kLineLanes one-pixel-wide quads, computed in lanes; bit k of the result
 // says lane k's are set (0 without AVX2, or for a lane whose line is 4096 pixels long or more, as the
 // lanes' double-precision arithmetic is exact only below that). The same as drawThinLineEightWide's.
-int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height, ThinLine lines[4],
-                   ThinLineStart starts[4]);
+int setUpThinLines(const LineQuadLanes& quads, const PixelBounds& clip, int height,
+                   ThinLine lines[kLineLanes], ThinLineStart starts[kLineLanes]);
 
 // drawThinLineEightWide for a line whose walk setUpThinLines started.
 bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const RowSubset& rows);

@@ -3,6 +3,9 @@
 #include "raster/line_quad.h"
 
 #include "raster/fixed_point.h"
+#include "raster/line_eight_wide.h"
+#include "raster/line_quad_lanes.h"
+#include "raster/simple_span.h"
 
 #include <algorithm>
 #include <bit>
@@ -190,116 +193,56 @@ LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width) {
 
 namespace {
 
-// makeLineQuad's steps in four lanes, a line each: masks are lanes of all ones, pick is a bitwise select
-// as there, and every float operation is the one makeLineQuad does, in its order.
+// QuadLanes' policy for four SSE2 lanes.
 struct FourLines {
     using Floats = __m128;
-    static Floats select(Floats mask, Floats whenSet, Floats otherwise) {
-        return _mm_or_ps(_mm_and_ps(mask, whenSet), _mm_andnot_ps(mask, otherwise));
-    }
-    static __m128i select(__m128i mask, __m128i whenSet, __m128i otherwise) {
+    using Ints = __m128i;
+    static constexpr int kWidth = 4;
+    static Floats set1(float value) { return _mm_set1_ps(value); }
+    static Floats add(Floats a, Floats b) { return _mm_add_ps(a, b); }
+    static Floats sub(Floats a, Floats b) { return _mm_sub_ps(a, b); }
+    static Floats mul(Floats a, Floats b) { return _mm_mul_ps(a, b); }
+    static Floats div(Floats a, Floats b) { return _mm_div_ps(a, b); }
+    static Floats less(Floats a, Floats b) { return _mm_cmplt_ps(a, b); }
+    static Floats lessEqual(Floats a, Floats b) { return _mm_cmple_ps(a, b); }
+    static Floats greater(Floats a, Floats b) { return _mm_cmpgt_ps(a, b); }
+    static Floats greaterEqual(Floats a, Floats b) { return _mm_cmpge_ps(a, b); }
+    static Floats equal(Floats a, Floats b) { return _mm_cmpeq_ps(a, b); }
+    static Floats bitAnd(Floats a, Floats b) { return _mm_and_ps(a, b); }
+    static Floats bitOr(Floats a, Floats b) { return _mm_or_ps(a, b); }
+    static Floats bitXor(Floats a, Floats b) { return _mm_xor_ps(a, b); }
+    static Floats andNot(Floats a, Floats b) { return _mm_andnot_ps(a, b); }
+    static Floats floor(Floats value) { return floorLanes(value); }
+    static Ints snapHalfAway(Floats value) { return snapLanesHalfAway(value); }
+    static Ints asInts(Floats mask) { return _mm_castps_si128(mask); }
+    static Ints selectInts(Ints mask, Ints whenSet, Ints otherwise) {
         return _mm_or_si128(_mm_and_si128(mask, whenSet), _mm_andnot_si128(mask, otherwise));
     }
-    static Floats negate(Floats value) { return _mm_xor_ps(value, _mm_set1_ps(-0.0f)); }
-    static Floats absolute(Floats value) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), value); }
-    static Floats nonNegative(Floats value) { return _mm_cmpge_ps(value, _mm_setzero_ps()); }
-    // a == b for masks: not (a xor b).
-    static Floats same(Floats a, Floats b) { return _mm_andnot_ps(_mm_xor_ps(a, b), allSet()); }
-    static Floats allSet() { return _mm_castsi128_ps(_mm_set1_epi32(-1)); }
+    static void loadPoints(const YDownPoint* points, Floats& x, Floats& y) {
+        x = _mm_setr_ps(points[0].x, points[1].x, points[2].x, points[3].x);
+        y = _mm_setr_ps(points[0].y, points[1].y, points[2].y, points[3].y);
+    }
+    static void storeInts(int32_t* out, Ints value) {
+        _mm_store_si128(reinterpret_cast<__m128i*>(out), value);
+    }
 };
-
-struct EndPointLanes {
-    __m128 along, across, fracAcross;
-};
-
-// endLightsPixel in lanes.
-__m128 endLightsPixels(const EndPointLanes& p, __m128 majorDelta, __m128 minorDelta, __m128 slope,
-                       __m128 xMajor, bool first) {
-    using F = FourLines;
-    const __m128 insideDiamond =
-        _mm_cmplt_ps(_mm_add_ps(F::absolute(p.along), F::absolute(p.across)), _mm_set1_ps(0.5f));
-    const __m128 pointsBackwards =
-        F::select(xMajor, F::same(F::nonNegative(p.along), F::nonNegative(F::negate(majorDelta))),
-                  F::same(F::nonNegative(F::negate(p.along)), F::nonNegative(majorDelta)));
-    const __m128 acrossAgrees =
-        F::select(xMajor, F::same(F::nonNegative(F::negate(p.across)), F::nonNegative(minorDelta)),
-                  F::same(F::nonNegative(p.across), F::nonNegative(F::negate(minorDelta))));
-    const __m128 intersect = _mm_add_ps(p.fracAcross, _mm_mul_ps(p.along, slope));
-    const __m128 admitsZero = first ? _mm_setzero_ps() : _mm_andnot_ps(xMajor, F::allSet());
-    const __m128 crosses = _mm_and_ps(_mm_cmplt_ps(intersect, _mm_set1_ps(1.0f)),
-                                      F::select(admitsZero, _mm_cmpge_ps(intersect, _mm_setzero_ps()),
-                                                _mm_cmpgt_ps(intersect, _mm_setzero_ps())));
-    const __m128 decided =
-        first ? _mm_andnot_ps(pointsBackwards, _mm_or_ps(_mm_andnot_ps(acrossAgrees, F::allSet()), crosses))
-              : _mm_and_ps(pointsBackwards, _mm_or_ps(acrossAgrees, crosses));
-    return F::select(insideDiamond, first ? F::allSet() : _mm_setzero_ps(), decided);
-}
 
 } // namespace
 
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out) {
-    using F = FourLines;
-    const __m128 ax = _mm_setr_ps(a[0].x, a[1].x, a[2].x, a[3].x),
-                 ay = _mm_setr_ps(a[0].y, a[1].y, a[2].y, a[3].y);
-    const __m128 bx = _mm_setr_ps(b[0].x, b[1].x, b[2].x, b[3].x),
-                 by = _mm_setr_ps(b[0].y, b[1].y, b[2].y, b[3].y);
-    const __m128 xMajor = _mm_cmpge_ps(F::absolute(_mm_sub_ps(ax, bx)), F::absolute(_mm_sub_ps(ay, by)));
-    __m128 aMajor = F::select(xMajor, ax, ay), aMinor = F::select(xMajor, ay, ax);
-    __m128 bMajor = F::select(xMajor, bx, by), bMinor = F::select(xMajor, by, bx);
-    const __m128 majorDelta = _mm_sub_ps(aMajor, bMajor), minorDelta = _mm_sub_ps(aMinor, bMinor);
-    const __m128 slope = _mm_div_ps(minorDelta, majorDelta);
-    const __m128 half = _mm_set1_ps(0.5f);
-    const __m128 aMinorFraction = _mm_sub_ps(aMinor, floorLanes(aMinor));
-    const __m128 bMinorFraction = _mm_sub_ps(bMinor, floorLanes(bMinor));
-    const EndPointLanes start{_mm_sub_ps(_mm_sub_ps(aMajor, floorLanes(aMajor)), half),
-                              _mm_sub_ps(aMinorFraction, half), aMinorFraction};
-    EndPointLanes end{_mm_sub_ps(_mm_sub_ps(bMajor, floorLanes(bMajor)), half),
-                      _mm_sub_ps(bMinorFraction, half), bMinorFraction};
-    end.across = F::select(
-        _mm_and_ps(_mm_cmpeq_ps(end.across, _mm_set1_ps(-0.5f)), _mm_cmplt_ps(minorDelta, _mm_setzero_ps())),
-        half, end.across);
-    const __m128 drawStart = endLightsPixels(start, majorDelta, minorDelta, slope, xMajor, true);
-    const __m128 drawEnd = endLightsPixels(end, majorDelta, minorDelta, slope, xMajor, false);
-
-    const __m128 increasing = _mm_cmplt_ps(majorDelta, _mm_setzero_ps());
-    const auto reaches = [&](__m128 along, bool startEnd) {
-        const __m128 forward = startEnd ? increasing : _mm_andnot_ps(increasing, F::allSet());
-        const __m128 zero = _mm_setzero_ps();
-        return F::select(xMajor, F::select(forward, _mm_cmple_ps(along, zero), _mm_cmpgt_ps(along, zero)),
-                         F::select(forward, _mm_cmplt_ps(along, zero), _mm_cmpge_ps(along, zero)));
-    };
-    const __m128 towardsFarSide = F::select(increasing, _mm_set1_ps(-0.5f), half);
-    const auto shiftWhere = [&](__m128 moves, __m128 along) {
-        return F::select(moves, _mm_add_ps(F::negate(along), towardsFarSide), _mm_setzero_ps());
-    };
-    const __m128 startShift = shiftWhere(_mm_xor_ps(reaches(start.along, true), drawStart), start.along);
-    const __m128 endShift = shiftWhere(_mm_xor_ps(reaches(end.along, false), drawEnd), end.along);
-    aMajor = _mm_add_ps(aMajor, startShift);
-    aMinor = _mm_add_ps(aMinor, _mm_mul_ps(startShift, slope));
-    bMajor = _mm_add_ps(bMajor, endShift);
-    bMinor = _mm_add_ps(bMinor, _mm_mul_ps(endShift, slope));
-    const __m128i aMajorFixed = snapLanesHalfAway(_mm_sub_ps(aMajor, half));
-    const __m128i aMinorFixed = snapLanesHalfAway(_mm_sub_ps(aMinor, half));
-    const __m128i bMajorFixed = snapLanesHalfAway(_mm_sub_ps(bMajor, half));
-    const __m128i bMinorFixed = snapLanesHalfAway(_mm_sub_ps(bMinor, half));
-    // llvmpipe orders the corners from the right-hand (x-major) or upper (y-major) end.
-    const __m128i swapEnds = _mm_castps_si128(F::select(xMajor, _mm_cmplt_ps(majorDelta, _mm_setzero_ps()),
-                                                        _mm_cmpgt_ps(majorDelta, _mm_setzero_ps())));
+void makeLineQuads(const YDownPoint a[kLineLanes], const YDownPoint b[kLineLanes], int width,
+                   LineQuadLanes& out) {
     out.width = width;
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.firstMajor),
-                    F::select(swapEnds, bMajorFixed, aMajorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.lastMajor), F::select(swapEnds, aMajorFixed, bMajorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.firstMinor),
-                    F::select(swapEnds, bMinorFixed, aMinorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.lastMinor), F::select(swapEnds, aMinorFixed, bMinorFixed));
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.xMajor), _mm_castps_si128(xMajor));
+    if (hasEightWidePath() && makeLineQuadsEightWide(a, b, out)) return;
+    for (int first = 0; first < kLineLanes; first += FourLines::kWidth)
+        QuadLanes<FourLines>::make(a + first, b + first, first, out);
 }
 
 #else
 
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out) {
+void makeLineQuads(const YDownPoint a[kLineLanes], const YDownPoint b[kLineLanes], int width,
+                   LineQuadLanes& out) {
     out.width = width;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kLineLanes; ++k) {
         const LineQuad quad = makeLineQuad(a[k], b[k], width);
         const int64_t* major = quad.xMajor ? quad.x : quad.y;
         const int64_t* minor = quad.xMajor ? quad.y : quad.x;

@@ -48,20 +48,26 @@ inline int lineWidthInPixels(float width) {
 // lie within 2^22 of the origin (isUsableCoordinate).
 LineQuad makeLineQuad(YDownPoint a, YDownPoint b, int width);
 
-// Four lines' quads as lanes, one array per coordinate. In line k's major and minor coordinates (x and y
-// for an x-major line), with h = width * 128 (half the width in 1/256 pixels), its corners 0 to 3 are
-// (firstMajor, firstMinor - h), (lastMajor, lastMinor - h), (lastMajor, lastMinor + h) and
+// How many lines' quads are made together (makeLineQuads).
+constexpr int kLineLanes = 8;
+
+// kLineLanes lines' quads as lanes, one array per coordinate. In line k's major and minor coordinates
+// (x and y for an x-major line), with h = width * 128 (half the width in 1/256 pixels), its corners 0
+// to 3 are (firstMajor, firstMinor - h), (lastMajor, lastMinor - h), (lastMajor, lastMinor + h) and
 // (firstMajor, firstMinor + h).
 struct LineQuadLanes {
-    alignas(16) int32_t firstMajor[4], lastMajor[4], firstMinor[4], lastMinor[4];
-    alignas(16) int32_t xMajor[4]; // all ones or zero
+    alignas(32) int32_t firstMajor[kLineLanes], lastMajor[kLineLanes],
+        firstMinor[kLineLanes], lastMinor[kLineLanes];
+    alignas(32) int32_t xMajor[kLineLanes]; // all ones or zero
     int width;
     LineQuad quad(int k) const;
 };
 
-// makeLineQuad for four lines at once (a[k] to b[k]), in SSE2 lanes: the same quads. Lanes whose line
-// breaks makeLineQuad's conditions give meaningless quads, and nothing else.
-void makeLineQuads(const YDownPoint a[4], const YDownPoint b[4], int width, LineQuadLanes& out);
+// makeLineQuad for kLineLanes lines at once (a[k] to b[k]), in AVX2 lanes where the CPU has them, else
+// SSE2's: the same quads. Lanes whose line breaks makeLineQuad's conditions give meaningless quads,
+// and nothing else.
+void makeLineQuads(const YDownPoint a[kLineLanes], const YDownPoint b[kLineLanes], int width,
+                   LineQuadLanes& out);
 
 // Edge i of the quad (from corner i to corner i + 1) as an EdgeFunction over y-down pixel centres:
 // covered when >= 0, llvmpipe's fill rule folded in (bottom-edge convention: edges with dcdx < 0, or

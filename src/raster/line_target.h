@@ -34,7 +34,7 @@ struct SolidLine {
 };
 
 // drawSolidLine (line_stipple.h) for each of `count` lines in turn, with `target` =
-// lineTargetOf(state, fb); the quads of four at a time made together (makeLineQuads).
+// lineTargetOf(state, fb); the quads of kLineLanes at a time made together (makeLineQuads).
 void drawSolidLines(const RasterState& state, const FramebufferView& fb, const LineTarget& target,
                     const SolidLine* lines, int count, const RowSubset& rows);
 

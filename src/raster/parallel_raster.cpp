@@ -1,5 +1,6 @@
 #include "raster/parallel_raster.h"
 
+#include "raster/line_quad.h"
 #include "raster/line_target.h"
 #include "raster/lit_lanes_batch.h"
 #include "raster/simple_span.h"
@@ -540,8 +541,7 @@ void TriangleQueue::drawChunk(const Chunk& chunk, int group) const {
             clearRows(target.state, target.fb, chunk.clears[item.firstFloat], rows);
         } else if (kind == Chunk::kTriangleItem && target.simple.usable) {
             i = drawSimpleTriangles(chunk, i, groupBit, rows);
-        } else if (kind == Chunk::kLineItem && !(item.target & Chunk::kOutline) &&
-                   !target.state.lineStipple) {
+        } else if (kind == Chunk::kLineItem && !target.state.lineStipple) {
             i = drawSolidLineItems(chunk, i, groupBit, rows);
         } else {
             drawItem(chunk, i, rows);
@@ -586,21 +586,33 @@ size_t TriangleQueue::drawSimpleTriangles(const Chunk& chunk, size_t first, uint
 
 size_t TriangleQueue::drawSolidLineItems(const Chunk& chunk, size_t first, uint64_t groupBit,
                                          const RowSubset& rows) const {
-    // The group's lines of this target from `first` on, up to four, their quads set up together.
-    constexpr int kMostLines = 4;
+    // The group's lines (or outlines) of this target from `first` on, their quads set up together.
+    constexpr int kMostItems = kLineLanes;
     const Target& target = chunk.targets[chunk.items[first].target & Chunk::kTargetBits];
-    RasterVertex ends[kMostLines][2], provoking[kMostLines];
-    SolidLine lines[kMostLines];
-    size_t itemIndex[kMostLines];
-    const int count = runOfTarget(chunk, first, groupBit, kMostLines, itemIndex);
+    const bool outline = chunk.items[first].target & Chunk::kOutline;
+    RasterVertex ends[kMostItems][3], provoking[kMostItems];
+    SolidLine lines[kMostItems * 3];
+    size_t itemIndex[kMostItems];
+    const int count = runOfTarget(chunk, first, groupBit, kMostItems, itemIndex);
+    int lineCount = 0;
     for (int n = 0; n < count; ++n) {
-        const float* in = chunk.vertexFloats.get() + chunk.items[itemIndex[n]].firstFloat;
-        in = readVertex(in, target.floatsPerVertex, &ends[n][0]);
-        in = readVertex(in, target.floatsPerVertex, &ends[n][1]);
+        const Chunk::Item& item = chunk.items[itemIndex[n]];
+        const float* in = chunk.vertexFloats.get() + item.firstFloat;
+        for (int k = 0; k < (outline ? 3 : 2); ++k)
+            in = readVertex(in, target.floatsPerVertex, &ends[n][k]);
         if (target.flat) readVertex(in, target.floatsPerVertex, &provoking[n]);
-        lines[n] = {&ends[n][0], &ends[n][1], target.flat ? &provoking[n] : &ends[n][0]};
+        const auto lineFrom = [&](int from, int to) {
+            lines[lineCount++] = {&ends[n][from], &ends[n][to], target.flat ? &provoking[n] : &ends[n][from]};
+        };
+        if (!outline) {
+            lineFrom(0, 1);
+            continue;
+        }
+        const uint32_t edges = item.target >> Chunk::kOutlineEdgeShift;
+        for (const int from : kOutlineEdgeOrder)
+            if ((edges >> from) & 1) lineFrom(from, (from + 1) % 3);
     }
-    drawSolidLines(target.state, target.fb, target.line, lines, count, rows);
+    drawSolidLines(target.state, target.fb, target.line, lines, lineCount, rows);
     return itemIndex[count - 1];
 }
 
@@ -643,17 +655,6 @@ void TriangleQueue::drawQueuedLine(const Target& target, uint32_t itemTarget, co
         return;
     }
     const uint32_t edges = itemTarget >> Chunk::kOutlineEdgeShift;
-    if (!target.state.lineStipple) { // the edges' quads set up together
-        SolidLine lines[3];
-        int count = 0;
-        for (const int from : kOutlineEdgeOrder) {
-            if (!((edges >> from) & 1)) continue;
-            const RasterVertex& start = corners[from];
-            lines[count++] = {&start, &corners[(from + 1) % 3], target.flat ? &provoking : &start};
-        }
-        drawSolidLines(target.state, target.fb, target.line, lines, count, rows);
-        return;
-    }
     for (const int from : kOutlineEdgeOrder) {
         if (!((edges >> from) & 1)) continue;
         const RasterVertex& start = corners[from];

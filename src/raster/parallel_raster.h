@@ -165,7 +165,7 @@ class TriangleQueue {
     // No shared vertex is in the current chunk any more (a new chunk, target or batch).
     void forgetSharedVertices();
     // Draws the line item (itemTarget: its Item::target) whose vertices start at `in` (addLine's or
-    // addOutline's layout).
+    // addOutline's layout) one line at a time, as a stippled line must be.
     void drawQueuedLine(const Target& target, uint32_t itemTarget, const float* in,
                         const RowSubset& rows) const;
     void submitCurrentChunk();
@@ -178,8 +178,8 @@ class TriangleQueue {
     // together; returns the index of the last item it drew.
     size_t drawSimpleTriangles(const Chunk& chunk, size_t first, uint64_t groupBit,
                                const RowSubset& rows) const;
-    // Draws the unstippled line item `first` and the group's next ones of its target (up to four),
-    // their quads set up together; returns the index of the last item it drew.
+    // Draws the unstippled line or outline item `first` and the group's next ones of its target (up to
+    // kLineLanes items), their quads set up together; returns the index of the last item it drew.
     size_t drawSolidLineItems(const Chunk& chunk, size_t first, uint64_t groupBit,
                               const RowSubset& rows) const;
     // Item `itemIndex` of `chunk`, any kind but a clear, on its own; a per-pixel lit triangle's

@@ -1,5 +1,5 @@
-// makeLineQuads (four lines in SSE2 lanes) against makeLineQuad one line at a time: the same corners,
-// orientation and width for random lines, many of them with ends on the pixel grid's centres, edges
+// makeLineQuads (kLineLanes lines in AVX2 or SSE2 lanes) against makeLineQuad one line at a time: the same
+// corners, orientation and width for random lines, many of them with ends on the pixel grid's centres, edges
 // and quarter points (where the diamond-exit decisions and the snapping turn), axis-aligned, diagonal,
 // a fraction of a pixel long, and far from the origin. And setUpThinLines (a one-pixel-wide quad's box
 // and walk start in lanes) against the general walk's set-up from the quad's edges.
@@ -51,15 +51,15 @@ TEST(LineQuadLanes, SameQuadsAsOneAtATime) {
     for (int trial = 0; trial < 200000; ++trial) {
         const float range = trial % 10 == 0 ? 4.0e6f : 300.0f;
         const int width = 1 + int(random() % 4);
-        YDownPoint a[4], b[4];
-        for (int k = 0; k < 4; ++k) {
+        YDownPoint a[kLineLanes], b[kLineLanes];
+        for (int k = 0; k < kLineLanes; ++k) {
             a[k] = {randomCoordinate(random, range), randomCoordinate(random, range)};
             b[k] = randomEnd(random, a[k], range);
             if (a[k].x == b[k].x && a[k].y == b[k].y) b[k].x += 1.0f; // makeLineQuad wants distinct ends
         }
         LineQuadLanes quads;
         makeLineQuads(a, b, width, quads);
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < kLineLanes; ++k) {
             const LineQuad lane = quads.quad(k), one = makeLineQuad(a[k], b[k], width);
             ASSERT_EQ(lane.xMajor, one.xMajor) << trial;
             ASSERT_EQ(lane.width, one.width) << trial;
@@ -123,18 +123,18 @@ TEST(ThinLineSetUp, SameAsFromTheQuadsEdges) {
         clip.x1 = clip.x0 + int(random() % 400);
         clip.y0 = int(random() % unsigned(height));
         clip.y1 = clip.y0 + int(random() % unsigned(height - clip.y0 + 1));
-        YDownPoint a[4], b[4];
-        for (int k = 0; k < 4; ++k) {
+        YDownPoint a[kLineLanes], b[kLineLanes];
+        for (int k = 0; k < kLineLanes; ++k) {
             a[k] = {randomCoordinate(random, range), randomCoordinate(random, range)};
             b[k] = randomEnd(random, a[k], range);
             if (a[k].x == b[k].x && a[k].y == b[k].y) b[k].x += 1.0f;
         }
         LineQuadLanes quads;
         makeLineQuads(a, b, 1, quads);
-        ThinLine lines[4];
-        ThinLineStart starts[4];
+        ThinLine lines[kLineLanes];
+        ThinLineStart starts[kLineLanes];
         const int setUp = setUpThinLines(quads, clip, height, lines, starts);
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < kLineLanes; ++k) {
             const LineQuad quad = quads.quad(k);
             const int64_t majorExtent = std::abs(quad.xMajor ? quad.x[0] - quad.x[1] : quad.y[0] - quad.y[1]);
             const int64_t minorExtent = std::abs(quad.xMajor ? quad.y[0] - quad.y[1] : quad.x[0] - quad.x[1]);
