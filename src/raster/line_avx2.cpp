@@ -65,15 +65,24 @@ __m256i colorBytes(const ThinLine& line, __m256 t) {
     return packed;
 }
 
-// compareUnsigned in each lane: the outcomes `func` accepts (bit 0 less, 1 equal, 2 greater).
-__m256i depthPasses(CompareFunc func, __m256i fragment, __m256i stored) {
-    const auto accepts = [func](int bit) { return _mm256_set1_epi32(-int((int(func) >> bit) & 1)); };
-    const __m256i less = _mm256_cmpgt_epi32(stored, fragment), greater = _mm256_cmpgt_epi32(fragment, stored);
-    const __m256i equal = _mm256_cmpeq_epi32(fragment, stored);
-    return _mm256_or_si256(
-        _mm256_or_si256(_mm256_and_si256(less, accepts(0)), _mm256_and_si256(equal, accepts(1))),
-        _mm256_and_si256(greater, accepts(2)));
-}
+// compareUnsigned in each lane: the outcomes a depth function accepts (bit 0 less, 1 equal, 2
+// greater), as lane masks made once per line.
+struct DepthAccepts {
+    __m256i less, equal, greater;
+    explicit DepthAccepts(CompareFunc func)
+        : less(acceptsBit(func, 0)), equal(acceptsBit(func, 1)), greater(acceptsBit(func, 2)) {}
+    static __m256i acceptsBit(CompareFunc func, int bit) {
+        return _mm256_set1_epi32(-int((int(func) >> bit) & 1));
+    }
+    __m256i passes(__m256i fragment, __m256i stored) const {
+        const __m256i isLess = _mm256_cmpgt_epi32(stored, fragment),
+                      isGreater = _mm256_cmpgt_epi32(fragment, stored);
+        const __m256i isEqual = _mm256_cmpeq_epi32(fragment, stored);
+        return _mm256_or_si256(
+            _mm256_or_si256(_mm256_and_si256(isLess, less), _mm256_and_si256(isEqual, equal)),
+            _mm256_and_si256(isGreater, greater));
+    }
+};
 
 // Bit k: whether `rows` owns band firstBand + k.
 uint32_t ownedBands(const RowSubset& rows, int firstBand, int bandCount) {
@@ -148,6 +157,8 @@ bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const Ro
         _mm256_set1_epi32(int(uint32_t(line.flatColor[0]) | uint32_t(line.flatColor[1]) << 8 |
                               uint32_t(line.flatColor[2]) << 16 | uint32_t(line.flatColor[3]) << 24));
 
+    const DepthAccepts depthAccepts(target.depthFunc);
+
     for (int64_t blockMajor = live.begin; blockMajor < live.end; blockMajor += kLanes) {
         const __m256d blockStep = _mm256_set1_pd(double(blockMajor - live.begin));
         const __m128i across0 = acrossAt(_mm256_add_pd(blockStep, laneSteps[0]));
@@ -185,7 +196,7 @@ bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const Ro
             stored = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(),
                                                  reinterpret_cast<const int*>(target.depth), index, pass, 4);
             const __m256i storedDepth = _mm256_and_si256(stored, _mm256_set1_epi32(int(kDepthMax)));
-            pass = _mm256_and_si256(pass, depthPasses(target.depthFunc, depth24, storedDepth));
+            pass = _mm256_and_si256(pass, depthAccepts.passes(depth24, storedDepth));
         }
         int passBits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
         if (passBits == 0) continue;

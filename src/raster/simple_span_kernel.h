@@ -170,32 +170,33 @@ void shadeSmallTriangle(const SimpleSpan& span, const SmallTriangleEdges& edges,
         laneOffset[e] = L::mulInt(stepX, laneFromX0);
         groupStep[e] = L::template shiftLeftInt<L::kWidthBits>(stepX);
     }
-    rows.forEachOwnedRow(box.y0, box.y1, [&](int py) {
-        typename L::Int edgeValue[3];
-        for (int e = 0; e < 3; ++e) {
-            const int32_t atRowStart = edges.atOrigin[e] + edges.stepY[e] * (py - box.y0);
-            edgeValue[e] = L::addInt(L::setInt(atRowStart), laneOffset[e]);
-        }
-        // A small triangle's box has rows that cover no pixel centre: they skip the row's set-up.
-        RowConstants<L> row;
-        RowTarget target{};
-        bool rowReady = false;
-        for (int px = firstGroup; px < box.x1; px += L::kWidth) {
-            // Covered where no edge value is negative: the sign bit of their bitwise or.
-            const typename L::Mask covered =
-                L::notNegative(L::orInt(L::orInt(edgeValue[0], edgeValue[1]), edgeValue[2]));
-            if (!L::none(covered)) {
-                if (!rowReady) {
-                    row = rowConstants<L>(span, py);
-                    target = rowTarget(span, py);
-                    rowReady = true;
-                }
-                shadeGroup<L, DepthFunc>(span, row, target, px, box.x0, box.x1, covered);
+    rows.forEachOwnedRow(
+        box.y0, box.y1, [&](int py) __attribute__((always_inline)) {
+            typename L::Int edgeValue[3];
+            for (int e = 0; e < 3; ++e) {
+                const int32_t atRowStart = edges.atOrigin[e] + edges.stepY[e] * (py - box.y0);
+                edgeValue[e] = L::addInt(L::setInt(atRowStart), laneOffset[e]);
             }
-            for (int e = 0; e < 3; ++e)
-                edgeValue[e] = L::addInt(edgeValue[e], groupStep[e]);
-        }
-    });
+            // A small triangle's box has rows that cover no pixel centre: they skip the row's set-up.
+            RowConstants<L> row;
+            RowTarget target{};
+            bool rowReady = false;
+            for (int px = firstGroup; px < box.x1; px += L::kWidth) {
+                // Covered where no edge value is negative: the sign bit of their bitwise or.
+                const typename L::Mask covered =
+                    L::notNegative(L::orInt(L::orInt(edgeValue[0], edgeValue[1]), edgeValue[2]));
+                if (!L::none(covered)) {
+                    if (!rowReady) {
+                        row = rowConstants<L>(span, py);
+                        target = rowTarget(span, py);
+                        rowReady = true;
+                    }
+                    shadeGroup<L, DepthFunc>(span, row, target, px, box.x0, box.x1, covered);
+                }
+                for (int e = 0; e < 3; ++e)
+                    edgeValue[e] = L::addInt(edgeValue[e], groupStep[e]);
+            }
+        });
 }
 
 } // namespace
