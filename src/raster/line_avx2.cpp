@@ -124,7 +124,8 @@ bool drawThinLineFrom(const ThinLine& line, const ThinLineStart& start, const Ro
     const int64_t rowDownEnd = line.xMajor ? line.minorEnd : line.majorEnd;
     const int firstBand = int(target.height - rowDownEnd) >> rows.bandShift;
     const int lastBand = int(target.height - 1 - rowDownBegin) >> rows.bandShift;
-    const bool everyRowOwned = rows.workerCount == 1;
+    // Most lines lie in one band; where it is this worker's, no step needs the band test.
+    const bool everyRowOwned = rows.workerCount == 1 || (firstBand == lastBand && rows.ownsBand(firstBand));
     if (!everyRowOwned && lastBand - firstBand >= kMaxBands) return false;
     const __m256i owned =
         _mm256_set1_epi32(everyRowOwned ? 0 : int(ownedBands(rows, firstBand, lastBand - firstBand + 1)));
