@@ -26,12 +26,25 @@ raster::TextureWrap toWrap(GLenum wrap) {
     }
 }
 
-// Only the base level is sampled (texture.cpp says why): a mipmapping min filter keeps its
-// within-level choice, LINEAR_MIPMAP_* -> LINEAR, NEAREST_MIPMAP_* -> NEAREST.
+// The filter within a level: LINEAR_MIPMAP_* and LINEAR -> LINEAR, the others NEAREST.
 raster::TextureFilter toFilter(GLenum filter) {
     const bool linear =
         filter == GL_LINEAR || filter == GL_LINEAR_MIPMAP_NEAREST || filter == GL_LINEAR_MIPMAP_LINEAR;
     return linear ? raster::TextureFilter::Linear : raster::TextureFilter::Nearest;
+}
+
+// Which levels a min filter reads (GL 1.5 table 3.19).
+raster::MipmapFilter toMipmapFilter(GLenum minFilter) {
+    switch (minFilter) {
+    case GL_NEAREST_MIPMAP_NEAREST:
+    case GL_LINEAR_MIPMAP_NEAREST:
+        return raster::MipmapFilter::Nearest;
+    case GL_NEAREST_MIPMAP_LINEAR:
+    case GL_LINEAR_MIPMAP_LINEAR:
+        return raster::MipmapFilter::Linear;
+    default:
+        return raster::MipmapFilter::None;
+    }
 }
 
 raster::TexEnvMode toEnvMode(GLenum mode) {
@@ -64,13 +77,19 @@ geometry::TexGenMode toTexGenMode(GLenum mode) {
     }
 }
 
+// The view of a complete texture (isComplete): its base level, and with a mipmapping min filter every
+// level down to 1x1.
 raster::TextureView viewOf(const TextureObject& texture) {
-    const TextureImage& base = texture.levels[0];
     raster::TextureView view;
-    view.width = base.width;
-    view.height = base.height;
-    view.texels = base.texels.data();
-    view.baseFormat = base.baseFormat;
+    view.mipmap = toMipmapFilter(texture.minFilter);
+    view.levelCount = 0;
+    for (int level = 0; level < kMaxTextureLevels; ++level) {
+        const TextureImage& image = texture.levels[level];
+        view.levels[level] = {image.width, image.height, image.texels.data()};
+        ++view.levelCount;
+        if (view.mipmap == raster::MipmapFilter::None || (image.width == 1 && image.height == 1)) break;
+    }
+    view.baseFormat = texture.levels[0].baseFormat;
     view.wrapS = toWrap(texture.wrapS);
     view.wrapT = toWrap(texture.wrapT);
     view.minFilter = toFilter(texture.minFilter);

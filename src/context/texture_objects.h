@@ -18,7 +18,8 @@ namespace swgl::context {
 // Largest width or height glTexImage2D accepts, as Mesa 22's llvmpipe reports GL_MAX_TEXTURE_SIZE
 // (measured), and the mipmap levels that allows: 0 .. log2(16384). glGet must report the same value.
 constexpr int kMaxTextureSize2D = 16384;
-constexpr int kMaxTextureLevels = 15;
+constexpr int kMaxTextureLevels = raster::kMaxTextureLevels;
+static_assert(kMaxTextureSize2D == 1 << (kMaxTextureLevels - 1));
 
 struct TextureImage {
     int width = 0, height = 0;

@@ -113,7 +113,8 @@ void writeFragment(const RasterState& state, const FramebufferView& fb, const Fr
     float shaded[4];
     const float* rgba = fragment.varyings + state.colorVarying;
     if (state.shading.enabled) {
-        shadeFragment(state.shading, {fragment.x, fragment.y, fragment.varyings}, shaded);
+        shadeFragment(state.shading, {fragment.x, fragment.y, fragment.varyings, fragment.texDerivatives},
+                      shaded);
         rgba = shaded;
     }
     writeShadedFragment(state, fb, fragment, rgba);

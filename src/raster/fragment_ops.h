@@ -25,6 +25,7 @@ struct Fragment {
     int x = 0, y = 0;
     uint32_t depth24 = 0;
     const float* varyings = nullptr;
+    const TexCoordDerivatives* texDerivatives = nullptr; // FragmentInput's
     // Set by a rasterizer that already ran the depth test (passing) before interpolating, which is
     // allowed when nothing earlier in the order can discard the fragment (earlyDepthTest()).
     bool depthTestPassed = false;

@@ -43,9 +43,9 @@ void shadeLitFragment(const FragmentShading& shading, const FragmentInput& input
         const float* stpq = varyings + shading.texCoordVarying;
         const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;
         if (q == 1.0f) { // the usual q: the same quotients without two divisions
-            applyTexture(shading.texture, stpq[0], stpq[1], rgbaOut);
+            applyTexture(shading.texture, stpq[0], stpq[1], input.texDerivatives, rgbaOut);
         } else {
-            applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, rgbaOut);
+            applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, input.texDerivatives, rgbaOut);
         }
     }
     // Colour sum (3.9): the secondary colour is added to RGB. Mesa leaves the sum unclamped until the

@@ -15,6 +15,8 @@ namespace swgl::raster {
 struct FragmentInput {
     int x = 0, y = 0;
     const float* varyings = nullptr;
+    // Set by the triangle rasterizer where the texture needs them (TextureView::needsLod).
+    const TexCoordDerivatives* texDerivatives = nullptr;
 };
 
 // Computes the lit primary and secondary colours of one fragment (src/lighting provides it).

@@ -92,8 +92,11 @@ class GenericLinePixels {
     GenericLinePixels(const RasterState& state, const FramebufferView& fb, const LineParameter& line,
                       const RasterVertex& provoking)
         : state_(state), fb_(fb), line_(line), earlyDepth_(earlyDepthTest(state, fb)),
-          count_(std::clamp(std::max(state.numVaryings, state.colorVarying + 4), 0, kMaxVaryings)) {
-        fragment_.varyings = state.flatShading ? provoking.varyings : interpolated_;
+          count_(std::clamp(std::max(state.numVaryings, state.colorVarying + 4), 0, kMaxVaryings)),
+          provoking_(provoking), interpolates_(!state.flatShading || state.shading.enabled) {
+        // Flat shading takes the colours from the provoking vertex; texture coordinates and the fog
+        // distance are still interpolated where they are read (GL 1.5 section 2.14.7).
+        fragment_.varyings = interpolates_ ? interpolated_ : provoking.varyings;
         fragment_.depthTestPassed = earlyDepth_;
     }
     void step(int key) {
@@ -106,20 +109,29 @@ class GenericLinePixels {
         fragment_.y = y;
         // Hidden fragments skip interpolation when the order of operations allows it (as triangles do).
         if (earlyDepth_ && !depthTestPasses(state_, fb_, x, y, fragment_.depth24)) return;
-        if (!state_.flatShading && !interpolatedAtStep_) {
+        if (interpolates_ && !interpolatedAtStep_) {
             interpolateLine(state_.perspectiveCorrect, line_.v0.invW, line_.v1.invW, line_.v0.varyings,
                             line_.v1.varyings, t_, count_, interpolated_);
+            if (state_.flatShading) useProvokingColors();
             interpolatedAtStep_ = true;
         }
         writeFragment(state_, fb_, fragment_);
     }
 
   private:
+    void useProvokingColors() {
+        std::copy_n(provoking_.varyings + state_.colorVarying, 4, interpolated_ + state_.colorVarying);
+        const int secondary = state_.shading.secondaryVarying;
+        if (secondary >= 0) std::copy_n(provoking_.varyings + secondary, 3, interpolated_ + secondary);
+    }
+
     const RasterState& state_;
     const FramebufferView& fb_;
     const LineParameter& line_;
     bool earlyDepth_;
     int count_;
+    const RasterVertex& provoking_;
+    bool interpolates_;
     Fragment fragment_;
     float interpolated_[kMaxVaryings];
     float t_ = 0.0f;

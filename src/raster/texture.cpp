@@ -3,6 +3,7 @@
 #include "raster/fixed_point.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -19,6 +20,10 @@
 //   rows, then along t.
 // - LINEAR with CLAMP, CLAMP_TO_BORDER or MIRRORED_REPEAT on either axis is filtered in float, as GL
 //   1.5 section 3.8.8 writes it (llvmpipe's SoA path; weights are float there too).
+// - Minification and mipmaps from the derivatives over each 2x2 quad of pixels (the rasterizer's
+//   TexCoordDerivatives): the exact rho, the min filter past rho = 1, the nearest level by the exact
+//   lambda, the blend of two levels by a piecewise-linear one (minify below). Measured on mipmapped
+//   ground planes under every min filter: the same bytes but for a pixel.
 
 namespace swgl::raster {
 
@@ -70,8 +75,8 @@ TextureWrap indexWrap(TextureWrap wrap) {
     return wrap == TextureWrap::MirroredRepeat ? TextureWrap::ClampToEdge : wrap;
 }
 
-const uint8_t* texelBytes(const TextureView& view, int i, int j) {
-    return view.texels + (static_cast<size_t>(j) * view.width + i) * 4;
+const uint8_t* texelBytes(const TextureLevel& level, int i, int j) {
+    return level.texels + (static_cast<size_t>(j) * level.width + i) * 4;
 }
 
 // k / 255.0f for every byte k, looked up: the same floats without a division a channel.
@@ -84,13 +89,13 @@ struct UnormToFloat {
 };
 constexpr UnormToFloat kUnormToFloat;
 
-Texel fetch(const TextureView& view, int i, int j) {
+Texel fetch(const TextureView& view, const TextureLevel& level, int i, int j) {
     Texel texel;
     if (i < 0 || j < 0) {
         std::copy_n(view.borderColor, 4, texel.rgba);
         return texel;
     }
-    const uint8_t* bytes = texelBytes(view, i, j);
+    const uint8_t* bytes = texelBytes(level, i, j);
     for (int c = 0; c < 4; ++c)
         texel.rgba[c] = kUnormToFloat.value[bytes[c]];
     return texel;
@@ -106,17 +111,17 @@ float limitScaled(float scaled) {
     return std::clamp(scaled, -1048576.0f, 1048576.0f);
 }
 
-Texel sampleNearest(const TextureView& view, float s, float t) {
+Texel sampleNearest(const TextureView& view, const TextureLevel& level, float s, float t) {
     const float ws = wrapCoordinate(s, view.wrapS), wt = wrapCoordinate(t, view.wrapT);
-    int i = static_cast<int>(std::floor(limitScaled(ws * view.width)));
-    int j = static_cast<int>(std::floor(limitScaled(wt * view.height)));
+    int i = static_cast<int>(std::floor(limitScaled(ws * level.width)));
+    int j = static_cast<int>(std::floor(limitScaled(wt * level.height)));
     // NEAREST never reads the border of a CLAMP texture: s = 1 picks the last texel (section 3.8.8).
     const auto nearestWrap = [](TextureWrap wrap) {
         return wrap == TextureWrap::Clamp ? TextureWrap::ClampToEdge : indexWrap(wrap);
     };
-    i = wrapIndex(i, view.width, nearestWrap(view.wrapS));
-    j = wrapIndex(j, view.height, nearestWrap(view.wrapT));
-    return fetch(view, i, j);
+    i = wrapIndex(i, level.width, nearestWrap(view.wrapS));
+    j = wrapIndex(j, level.height, nearestWrap(view.wrapT));
+    return fetch(view, level, i, j);
 }
 
 bool usesEightBitPath(const TextureView& view) {
@@ -132,17 +137,17 @@ int lerp8(int a, int b, int weight) {
 }
 #endif
 
-Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
+Texel sampleLinearEightBit(const TextureView& view, const TextureLevel& level, float s, float t) {
     // Within 2^28 after limitScaled: the conversion rounds to nearest even, as nearbyint does.
-    const int u = roundToNearestEven(limitScaled(s * view.width) * 256.0f) - 128;
-    const int v = roundToNearestEven(limitScaled(t * view.height) * 256.0f) - 128;
+    const int u = roundToNearestEven(limitScaled(s * level.width) * 256.0f) - 128;
+    const int v = roundToNearestEven(limitScaled(t * level.height) * 256.0f) - 128;
     const int weightS = u & 255, weightT = v & 255;
-    const int i0 = wrapIndex(u >> 8, view.width, view.wrapS),
-              i1 = wrapIndex((u >> 8) + 1, view.width, view.wrapS);
-    const int j0 = wrapIndex(v >> 8, view.height, view.wrapT),
-              j1 = wrapIndex((v >> 8) + 1, view.height, view.wrapT);
-    const uint8_t *a = texelBytes(view, i0, j0), *b = texelBytes(view, i1, j0);
-    const uint8_t *c = texelBytes(view, i0, j1), *d = texelBytes(view, i1, j1);
+    const int i0 = wrapIndex(u >> 8, level.width, view.wrapS),
+              i1 = wrapIndex((u >> 8) + 1, level.width, view.wrapS);
+    const int j0 = wrapIndex(v >> 8, level.height, view.wrapT),
+              j1 = wrapIndex((v >> 8) + 1, level.height, view.wrapT);
+    const uint8_t *a = texelBytes(level, i0, j0), *b = texelBytes(level, i1, j0);
+    const uint8_t *c = texelBytes(level, i0, j1), *d = texelBytes(level, i1, j1);
     Texel texel;
 #if defined(__SSE2__)
     // lerp8 on the four channels at once: a * 256 + (b - a) * weight is one multiply-add of the 16-bit
@@ -171,17 +176,17 @@ Texel sampleLinearEightBit(const TextureView& view, float s, float t) {
     return texel;
 }
 
-Texel sampleLinearFloat(const TextureView& view, float s, float t) {
-    const float u = limitScaled(wrapCoordinate(s, view.wrapS) * view.width) - 0.5f;
-    const float v = limitScaled(wrapCoordinate(t, view.wrapT) * view.height) - 0.5f;
+Texel sampleLinearFloat(const TextureView& view, const TextureLevel& level, float s, float t) {
+    const float u = limitScaled(wrapCoordinate(s, view.wrapS) * level.width) - 0.5f;
+    const float v = limitScaled(wrapCoordinate(t, view.wrapT) * level.height) - 0.5f;
     const float floorU = std::floor(u), floorV = std::floor(v);
     const float alpha = u - floorU, beta = v - floorV;
     const int i = static_cast<int>(floorU), j = static_cast<int>(floorV);
     const TextureWrap wrapS = indexWrap(view.wrapS), wrapT = indexWrap(view.wrapT);
-    const int i0 = wrapIndex(i, view.width, wrapS), i1 = wrapIndex(i + 1, view.width, wrapS);
-    const int j0 = wrapIndex(j, view.height, wrapT), j1 = wrapIndex(j + 1, view.height, wrapT);
-    const Texel a = fetch(view, i0, j0), b = fetch(view, i1, j0), c = fetch(view, i0, j1),
-                d = fetch(view, i1, j1);
+    const int i0 = wrapIndex(i, level.width, wrapS), i1 = wrapIndex(i + 1, level.width, wrapS);
+    const int j0 = wrapIndex(j, level.height, wrapT), j1 = wrapIndex(j + 1, level.height, wrapT);
+    const Texel a = fetch(view, level, i0, j0), b = fetch(view, level, i1, j0),
+                c = fetch(view, level, i0, j1), d = fetch(view, level, i1, j1);
     Texel texel;
     for (int k = 0; k < 4; ++k) {
         const float bottom = a.rgba[k] + alpha * (b.rgba[k] - a.rgba[k]);
@@ -191,14 +196,66 @@ Texel sampleLinearFloat(const TextureView& view, float s, float t) {
     return texel;
 }
 
-// applyTexture gets no derivatives, so the scale factor lambda of section 3.8.8 is unknown: when the
-// min and mag filters differ the mag filter is used (the fragment is taken to be magnified), and only
-// the base level is read. Exact whenever min == mag or the texture is magnified.
-Texel sample(const TextureView& view, float s, float t) {
+Texel sampleLevel(const TextureView& view, int level, TextureFilter filter, float s, float t) {
+    const TextureLevel& image = view.levels[level];
+    if (filter == TextureFilter::Nearest) return sampleNearest(view, image, s, t);
+    return usesEightBitPath(view) ? sampleLinearEightBit(view, image, s, t)
+                                  : sampleLinearFloat(view, image, s, t);
+}
+
+// rho squared (GL 1.5 equation 3.17 without its square roots): the larger squared length of (du/dx,
+// dv/dx) and (du/dy, dv/dy), u and v in texels of the base level. The spec's rho, not the max-of-
+// absolute-values approximation the spec allows: llvmpipe's, measured (every level choice of the
+// mipmap conformance scenes the same).
+float rhoSquaredOf(const TextureLevel& base, const TexCoordDerivatives& d) {
+    const float dudx = d.dsdx * float(base.width), dvdx = d.dtdx * float(base.height);
+    const float dudy = d.dsdy * float(base.width), dvdy = d.dtdy * float(base.height);
+    return std::max(dudx * dudx + dvdx * dvdx, dudy * dudy + dvdy * dvdy);
+}
+
+// log2 as the exponent plus the mantissa less one: piecewise linear between powers of two, where it is
+// exact. llvmpipe's lambda for blending two levels is half this of rho squared (measured: the blend
+// weights then give the same bytes; the exact log2 is off by up to 0.086 between powers of two).
+float piecewiseLinearLog2(float value) {
+    const uint32_t bits = std::bit_cast<uint32_t>(value);
+    const int exponent = int((bits >> 23) & 0xFF) - 127;
+    const float mantissa = std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u); // in [1, 2)
+    return float(exponent) + (mantissa - 1.0f);
+}
+
+// A minified fragment's texel (rho > 1, lambda > 0; llvmpipe switches there for every filter pair,
+// where section 3.8.8 would switch at lambda 0.5 for NEAREST_MIPMAP_* beside a LINEAR mag filter).
+Texel minify(const TextureView& view, float rhoSquared, float s, float t) {
+    const int maxLevel = view.levelCount - 1;
+    if (view.mipmap == MipmapFilter::None || maxLevel == 0) return sampleLevel(view, 0, view.minFilter, s, t);
+    if (view.mipmap == MipmapFilter::Nearest) {
+        // d = ceil(lambda + 1/2) - 1 past 1/2 (equation 3.22), at most the last level; lambda limited
+        // first, so that the conversion stays in int range.
+        const float lambda = std::min(0.5f * std::log2(rhoSquared), float(maxLevel) + 1.0f);
+        const int level = lambda <= 0.5f ? 0 : std::min(maxLevel, int(std::ceil(lambda + 0.5f)) - 1);
+        return sampleLevel(view, level, view.minFilter, s, t);
+    }
+    const float lambda = 0.5f * piecewiseLinearLog2(rhoSquared);
+    if (!(lambda < float(maxLevel))) return sampleLevel(view, maxLevel, view.minFilter, s, t);
+    const float lower = std::floor(lambda);
+    const int level = int(lower);
+    const float weight = lambda - lower;
+    const Texel first = sampleLevel(view, level, view.minFilter, s, t);
+    const Texel second = sampleLevel(view, level + 1, view.minFilter, s, t);
+    Texel blended;
+    for (int c = 0; c < 4; ++c)
+        blended.rgba[c] = first.rgba[c] + weight * (second.rgba[c] - first.rgba[c]);
+    return blended;
+}
+
+Texel sample(const TextureView& view, float s, float t, const TexCoordDerivatives* derivatives) {
     s = finiteOrZero(s);
     t = finiteOrZero(t);
-    if (view.magFilter == TextureFilter::Nearest) return sampleNearest(view, s, t);
-    return usesEightBitPath(view) ? sampleLinearEightBit(view, s, t) : sampleLinearFloat(view, s, t);
+    if (derivatives && view.needsLod()) {
+        const float rhoSquared = rhoSquaredOf(view.levels[0], *derivatives);
+        if (rhoSquared > 1.0f) return minify(view, rhoSquared, s, t); // NaN: magnified
+    }
+    return sampleLevel(view, 0, view.magFilter, s, t);
 }
 
 float clamp01(float value) {
@@ -268,9 +325,11 @@ void applyEnvironment(const TextureStage& stage, const Texel& texel, float color
 
 } // namespace
 
-void applyTexture(const TextureStage& stage, float s, float t, float color[4]) {
-    if (!stage.enabled || !stage.view.texels || stage.view.width <= 0 || stage.view.height <= 0) return;
-    applyEnvironment(stage, sample(stage.view, s, t), color);
+void applyTexture(const TextureStage& stage, float s, float t, const TexCoordDerivatives* derivatives,
+                  float color[4]) {
+    const TextureLevel& base = stage.view.levels[0];
+    if (!stage.enabled || !base.texels || base.width <= 0 || base.height <= 0) return;
+    applyEnvironment(stage, sample(stage.view, s, t, derivatives), color);
 }
 
 } // namespace swgl::raster

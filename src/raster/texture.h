@@ -13,13 +13,37 @@ enum class TexEnvMode : uint8_t { Modulate, Replace, Decal, Blend, Add };
 // Base internal format of the texture (GL 1.5 table 3.15): which of R, G, B, A, L, I it holds.
 enum class TextureBaseFormat : uint8_t { Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba };
 
-struct TextureView {
+// The most mipmap levels a texture has (down to 1x1 from 16384, the largest size).
+constexpr int kMaxTextureLevels = 15;
+
+// One level's image.
+struct TextureLevel {
     int width = 0, height = 0;
     const uint8_t* texels = nullptr; // RGBA8 rows bottom-up (t = 0 first); missing channels expanded
+};
+
+// Which mipmap levels minification reads (GL 1.5 table 3.19): the base level only, the nearest
+// level, or the two nearest blended.
+enum class MipmapFilter : uint8_t { None, Nearest, Linear };
+
+struct TextureView {
+    TextureLevel levels[kMaxTextureLevels]; // [0] the base level
+    int levelCount = 1;                     // where mipmapped, every level down to 1x1
     TextureBaseFormat baseFormat = TextureBaseFormat::Rgba;
     TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
+    // minFilter is the filter within a level; mipmap says which levels.
     TextureFilter minFilter = TextureFilter::Nearest, magFilter = TextureFilter::Linear;
+    MipmapFilter mipmap = MipmapFilter::None;
     float borderColor[4] = {0, 0, 0, 0};
+
+    // Whether the scale factor lambda decides anything: the filters differ or mipmaps are read.
+    bool needsLod() const { return mipmap != MipmapFilter::None || minFilter != magFilter; }
+};
+
+// How fast the texture coordinates (s and t after the division by q) change along window x and y
+// at a fragment: what lambda (section 3.8.8) is computed from.
+struct TexCoordDerivatives {
+    float dsdx = 0, dtdx = 0, dsdy = 0, dtdy = 0;
 };
 
 struct TextureStage {
@@ -30,6 +54,9 @@ struct TextureStage {
 };
 
 // Applies texture unit 0 to `color` (RGBA, in/out) at texture coordinates (s, t, q already divided).
-void applyTexture(const TextureStage& stage, float s, float t, float color[4]);
+// `derivatives` decide between minification and magnification and the mipmap level; without them
+// (points, lines) the texture is taken to be magnified.
+void applyTexture(const TextureStage& stage, float s, float t, const TexCoordDerivatives* derivatives,
+                  float color[4]);
 
 } // namespace swgl::raster

@@ -31,8 +31,12 @@ struct TriangleSetup {
     Plane varyings[kMaxVaryings];
     int varyingCount = 0;
     bool perspective = false;
-    bool flat = false;
+    bool flat = false; // every varying is the provoking vertex's (flatVaryings): nothing else is read
     const float* flatVaryings = nullptr;
+    // Flat shading where more than the colours is read: the varyings are interpolated, then the
+    // primary and secondary colours replaced by the provoking vertex's (GL 1.5 section 2.14.7).
+    const float* flatColorsFrom = nullptr;
+    int colorVarying = 0, secondaryVarying = -1;
 };
 
 // Whether the group of four varyings starting at `first` (a multiple of 4) is unread (RasterState).
@@ -45,13 +49,19 @@ void setupAttributes(const RasterState& state, const RasterVertex& v0, const Ras
     const TriangleGradients g = makeTriangleGradients(v0, v1, v2);
     setup->depth = makePlane(g, v0.z, v1.z, v2.z);
     setup->varyingCount = triangleVaryingCount(state);
-    setup->flat = state.flatShading;
+    // Texture coordinates and the fog distance are interpolated under flat shading too.
+    setup->flat = state.flatShading && !state.shading.enabled;
     setup->flatVaryings = provoking.varyings;
+    if (state.flatShading && !setup->flat) {
+        setup->flatColorsFrom = provoking.varyings;
+        setup->colorVarying = state.colorVarying;
+        setup->secondaryVarying = state.shading.secondaryVarying;
+    }
     // With w = 1 at every corner (orthographic views) the 1/w plane is exactly 1 everywhere and the
     // planes of varying / w are those of the varyings, so the linear path gives the same bits without
     // a division per pixel.
     const bool unitW = v0.invW == 1.0f && v1.invW == 1.0f && v2.invW == 1.0f;
-    setup->perspective = state.perspectiveCorrect && !state.flatShading && !unitW;
+    setup->perspective = state.perspectiveCorrect && !setup->flat && !unitW;
     if (setup->flat) return;
     if (setup->perspective) setup->invW = makePlane(g, v0.invW, v1.invW, v2.invW);
     int i = 0;
@@ -151,6 +161,45 @@ void interpolateVaryings(const TriangleSetup& setup, uint32_t unreadGroups, int 
                 interpolate(i + lane);
     for (; i < setup.varyingCount; ++i)
         interpolate(i);
+    if (setup.flatColorsFrom) {
+        std::copy_n(setup.flatColorsFrom + setup.colorVarying, 4, out + setup.colorVarying);
+        if (setup.secondaryVarying >= 0)
+            std::copy_n(setup.flatColorsFrom + setup.secondaryVarying, 3, out + setup.secondaryVarying);
+    }
+}
+
+// The texture coordinates (s / q, t / q) at pixel (px, py), as interpolateVaryings and
+// shadeLitFragment compute them.
+struct TexCoordAt {
+    float s, t;
+};
+TexCoordAt texCoordAt(const TriangleSetup& setup, int texCoordVarying, int px, int py) {
+    const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
+    const auto value = [&](int i) {
+        const float planeValue = setup.varyings[texCoordVarying + i].at(px, py);
+        return setup.perspective ? planeValue * w : planeValue;
+    };
+    const float q = value(3);
+    if (q == 0.0f || q == 1.0f) return {value(0), value(1)};
+    return {value(0) / q, value(1) / q};
+}
+
+// Whether fragments need the texture coordinates' derivatives (TextureView::needsLod), which only
+// interpolated coordinates have.
+bool needsTexDerivatives(const RasterState& state, const TriangleSetup& setup) {
+    const FragmentShading& shading = state.shading;
+    return shading.enabled && shading.texture.enabled && shading.texture.view.needsLod() && !setup.flat &&
+           shading.texCoordVarying >= 0 && shading.texCoordVarying + 4 <= setup.varyingCount;
+}
+
+// The derivatives over the 2x2 quad of pixels holding (px, py), as Mesa differentiates: the quad's
+// first pixel against its neighbours to the right and above, the same for its four pixels.
+TexCoordDerivatives texDerivativesAt(const TriangleSetup& setup, int texCoordVarying, int px, int py) {
+    const int quadX = px & ~1, quadY = py & ~1;
+    const TexCoordAt origin = texCoordAt(setup, texCoordVarying, quadX, quadY);
+    const TexCoordAt right = texCoordAt(setup, texCoordVarying, quadX + 1, quadY);
+    const TexCoordAt above = texCoordAt(setup, texCoordVarying, quadX, quadY + 1);
+    return {right.s - origin.s, right.t - origin.t, above.s - origin.s, above.t - origin.t};
 }
 
 // The per-fragment inputs of pixel (px, py), through the full fragment pipeline.
@@ -165,12 +214,18 @@ void shadeSpan(const RasterState& state, const FramebufferView& fb, const Triang
     fragment.depthTestPassed = earlyDepth;
     // Polygon stipple (GL 1.5 section 3.5.2) is part of rasterization: a 0 bit means no fragment.
     const uint32_t stippleRow = state.polygonStipple ? state.polygonStipplePattern[py & 31] : ~0u;
+    const bool derivatives = needsTexDerivatives(state, setup);
+    TexCoordDerivatives texDerivatives;
     for (int px = x0; px < x1; ++px) {
         if (!((stippleRow >> (px & 31)) & 1u)) continue;
         fragment.x = px;
         fragment.depth24 = depthToUnorm24(setup.depth.at(px, py));
         if (earlyDepth && !depthTestPasses(state, fb, px, py, fragment.depth24)) continue;
         if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, interpolated);
+        if (derivatives) {
+            texDerivatives = texDerivativesAt(setup, state.shading.texCoordVarying, px, py);
+            fragment.texDerivatives = &texDerivatives;
+        }
         writeFragment(state, fb, fragment);
     }
 }
@@ -185,12 +240,15 @@ void shadeSpanSimpleAfterShading(const RasterState& state, const FramebufferView
     const size_t rowStart = size_t(py) * size_t(fb.width);
     uint32_t* depthRow = (state.depthTest && fb.depth) ? fb.depth + rowStart : nullptr;
     uint8_t* colorRow = fb.color + rowStart * 4;
+    const bool derivatives = needsTexDerivatives(state, setup);
+    TexCoordDerivatives texDerivatives;
     for (int px = x0; px < x1; ++px) {
         const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
         if (depthRow && !compareUnsigned(state.depthFunc, depth24, depthRow[px] & kDepthMax)) continue;
         if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, interpolated);
+        if (derivatives) texDerivatives = texDerivativesAt(setup, state.shading.texCoordVarying, px, py);
         float rgba[4];
-        shadeFragment(state.shading, {px, py, varyings}, rgba);
+        shadeFragment(state.shading, {px, py, varyings, derivatives ? &texDerivatives : nullptr}, rgba);
         if (depthRow && state.depthWrite) depthRow[px] = (depthRow[px] & ~kDepthMax) | depth24;
         uint8_t* pixel = colorRow + size_t(px) * 4;
         for (int c = 0; c < 4; ++c)
@@ -211,6 +269,7 @@ class LitFragmentBatch {
     // The next fragment's slot; add() queues it.
     Fragment& next() { return pending_[count_].fragment; }
     float* nextVaryings() { return pending_[count_].varyings; }
+    TexCoordDerivatives* nextTexDerivatives() { return &pending_[count_].texDerivatives; }
     void add() {
         if (++count_ == kFragmentBatch) write();
     }
@@ -221,7 +280,8 @@ class LitFragmentBatch {
         FragmentInput inputs[kFragmentBatch];
         float primary[kFragmentBatch][4], secondary[kFragmentBatch][4];
         for (int k = 0; k < count_; ++k)
-            inputs[k] = {pending_[k].fragment.x, pending_[k].fragment.y, pending_[k].fragment.varyings};
+            inputs[k] = {pending_[k].fragment.x, pending_[k].fragment.y, pending_[k].fragment.varyings,
+                         pending_[k].fragment.texDerivatives};
         shading.lightFragments(shading.lighting, inputs, count_, primary, secondary);
         for (int k = 0; k < count_; ++k) {
             float rgba[4];
@@ -235,6 +295,7 @@ class LitFragmentBatch {
     struct PendingFragment {
         Fragment fragment;
         float varyings[kMaxVaryings];
+        TexCoordDerivatives texDerivatives;
     };
     const RasterState& state_;
     const FramebufferView& fb_;
@@ -247,6 +308,7 @@ void shadeLitSpan(const RasterState& state, const FramebufferView& fb, const Tri
                   int x0, int x1, LitFragmentBatch& batch) {
     const bool earlyDepth = earlyDepthTest(state, fb);
     const uint32_t stippleRow = state.polygonStipple ? state.polygonStipplePattern[py & 31] : ~0u;
+    const bool derivatives = needsTexDerivatives(state, setup);
     for (int px = x0; px < x1; ++px) {
         if (!((stippleRow >> (px & 31)) & 1u)) continue;
         const uint32_t depth24 = depthToUnorm24(setup.depth.at(px, py));
@@ -258,6 +320,11 @@ void shadeLitSpan(const RasterState& state, const FramebufferView& fb, const Tri
         fragment.depthTestPassed = earlyDepth;
         fragment.varyings = setup.flat ? setup.flatVaryings : batch.nextVaryings();
         if (!setup.flat) interpolateVaryings(setup, state.unreadVaryingGroups, px, py, batch.nextVaryings());
+        fragment.texDerivatives = nullptr;
+        if (derivatives) {
+            *batch.nextTexDerivatives() = texDerivativesAt(setup, state.shading.texCoordVarying, px, py);
+            fragment.texDerivatives = batch.nextTexDerivatives();
+        }
         batch.add();
     }
 }

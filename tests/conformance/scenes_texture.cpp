@@ -252,6 +252,80 @@ void texGenEyeLinear(const Canvas& canvas) {
     glEnd();
 }
 
+// The ground plane of perspectivePlane with a GL_FLAT shade model and fog: flat shading takes the
+// colour from the provoking vertex only, texture coordinates and the fog distance are still
+// interpolated (GL 1.5 section 2.14.7).
+void flatShadedTexturedFog(const Canvas& canvas) {
+    useGroundPerspective(canvas);
+    clearAll(0, 0, 0);
+    uploadTexture(GL_RGBA, GL_RGBA, 4, 8, 35);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glShadeModel(GL_FLAT);
+    const float fogColor[4] = {0.4f, 0.5f, 0.6f, 1};
+    glFogfv(GL_FOG_COLOR, fogColor);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 2);
+    glFogf(GL_FOG_END, 14);
+    glEnable(GL_FOG);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][3] = {{-3, -1, -1.5f}, {3, -1, -1.5f}, {3, -1, -12}, {-3, -1, -12}};
+    const float texCoords[4][2] = {{0, 0}, {3, 0}, {3, 6}, {0, 6}};
+    const float colors[2][3] = {{1.0f, 0.8f, 0.6f}, {0.6f, 0.9f, 1.0f}};
+    int vertex = 0;
+    for (int index : {0, 1, 2, 0, 2, 3}) {
+        glColor3fv(colors[vertex++ / 3]);
+        glTexCoord2fv(texCoords[index]);
+        glVertex3fv(corners[index]);
+    }
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+}
+
+// A 32x32 texture whose mipmap levels differ in colour (each level its own pattern and tint), so the
+// level chosen at each pixel shows.
+void uploadMipmaps(uint32_t seed) {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const uint8_t tints[6][3] = {{255, 64, 64},  {64, 255, 64},  {64, 64, 255},
+                                 {255, 255, 64}, {255, 64, 255}, {64, 255, 255}};
+    for (int level = 0, size = 32; size >= 1; ++level, size /= 2) {
+        std::vector<uint8_t> texels = patternBytes(size * size * 3, seed + uint32_t(level));
+        for (size_t i = 0; i < texels.size(); ++i)
+            texels[i] = uint8_t((texels[i] / 2 + 64) * tints[level][i % 3] / 255);
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, texels.data());
+    }
+}
+
+// The ground plane under a min filter: from magnified near the camera to many texels a pixel toward
+// the horizon, so every level is read (and the min/mag switch). MAG is LINEAR.
+template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
+    useGroundPerspective(canvas);
+    clearAll(0, 0, 0);
+    if (MinFilter == GL_NEAREST || MinFilter == GL_LINEAR)
+        uploadTexture(GL_RGB, GL_RGB, 3, 32, 81);
+    else
+        uploadMipmaps(83);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, MinFilter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glRotatef(20, 0, 1, 0);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
+    const float texCoords[4][2] = {{0, 0}, {1.3f, 0}, {1.3f, 12.7f}, {0, 12.7f}};
+    for (int index : {0, 1, 2, 0, 2, 3}) {
+        glTexCoord2fv(texCoords[index]);
+        glVertex3fv(corners[index]);
+    }
+    glEnd();
+}
+
 constexpr Scene kScenes[] = {
     {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
     {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
@@ -273,6 +347,13 @@ constexpr Scene kScenes[] = {
     {"texgen_sphere_map_lit", texGenSphereMap},
     {"texgen_object_linear_stripes", texGenObjectLinear},
     {"texgen_eye_linear_stripes", texGenEyeLinear},
+    {"texture_flat_shaded_fog", flatShadedTexturedFog},
+    {"texture_minified_nearest", minifiedGround<GL_NEAREST>},
+    {"texture_minified_linear", minifiedGround<GL_LINEAR>},
+    {"texture_mipmap_nearest_nearest", minifiedGround<GL_NEAREST_MIPMAP_NEAREST>},
+    {"texture_mipmap_linear_nearest", minifiedGround<GL_LINEAR_MIPMAP_NEAREST>},
+    {"texture_mipmap_nearest_linear", minifiedGround<GL_NEAREST_MIPMAP_LINEAR>},
+    {"texture_mipmap_linear_linear", minifiedGround<GL_LINEAR_MIPMAP_LINEAR>},
 };
 
 } // namespace

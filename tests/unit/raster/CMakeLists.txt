@@ -8,6 +8,7 @@ add_executable(raster_unit_test
   line_quad_lanes_test.cpp
   blend_stencil_test.cpp
   texture_test.cpp
+  texture_lod_test.cpp
   wide_primitive_test.cpp
   polygon_offset_test.cpp
   line_stipple_test.cpp

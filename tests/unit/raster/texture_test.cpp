@@ -26,9 +26,7 @@ struct TestTexture {
         stage.enabled = true;
         stage.envMode = TexEnvMode::Replace;
         TextureView& view = stage.view;
-        view.width = 4;
-        view.height = 2;
-        view.texels = texels.data();
+        view.levels[0] = {4, 2, texels.data()};
         view.minFilter = view.magFilter = filter;
         view.wrapS = view.wrapT = wrap;
         const float border[4] = {1.0f, 0.5f, 0.25f, 0.0f};
@@ -38,7 +36,7 @@ struct TestTexture {
     // The red channel (0..255) applyTexture gives at (s, t) with REPLACE on RGBA.
     float red(float s, float t) const {
         float color[4] = {0, 0, 0, 0};
-        applyTexture(stage, s, t, color);
+        applyTexture(stage, s, t, nullptr, color);
         return color[0] * 255.0f;
     }
 };
@@ -95,7 +93,7 @@ TEST(TextureLinear, RepeatAndClampToEdgeUseEightBitWeights) {
         for (float s = -0.7f; s < 1.7f; s += 0.0173f)
             for (float t : {-0.3f, 0.1f, 0.37f, 0.5f, 0.81f, 1.2f}) {
                 float color[4] = {0, 0, 0, 0};
-                applyTexture(texture.stage, s, t, color);
+                applyTexture(texture.stage, s, t, nullptr, color);
                 for (int c = 0; c < 4; ++c)
                     ASSERT_EQ(color[c], float(eightBitBilinear(texture, s, t, c)) / 255.0f)
                         << "s " << s << " t " << t << " channel " << c;
@@ -190,12 +188,11 @@ TEST(TextureEnvironment, EveryModeOnEveryBaseFormat) {
         stage.enabled = true;
         stage.envMode = c.mode;
         std::copy_n(cc, 4, stage.envColor);
-        stage.view.width = stage.view.height = 1;
-        stage.view.texels = texel;
+        stage.view.levels[0] = {1, 1, texel};
         stage.view.baseFormat = c.format;
         float color[4];
         std::copy_n(cf, 4, color);
-        applyTexture(stage, 0.5f, 0.5f, color);
+        applyTexture(stage, 0.5f, 0.5f, nullptr, color);
         for (int k = 0; k < 4; ++k)
             EXPECT_NEAR(color[k], c.expected[k], 1e-6f)
                 << "format " << int(c.format) << " mode " << int(c.mode) << " channel " << k;
@@ -206,7 +203,7 @@ TEST(TextureEnvironment, DisabledStageLeavesTheColour) {
     TestTexture texture(TextureFilter::Nearest, TextureWrap::Repeat);
     texture.stage.enabled = false;
     float color[4] = {0.1f, 0.2f, 0.3f, 0.4f};
-    applyTexture(texture.stage, 0.3f, 0.3f, color);
+    applyTexture(texture.stage, 0.3f, 0.3f, nullptr, color);
     EXPECT_FLOAT_EQ(color[0], 0.1f);
     EXPECT_FLOAT_EQ(color[3], 0.4f);
 }
