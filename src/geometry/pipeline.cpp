@@ -258,9 +258,9 @@ void transformRange(const VertexBatch& batch, const PipelineState& state, int be
 }
 
 // Vertices are independent of each other unless glMaterial changed inside the batch (the material
-// cursor walks in order), so large batches are split into one contiguous range per worker.
+// cursor walks in order), so large batches are shared out among the workers in blocks.
 void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch) {
-    constexpr int kMinVerticesPerWorker = 1024;
+    constexpr int kMinVerticesPerWorker = 1024, kVerticesPerBlock = 1024;
     const int count = batch.size();
     TransformedBatch& out = scratch.transformed;
     out.vertices.resize(count);
@@ -271,12 +271,8 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
                           count >= 2 * kMinVerticesPerWorker;
     const auto transformVertices = state.referenceArithmetic ? transformRange<double> : transformRange<float>;
     if (!parallel) return transformVertices(batch, state, 0, count, out);
-    const int workerCount = workers->threadCount();
-    workers->run([&](int worker) {
-        const int begin = int(int64_t(count) * worker / workerCount);
-        const int end = int(int64_t(count) * (worker + 1) / workerCount);
-        transformVertices(batch, state, begin, end, out);
-    });
+    workers->forEachBlock(count, kVerticesPerBlock,
+                          [&](int begin, int end) { transformVertices(batch, state, begin, end, out); });
 }
 
 // Receives assembled primitives and carries each through clipping, facing and rasterization.

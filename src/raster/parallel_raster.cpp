@@ -25,7 +25,7 @@ namespace swgl::raster {
 WorkerPool::WorkerPool(int threadCount) {
     try {
         for (int worker = 1; worker < threadCount; ++worker)
-            threads_.emplace_back([this, worker] { workerLoop(worker); });
+            threads_.emplace_back([this] { workerLoop(); });
     } catch (const std::system_error&) {
     }
 }
@@ -48,35 +48,57 @@ int WorkerPool::defaultThreadCount() {
     return std::clamp(int(std::thread::hardware_concurrency()), 1, 64);
 }
 
-void WorkerPool::run(const std::function<void(int)>& job) {
-    if (threads_.empty()) return job(0);
+void WorkerPool::forEachBlock(int count, int blockSize, const std::function<void(int, int)>& job) {
+    if (count <= 0) return;
+    blockSize = std::max(blockSize, 1);
+    const int blockCount = int((int64_t(count) + blockSize - 1) / blockSize);
+    if (threads_.empty() || blockCount == 1) {
+        for (int64_t begin = 0; begin < count; begin += blockSize)
+            job(int(begin), int(std::min<int64_t>(count, begin + blockSize)));
+        return;
+    }
     {
         std::lock_guard<std::mutex> lock(mutex_);
         job_ = &job;
-        running_ = int(threads_.size());
+        count_ = count;
+        blockSize_ = blockSize;
+        blockCount_ = blockCount;
+        nextBlock_.store(0, std::memory_order_relaxed);
+        open_ = true;
         ++generation_;
     }
     wake_.notify_all();
-    job(0);
+    takeBlocks();
+    // Every block is taken; close the job to latecomers and wait for the blocks still being done.
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return running_ == 0; });
+    open_ = false;
+    done_.wait(lock, [this] { return inside_ == 0; });
     job_ = nullptr;
 }
 
-void WorkerPool::workerLoop(int worker) {
+void WorkerPool::takeBlocks() {
+    for (;;) {
+        const int block = nextBlock_.fetch_add(1, std::memory_order_relaxed);
+        if (block >= blockCount_) return;
+        const int begin = block * blockSize_;
+        (*job_)(begin, int(std::min<int64_t>(count_, int64_t(begin) + blockSize_)));
+    }
+}
+
+void WorkerPool::workerLoop() {
     uint64_t seenGeneration = 0;
     for (;;) {
-        const std::function<void(int)>* job;
         {
             std::unique_lock<std::mutex> lock(mutex_);
             wake_.wait(lock, [&] { return stopping_ || generation_ != seenGeneration; });
             if (stopping_) return;
             seenGeneration = generation_;
-            job = job_;
+            if (!open_) continue; // done before this thread ran
+            ++inside_;
         }
-        (*job)(worker);
+        takeBlocks();
         std::lock_guard<std::mutex> lock(mutex_);
-        if (--running_ == 0) done_.notify_one();
+        if (--inside_ == 0) done_.notify_one();
     }
 }
 

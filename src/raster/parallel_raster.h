@@ -5,6 +5,7 @@
 
 #include "raster/raster.h"
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -34,21 +35,29 @@ class WorkerPool {
     WorkerPool& operator=(const WorkerPool&) = delete;
 
     int threadCount() const { return int(threads_.size()) + 1; }
-    // Runs job(worker) for every worker 0 .. threadCount() - 1 and returns when all have finished.
-    void run(const std::function<void(int)>& job);
+    // Runs job(begin, end) over [0, count) in blocks of blockSize, each block taken by whichever
+    // thread is free first, the caller among them; returns when every block is done. A thread the
+    // system has not run by the time the blocks are gone takes none: the caller never waits for a
+    // thread to start (on two cores the rasterizer's worker may hold the other one for a while).
+    void forEachBlock(int count, int blockSize, const std::function<void(int, int)>& job);
 
     // SWGL_THREADS when set (1 .. 64), else the number of cores.
     static int defaultThreadCount();
 
   private:
-    void workerLoop(int worker);
+    void workerLoop();
+    void takeBlocks();
 
     std::vector<std::thread> threads_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
-    const std::function<void(int)>* job_ = nullptr;
+    // The job of the current forEachBlock; threads join it only while it is open.
+    const std::function<void(int, int)>* job_ = nullptr;
+    int count_ = 0, blockSize_ = 1, blockCount_ = 0;
+    std::atomic<int> nextBlock_{0};
+    bool open_ = false;
+    int inside_ = 0; // threads other than the caller taking blocks now
     uint64_t generation_ = 0;
-    int running_ = 0;
     bool stopping_ = false;
 };
 

@@ -86,10 +86,8 @@ void OSMesaSurface::flush(context::Context& ctx) {
             copyRowToUser(y);
         return;
     }
-    const int workerCount = ctx.workers->threadCount();
-    ctx.workers->run([&](int worker) {
-        const int firstRow = int(int64_t(height) * worker / workerCount);
-        const int endRow = int(int64_t(height) * (worker + 1) / workerCount);
+    constexpr int kRowsPerBlock = 32;
+    ctx.workers->forEachBlock(height, kRowsPerBlock, [&](int firstRow, int endRow) {
         for (int y = firstRow; y < endRow; ++y)
             copyRowToUser(y);
     });

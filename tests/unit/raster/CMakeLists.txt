@@ -9,6 +9,7 @@ add_executable(raster_unit_test
   blend_stencil_test.cpp
   texture_test.cpp
   texture_lod_test.cpp
+  worker_pool_test.cpp
   wide_primitive_test.cpp
   polygon_offset_test.cpp
   line_stipple_test.cpp
