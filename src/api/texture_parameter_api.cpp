@@ -1,6 +1,6 @@
 // glTexParameter, glTexEnv and their queries, and glGetTexLevelParameter (GL 1.5 sections 3.8.4,
-// 3.8.13, 6.1.4) for GL_TEXTURE_2D and the environment of unit 0. Scalar and vector forms share one
-// path over float values; integer colours are normalized as section 2.14 says (i / (2^31 - 1)).
+// 3.8.13, 6.1.4) for GL_TEXTURE_2D and the environment (and LOD bias) of unit 0. Scalar and vector forms
+// share one path over float values; integer colours are normalized as section 2.14 says (i / (2^31 - 1)).
 
 #include "context/submit.h"
 
@@ -59,6 +59,14 @@ bool setEnum(Context& ctx, GLenum& field, float value, bool (*accept)(GLenum)) {
     return true;
 }
 
+// GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL: a negative level is GL_INVALID_VALUE (GL 1.5 section
+// 3.8.4); a fraction rounds to the nearest level, as Mesa stores it.
+bool setLevel(Context& ctx, int& field, float value) {
+    if (!(value >= 0.0f)) return setError(ctx, GL_INVALID_VALUE), false;
+    field = static_cast<int>(std::lround(std::min(value, 1.0e6f)));
+    return true;
+}
+
 void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& values, bool isVector) {
     if (rejectInsideBeginEnd(ctx)) return;
     if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
@@ -86,6 +94,21 @@ void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& value
         for (int c = 0; c < 4; ++c)
             texture.borderColor[c] = clamp01(values[c]);
         break;
+    case GL_TEXTURE_BASE_LEVEL:
+        stored = setLevel(ctx, texture.baseLevel, values[0]);
+        break;
+    case GL_TEXTURE_MAX_LEVEL:
+        stored = setLevel(ctx, texture.maxLevel, values[0]);
+        break;
+    case GL_TEXTURE_MIN_LOD:
+        texture.minLod = values[0];
+        break;
+    case GL_TEXTURE_MAX_LOD:
+        texture.maxLod = values[0];
+        break;
+    case GL_TEXTURE_LOD_BIAS:
+        texture.lodBias = values[0];
+        break;
     default:
         return setError(ctx, GL_INVALID_ENUM);
     }
@@ -94,6 +117,12 @@ void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& value
 
 void texEnv(Context& ctx, GLenum target, GLenum pname, const Values& values, bool isVector) {
     if (rejectInsideBeginEnd(ctx)) return;
+    if (target == GL_TEXTURE_FILTER_CONTROL) { // GL 1.4 section 3.8.13
+        if (pname != GL_TEXTURE_LOD_BIAS) return setError(ctx, GL_INVALID_ENUM);
+        ctx.texture.lodBias = values[0];
+        ctx.dirty |= kDirtyTexture;
+        return;
+    }
     if (target != GL_TEXTURE_ENV) return setError(ctx, GL_INVALID_ENUM);
     if (pname == GL_TEXTURE_ENV_MODE) {
         if (!setEnum(ctx, ctx.texture.envMode, values[0], isEnvMode)) return;
@@ -147,6 +176,16 @@ QueryResult queryTexParameter(const TextureObject& texture, GLenum pname) {
         const float* c = texture.borderColor;
         return QueryResult{4, true, {c[0], c[1], c[2], c[3]}};
     }
+    case GL_TEXTURE_BASE_LEVEL:
+        return one(static_cast<float>(texture.baseLevel));
+    case GL_TEXTURE_MAX_LEVEL:
+        return one(static_cast<float>(texture.maxLevel));
+    case GL_TEXTURE_MIN_LOD:
+        return one(texture.minLod);
+    case GL_TEXTURE_MAX_LOD:
+        return one(texture.maxLod);
+    case GL_TEXTURE_LOD_BIAS:
+        return one(texture.lodBias);
     default:
         return {};
     }
@@ -232,7 +271,10 @@ void getTexParameter(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) 
 void getTexEnv(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        const QueryResult result = target == GL_TEXTURE_ENV ? queryTexEnv(ctx, pname) : QueryResult{};
+        QueryResult result;
+        if (target == GL_TEXTURE_ENV) result = queryTexEnv(ctx, pname);
+        if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS)
+            result = {1, false, {ctx.texture.lodBias, 0, 0, 0}};
         if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
         writeResult(result, floats, ints);
     });

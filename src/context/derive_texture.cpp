@@ -78,18 +78,22 @@ geometry::TexGenMode toTexGenMode(GLenum mode) {
 }
 
 // The view of a complete texture (isComplete): its base level, and with a mipmapping min filter every
-// level down to 1x1.
-raster::TextureView viewOf(const TextureObject& texture) {
+// level down to lastLevelRead; lambda's bias is the texture's and the unit's (GL 1.4 section 3.8.8).
+raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
     raster::TextureView view;
     view.mipmap = toMipmapFilter(texture.minFilter);
-    view.levelCount = 0;
-    for (int level = 0; level < kMaxTextureLevels; ++level) {
+    const int base = texture.baseLevel, last = lastLevelRead(texture);
+    view.levelCount = last - base + 1;
+    for (int level = base; level <= last; ++level) {
         const TextureImage& image = texture.levels[level];
-        view.levels[level] = {image.width, image.height, image.texels.data()};
-        ++view.levelCount;
-        if (view.mipmap == raster::MipmapFilter::None || (image.width == 1 && image.height == 1)) break;
+        view.levels[level - base] = {image.width, image.height, image.texels.data()};
     }
-    view.baseFormat = texture.levels[0].baseFormat;
+    view.baseFormat = texture.levels[base].baseFormat;
+    const float bias = texture.lodBias + unitLodBias;
+    view.lodBias =
+        std::isnan(bias) ? 0.0f : std::clamp(bias, -raster::kMaxTextureLodBias, raster::kMaxTextureLodBias);
+    view.minLod = texture.minLod;
+    view.maxLod = texture.maxLod;
     view.wrapS = toWrap(texture.wrapS);
     view.wrapT = toWrap(texture.wrapT);
     view.minFilter = toFilter(texture.minFilter);
@@ -106,7 +110,7 @@ void deriveTextureStage(const Context& ctx, raster::FragmentShading& shading) {
     // A texture that is not complete disables texturing for the unit (section 3.8.10). The view points
     // into the object's texels: every change to them or to the binding sets kDirtyTexture.
     stage.enabled = ctx.texture.texture2D && texture && isComplete(*texture);
-    if (stage.enabled) stage.view = viewOf(*texture);
+    if (stage.enabled) stage.view = viewOf(*texture, ctx.texture.lodBias);
     stage.envMode = toEnvMode(ctx.texture.envMode);
     const Vec4& envColor = ctx.texture.envColor;
     const float color[4] = {envColor.x, envColor.y, envColor.z, envColor.w};

@@ -269,6 +269,7 @@ const GetRow kRows[] = {
     {GL_MAX_EVAL_ORDER, kI, 1, [](Context&, double* v) { v[0] = kMaxEvalOrder; }},
     {GL_MAX_VIEWPORT_DIMS, kI, 2, [](Context&, double* v) { v[0] = v[1] = kMaxViewportSize; }},
     {GL_MAX_TEXTURE_SIZE, kI, 1, [](Context&, double* v) { v[0] = kMaxTextureSize; }},
+    {GL_MAX_TEXTURE_LOD_BIAS, kF, 1, [](Context&, double* v) { v[0] = raster::kMaxTextureLodBias; }},
     {GL_MAX_TEXTURE_UNITS, kI, 1, [](Context&, double* v) { v[0] = kMaxTextureUnits; }},
     {GL_MAX_ELEMENTS_VERTICES, kI, 1, [](Context&, double* v) { v[0] = kMaxElementsHint; }},
     {GL_MAX_ELEMENTS_INDICES, kI, 1, [](Context&, double* v) { v[0] = kMaxElementsHint; }},

@@ -146,9 +146,10 @@ struct TextureState {
                                   {false, GL_EYE_LINEAR, {0, 1, 0, 0}, {0, 1, 0, 0}},
                                   {},
                                   {}}; // S, T, R, Q
-    GLuint binding2D = 0; // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
+    GLuint binding2D = 0;              // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
     GLenum envMode = GL_MODULATE;
     Vec4 envColor{0, 0, 0, 0}; // clamped to [0, 1] by glTexEnv
+    float lodBias = 0.0f;      // GL 1.4: GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS, as given
 };
 
 struct PointLineState {

@@ -8,17 +8,33 @@ bool usesMipmaps(GLenum minFilter) {
     return minFilter != GL_NEAREST && minFilter != GL_LINEAR;
 }
 
+int lastLevelRead(const TextureObject& texture) {
+    const int base = texture.baseLevel;
+    if (!usesMipmaps(texture.minFilter) || base >= kMaxTextureLevels) return base;
+    const TextureImage& image = texture.levels[base];
+    int last = base;
+    for (int size = std::max(image.width, image.height); size > 1; size /= 2)
+        ++last;
+    return std::min(last, texture.maxLevel);
+}
+
+// GL 1.5 section 3.8.10 with GL 1.2's level range: the base level defined, and with a mipmapping min
+// filter every level from it to lastLevelRead halving in size, in the base level's internal format.
 bool isComplete(const TextureObject& texture) {
-    const TextureImage& base = texture.levels[0];
-    if (!base.defined()) return false;
+    const int base = texture.baseLevel;
+    if (base >= kMaxTextureLevels || !texture.levels[base].defined()) return false;
     if (!usesMipmaps(texture.minFilter)) return true;
-    int width = base.width, height = base.height;
-    for (int level = 1; width > 1 || height > 1; ++level) {
+    if (base > texture.maxLevel) return false;
+    const TextureImage& baseImage = texture.levels[base];
+    const int last = lastLevelRead(texture);
+    if (last >= kMaxTextureLevels) return false;
+    int width = baseImage.width, height = baseImage.height;
+    for (int level = base + 1; level <= last; ++level) {
         width = std::max(width / 2, 1);
         height = std::max(height / 2, 1);
-        if (level >= kMaxTextureLevels) return false;
         const TextureImage& image = texture.levels[level];
-        if (image.width != width || image.height != height || image.internalFormat != base.internalFormat)
+        if (image.width != width || image.height != height ||
+            image.internalFormat != baseImage.internalFormat)
             return false;
     }
     return true;

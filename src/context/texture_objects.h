@@ -35,7 +35,14 @@ struct TextureObject {
     GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR, magFilter = GL_LINEAR; // GL 1.5 table 6.16 defaults
     float borderColor[4] = {0, 0, 0, 0};
     float priority = 1.0f;
+    // GL 1.2's level range and lambda clamps and GL 1.4's bias, at their table 6.16 defaults.
+    int baseLevel = 0, maxLevel = 1000;
+    float minLod = -1000.0f, maxLod = 1000.0f, lodBias = 0.0f;
 };
+
+// The last level a complete texture's sampling reads (q of GL 1.5 section 3.8.8): the base level
+// without mipmaps, else the 1x1 level or maxLevel, whichever comes first.
+int lastLevelRead(const TextureObject& texture);
 
 // Whether `minFilter` reads mipmap levels other than the base level.
 bool usesMipmaps(GLenum minFilter);

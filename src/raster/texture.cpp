@@ -214,8 +214,7 @@ float rhoSquaredOf(const TextureLevel& base, const TexCoordDerivatives& d) {
 }
 
 // log2 as the exponent plus the mantissa less one: piecewise linear between powers of two, where it is
-// exact. llvmpipe's lambda for blending two levels is half this of rho squared (measured: the blend
-// weights then give the same bytes; the exact log2 is off by up to 0.086 between powers of two).
+// exact (and off by up to 0.086 between them).
 float piecewiseLinearLog2(float value) {
     const uint32_t bits = std::bit_cast<uint32_t>(value);
     const int exponent = int((bits >> 23) & 0xFF) - 127;
@@ -223,19 +222,31 @@ float piecewiseLinearLog2(float value) {
     return float(exponent) + (mantissa - 1.0f);
 }
 
-// A minified fragment's texel (rho > 1, lambda > 0; llvmpipe switches there for every filter pair,
-// where section 3.8.8 would switch at lambda 0.5 for NEAREST_MIPMAP_* beside a LINEAR mag filter).
-Texel minify(const TextureView& view, float rhoSquared, float s, float t) {
+// Lambda (GL 1.4 equation 3.18) as llvmpipe computes it, measured on the mipmap conformance scenes
+// (every level and blend weight the same): half the log2 of rho squared, moved by the bias and clamped
+// to [minLod, maxLod]. The log2 is exact where nothing moves lambda and the nearest level is taken (or
+// none), else piecewise linear (a blend of two levels, a bias, or a clamp within the levels). NaN
+// stays NaN.
+float lambdaOf(const TextureView& view, float rhoSquared) {
+    const bool moved = view.lodBias != 0.0f || view.minLod > 0.0f || view.maxLod < float(view.levelCount - 1);
+    const bool piecewise = moved || view.mipmap == MipmapFilter::Linear;
+    const float lambda =
+        view.lodBias + 0.5f * (piecewise ? piecewiseLinearLog2(rhoSquared) : std::log2(rhoSquared));
+    return lambda < view.minLod ? view.minLod : lambda > view.maxLod ? view.maxLod : lambda;
+}
+
+// A minified fragment's texel (lambda > 0: llvmpipe switches there for every filter pair, where
+// section 3.8.8 would switch at 0.5 for NEAREST_MIPMAP_* beside a LINEAR mag filter).
+Texel minify(const TextureView& view, float lambda, float s, float t) {
     const int maxLevel = view.levelCount - 1;
     if (view.mipmap == MipmapFilter::None || maxLevel == 0) return sampleLevel(view, 0, view.minFilter, s, t);
     if (view.mipmap == MipmapFilter::Nearest) {
         // d = ceil(lambda + 1/2) - 1 past 1/2 (equation 3.22), at most the last level; lambda limited
         // first, so that the conversion stays in int range.
-        const float lambda = std::min(0.5f * std::log2(rhoSquared), float(maxLevel) + 1.0f);
+        lambda = std::min(lambda, float(maxLevel) + 1.0f);
         const int level = lambda <= 0.5f ? 0 : std::min(maxLevel, int(std::ceil(lambda + 0.5f)) - 1);
         return sampleLevel(view, level, view.minFilter, s, t);
     }
-    const float lambda = 0.5f * piecewiseLinearLog2(rhoSquared);
     if (!(lambda < float(maxLevel))) return sampleLevel(view, maxLevel, view.minFilter, s, t);
     const float lower = std::floor(lambda);
     const int level = int(lower);
@@ -252,8 +263,8 @@ Texel sample(const TextureView& view, float s, float t, const TexCoordDerivative
     s = finiteOrZero(s);
     t = finiteOrZero(t);
     if (derivatives && view.needsLod()) {
-        const float rhoSquared = rhoSquaredOf(view.levels[0], *derivatives);
-        if (rhoSquared > 1.0f) return minify(view, rhoSquared, s, t); // NaN: magnified
+        const float lambda = lambdaOf(view, rhoSquaredOf(view.levels[0], *derivatives));
+        if (lambda > 0.0f) return minify(view, lambda, s, t); // NaN: magnified
     }
     return sampleLevel(view, 0, view.magFilter, s, t);
 }

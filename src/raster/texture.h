@@ -15,6 +15,8 @@ enum class TextureBaseFormat : uint8_t { Alpha, Luminance, LuminanceAlpha, Inten
 
 // The most mipmap levels a texture has (down to 1x1 from 16384, the largest size).
 constexpr int kMaxTextureLevels = 15;
+// GL_MAX_TEXTURE_LOD_BIAS (GL 1.4), Mesa's: the sum of the biases is clamped to +-this.
+constexpr float kMaxTextureLodBias = 16.0f;
 
 // One level's image.
 struct TextureLevel {
@@ -35,6 +37,8 @@ struct TextureView {
     TextureFilter minFilter = TextureFilter::Nearest, magFilter = TextureFilter::Linear;
     MipmapFilter mipmap = MipmapFilter::None;
     float borderColor[4] = {0, 0, 0, 0};
+    // Lambda (relative to levels[0], the texture's base level) moved by the bias, then clamped.
+    float lodBias = 0.0f, minLod = -1000.0f, maxLod = 1000.0f;
 
     // Whether the scale factor lambda decides anything: the filters differ or mipmaps are read.
     bool needsLod() const { return mipmap != MipmapFilter::None || minFilter != magFilter; }

@@ -143,6 +143,62 @@ TEST_F(TextureApi, ParameterAndEnvironmentRoundTrips) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
+// GL 1.2's level range and lambda clamps and GL 1.4's biases: Mesa's defaults, its rounding of a
+// fractional level, GL_INVALID_VALUE for a negative one (the state unchanged), the unit's bias stored
+// as given.
+TEST_F(TextureApi, LevelRangeLodClampsAndBiases) {
+    GLint level = -1;
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &level);
+    EXPECT_EQ(level, 0);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &level);
+    EXPECT_EQ(level, 1000);
+    float value = 0;
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, &value);
+    EXPECT_EQ(value, -1000.0f);
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, &value);
+    EXPECT_EQ(value, 1000.0f);
+    glGetFloatv(GL_MAX_TEXTURE_LOD_BIAS, &value);
+    EXPECT_EQ(value, 16.0f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1.5f);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &level);
+    EXPECT_EQ(level, 2);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, -1);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &level);
+    EXPECT_EQ(level, 1000);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.25f);
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, &value);
+    EXPECT_EQ(value, 0.25f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -2.0f);
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, &value);
+    EXPECT_EQ(value, -2.0f);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 100.0f);
+    glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, &value);
+    EXPECT_EQ(value, 100.0f);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_ENV_MODE, GL_ADD);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// The base level decides completeness and what is sampled: a texture whose level 0 is missing is
+// complete from level 1 on.
+TEST_F(TextureApi, BaseLevelIsTheImageSampled) {
+    const uint8_t red[2 * 2 * 3] = {255, 0, 0, 255, 0, 0, 255, 0, 0, 255, 0, 0};
+    const uint8_t blue[3] = {0, 0, 255};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, red);
+    glTexImage2D(GL_TEXTURE_2D, 2, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, blue);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{128, 128, 128, 255})); // level 0 undefined
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1);
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{255, 0, 0, 255})); // levels 1 and 2, magnified
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{128, 128, 128, 255})); // base past max: incomplete
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 2);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);
+    EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{0, 0, 255, 255}));
+}
+
 TEST_F(TextureApi, TexturedQuadShowsTheTexelsAndIncompleteTexturesAreIgnored) {
     const uint8_t texels[2 * 2 * 3] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0};
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -326,6 +326,28 @@ template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
     glEnd();
 }
 
+// minifiedGround's mipmaps with GL 1.2's level range and lambda clamps and GL 1.4's biases: levels 1
+// to 3 only, lambda biased by the texture's and the unit's bias, then clamped to [0.4, 1.7].
+template <GLenum MinFilter> void clampedMipmapGround(const Canvas& canvas) {
+    minifiedGround<MinFilter>(canvas);
+    clearAll(0, 0, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.4f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 1.7f);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.6f);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.35f);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
+    const float texCoords[4][2] = {{0, 0}, {1.3f, 0}, {1.3f, 12.7f}, {0, 12.7f}};
+    for (int index : {0, 1, 2, 0, 2, 3}) {
+        glTexCoord2fv(texCoords[index]);
+        glVertex3fv(corners[index]);
+    }
+    glEnd();
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.0f);
+}
+
 constexpr Scene kScenes[] = {
     {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
     {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
@@ -354,6 +376,8 @@ constexpr Scene kScenes[] = {
     {"texture_mipmap_linear_nearest", minifiedGround<GL_LINEAR_MIPMAP_NEAREST>},
     {"texture_mipmap_nearest_linear", minifiedGround<GL_NEAREST_MIPMAP_LINEAR>},
     {"texture_mipmap_linear_linear", minifiedGround<GL_LINEAR_MIPMAP_LINEAR>},
+    {"texture_mipmap_clamped_nearest", clampedMipmapGround<GL_NEAREST_MIPMAP_NEAREST>},
+    {"texture_mipmap_clamped_linear", clampedMipmapGround<GL_LINEAR_MIPMAP_LINEAR>},
 };
 
 } // namespace
