@@ -64,6 +64,12 @@ bool checkImageSize(Context& ctx, GLint level, GLsizei width, GLsizei height, GL
 // type of their component count, as glDrawPixels takes them (GL_INVALID_OPERATION for a packed type
 // of another count).
 GLenum sourceError(GLenum format, GLenum type) {
+    // Depth (or stencil) data fills only depth textures (GL 1.4), and every internal format here is a
+    // colour one: GL_INVALID_OPERATION, as Mesa raises it (a type that is no type stays GL_INVALID_ENUM).
+    if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) {
+        const GLenum typeError = api::validateDrawFormat(format, type);
+        return typeError == GL_INVALID_ENUM ? typeError : GL_INVALID_OPERATION;
+    }
     if (format != GL_COLOR_INDEX && !findSourceFormat(format)) return GL_INVALID_ENUM;
     return api::validateDrawFormat(format, type);
 }
@@ -145,6 +151,31 @@ std::vector<uint8_t> transferredTexels(const Context& ctx, const SourceImage& so
     return rgba;
 }
 
+// glTexImage2D(GL_PROXY_TEXTURE_2D): the errors of the texture itself, but an image larger than the
+// largest texture zeroes the proxy's level state instead, and a supported one sets its size and
+// format (section 3.8.11).
+void proxyTexImage2D(Context& ctx, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                     GLint border, GLenum format, GLenum type) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, GL_TEXTURE_2D, level)) return;
+    const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
+    if (!base) return setError(ctx, GL_INVALID_VALUE);
+    const bool shapeOk =
+        width >= 0 && height >= 0 && isPowerOfTwo(width) && isPowerOfTwo(height) && border == 0;
+    if (!shapeOk) return setError(ctx, GL_INVALID_VALUE);
+    if (!checkSourceFormat(ctx, format, type)) return;
+    TextureImage& image = ctx.proxyTexture2D.levels[level];
+    const int maxSize = kMaxTextureSize2D >> level;
+    if (width > maxSize || height > maxSize) { // no size; the format stays the one asked for, as in Mesa
+        image = TextureImage{};
+        image.internalFormat = static_cast<GLenum>(internalFormat);
+        return;
+    }
+    image.width = width;
+    image.height = height;
+    image.internalFormat = static_cast<GLenum>(internalFormat);
+    image.baseFormat = *base;
+}
+
 void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                 GLint border, GLenum format, GLenum type, const Texels& rgba) {
     if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
@@ -206,12 +237,13 @@ void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFor
     image.baseFormat = *base;
     image.texels.assign(size_t(width) * size_t(height) * 4, 0);
     const SourceImage source = readFramebuffer(ctx, x, y, width, height);
-    if (width > 0 && height > 0) storeTexels(image, 0, 0, width, height, transferredTexels(ctx, source).data());
+    if (width > 0 && height > 0)
+        storeTexels(image, 0, 0, width, height, transferredTexels(ctx, source).data());
     ctx.dirty |= kDirtyTexture;
 }
 
-void copyTexSubImage2D(Context& ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
-                       GLsizei width, GLsizei height) {
+void copyTexSubImage2D(Context& ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                       GLint y, GLsizei width, GLsizei height) {
     if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
     TextureImage& image = boundTextureToChange(ctx).levels[level];
     if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
@@ -271,6 +303,12 @@ void glBindTexture(GLenum target, GLuint texture) {
 
 void glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
                   GLint border, GLenum format, GLenum type, const void* pixels) {
+    if (target == GL_PROXY_TEXTURE_2D) { // never compiled into a display list (section 5.4)
+        runNowVoid([=](Context& ctx) {
+            proxyTexImage2D(ctx, level, internalFormat, width, height, border, format, type);
+        });
+        return;
+    }
     const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
     submit([=](Context& ctx) {
         texImage2D(ctx, target, level, internalFormat, width, height, border, format, type, rgba);
@@ -288,12 +326,15 @@ void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, G
 // Compiled into display lists; the framebuffer is read when the command runs.
 void glCopyTexImage2D(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
                       GLsizei height, GLint border) {
-    submit([=](Context& ctx) { copyTexImage2D(ctx, target, level, internalFormat, x, y, width, height, border); });
+    submit([=](Context& ctx) {
+        copyTexImage2D(ctx, target, level, internalFormat, x, y, width, height, border);
+    });
 }
 
 void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
                          GLsizei width, GLsizei height) {
-    submit([=](Context& ctx) { copyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height); });
+    submit(
+        [=](Context& ctx) { copyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height); });
 }
 
 } // extern "C"

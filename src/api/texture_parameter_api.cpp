@@ -283,9 +283,11 @@ void getTexEnv(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
 void getTexLevelParameter(GLenum target, GLint level, GLenum pname, GLfloat* floats, GLint* ints) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        if (target != GL_TEXTURE_2D && target != GL_PROXY_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
         if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE);
-        const TextureImage& image = ctx.textures.bind(ctx.texture.binding2D).levels[level];
+        const TextureObject& texture =
+            target == GL_PROXY_TEXTURE_2D ? ctx.proxyTexture2D : ctx.textures.bind(ctx.texture.binding2D);
+        const TextureImage& image = texture.levels[level];
         const QueryResult result = queryLevelParameter(image, pname);
         if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
         writeResult(result, floats, ints);

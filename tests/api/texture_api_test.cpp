@@ -80,7 +80,12 @@ TEST_F(TextureApi, ErrorsOfTexImage2D) {
               GLenum(GL_INVALID_VALUE));
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE),
               GLenum(GL_INVALID_VALUE));
+    // Depth or stencil data for a colour texture (the only kind here), as Mesa answers it.
     EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_OPERATION));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE),
+              GLenum(GL_INVALID_OPERATION));
+    EXPECT_EQ(errorOf(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_DEPTH_COMPONENT, GL_BITMAP),
               GLenum(GL_INVALID_ENUM));
     glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 3, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
@@ -197,6 +202,43 @@ TEST_F(TextureApi, BaseLevelIsTheImageSampled) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 2);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);
     EXPECT_EQ(drawAndRead(1, 1), (std::vector<uint8_t>{0, 0, 255, 255}));
+}
+
+// GL_PROXY_TEXTURE_2D (GL 1.5 section 3.8.11): a supported image sets the proxy's size and format, a
+// too large one zeroes them without an error, a wrong argument is the texture's error and leaves
+// them; the bound texture never changes, and a display list does not keep the command.
+TEST_F(TextureApi, ProxyTextureAnswersWithoutATexture) {
+    const auto proxyWidth = [] {
+        GLint width = -1;
+        glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+        return width;
+    };
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 64, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(proxyWidth(), 64);
+    GLint value = 0;
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &value);
+    EXPECT_EQ(value, GL_RGBA);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &value);
+    EXPECT_EQ(value, 0); // the bound texture is untouched
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, -8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT_8_8_8_8,
+                 nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    EXPECT_EQ(proxyWidth(), 64);
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, maxSize * 2, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(proxyWidth(), 0);
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glEndList();
+    EXPECT_EQ(proxyWidth(), 16); // run at once, not compiled
+    glTexParameteri(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM)); // proxies have no parameters
+    glDeleteLists(list, 1);
 }
 
 TEST_F(TextureApi, TexturedQuadShowsTheTexelsAndIncompleteTexturesAreIgnored) {
