@@ -302,7 +302,7 @@ void uploadMipmaps(uint32_t seed) {
 
 // The ground plane under a min filter: from magnified near the camera to many texels a pixel toward
 // the horizon, so every level is read (and the min/mag switch). MAG is LINEAR.
-template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
+template <GLenum MinFilter> void setUpMinifiedGround(const Canvas& canvas) {
     useGroundPerspective(canvas);
     clearAll(0, 0, 0);
     if (MinFilter == GL_NEAREST || MinFilter == GL_LINEAR)
@@ -316,6 +316,9 @@ template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
     glRotatef(20, 0, 1, 0);
+}
+
+void drawMinifiedGround() {
     glBegin(GL_TRIANGLES);
     const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
     const float texCoords[4][2] = {{0, 0}, {1.3f, 0}, {1.3f, 12.7f}, {0, 12.7f}};
@@ -326,25 +329,22 @@ template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
     glEnd();
 }
 
+template <GLenum MinFilter> void minifiedGround(const Canvas& canvas) {
+    setUpMinifiedGround<MinFilter>(canvas);
+    drawMinifiedGround();
+}
+
 // minifiedGround's mipmaps with GL 1.2's level range and lambda clamps and GL 1.4's biases: levels 1
 // to 3 only, lambda biased by the texture's and the unit's bias, then clamped to [0.4, 1.7].
 template <GLenum MinFilter> void clampedMipmapGround(const Canvas& canvas) {
-    minifiedGround<MinFilter>(canvas);
-    clearAll(0, 0, 0);
+    setUpMinifiedGround<MinFilter>(canvas);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 0.4f);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 1.7f);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -0.6f);
     glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.35f);
-    glBegin(GL_TRIANGLES);
-    const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
-    const float texCoords[4][2] = {{0, 0}, {1.3f, 0}, {1.3f, 12.7f}, {0, 12.7f}};
-    for (int index : {0, 1, 2, 0, 2, 3}) {
-        glTexCoord2fv(texCoords[index]);
-        glVertex3fv(corners[index]);
-    }
-    glEnd();
+    drawMinifiedGround();
     glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.0f);
 }
 
