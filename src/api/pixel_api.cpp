@@ -10,6 +10,7 @@
 #include "api/pixel_map.h"
 #include "context/draw_buffers.h"
 #include "context/submit.h"
+#include "context/texture_binding.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -385,14 +386,14 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
 void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
         if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE);
         ReadRequest request{};
         if (GLenum error = validateRead(ctx, 0, 0, format, type, request); error != GL_NO_ERROR)
             return setError(ctx, error);
         const Source first = request.format->sources[0];
         if (first == Source::Depth || first == Source::Stencil) return setError(ctx, GL_INVALID_OPERATION);
-        const TextureObject* texture = ctx.textures.find(ctx.texture.binding2D);
+        const TextureObject* texture = findBoundTexture(ctx, target);
         if (!pixels || !texture || !texture->levels[level].defined()) return;
         request.luminanceIsRed = true;
         if (ctx.pixelTransfer.mapColor) request.colorMaps = &ctx.pixelTransfer.maps;

@@ -8,6 +8,7 @@
 #include "api/pixel_map.h"
 #include "context/draw_buffers.h"
 #include "context/submit.h"
+#include "context/texture_binding.h"
 #include "context/texture_unpack.h"
 #include "raster/fixed_point.h"
 
@@ -38,18 +39,19 @@ bool isPowerOfTwo(int value) {
     return value == 0 || (value & (value - 1)) == 0;
 }
 
-// The image at `level` of the bound 2D texture, after the checks every level-taking command makes.
-bool checkTargetAndLevel(Context& ctx, GLenum target, GLint level) {
-    if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM), false;
+// The checks every level-taking command makes: `target` is the one it accepts (GL_TEXTURE_1D for the
+// 1D commands, GL_TEXTURE_2D for the others), the level in range.
+bool checkTargetAndLevel(Context& ctx, GLenum target, GLenum accepted, GLint level) {
+    if (target != accepted) return setError(ctx, GL_INVALID_ENUM), false;
     if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE), false;
     return true;
 }
 
-// The bound 2D texture, about to be changed: queued triangles read texels in place (the queue copies
-// all else they read), so those drawn before the change are finished first.
-TextureObject& boundTextureToChange(Context& ctx) {
+// The texture bound to `target`, about to be changed: queued triangles read texels in place (the
+// queue copies all else they read), so those drawn before the change are finished first.
+TextureObject& boundTextureToChange(Context& ctx, GLenum target) {
     finishQueuedDrawing(ctx);
-    return ctx.textures.bind(ctx.texture.binding2D);
+    return boundTexture(ctx, target);
 }
 
 bool checkImageSize(Context& ctx, GLint level, GLsizei width, GLsizei height, GLint border) {
@@ -151,19 +153,19 @@ std::vector<uint8_t> transferredTexels(const Context& ctx, const SourceImage& so
     return rgba;
 }
 
-// glTexImage2D(GL_PROXY_TEXTURE_2D): the errors of the texture itself, but an image larger than the
-// largest texture zeroes the proxy's level state instead, and a supported one sets its size and
-// format (section 3.8.11).
-void proxyTexImage2D(Context& ctx, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
-                     GLint border, GLenum format, GLenum type) {
-    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, GL_TEXTURE_2D, level)) return;
+// glTexImage1D/2D with GL_PROXY_TEXTURE_1D/2D (`accepted` the texture target it stands for): the
+// errors of the texture itself, but an image larger than the largest texture zeroes the proxy's level
+// state instead, and a supported one sets its size and format (section 3.8.11).
+void proxyTexImage(Context& ctx, GLenum accepted, GLint level, GLint internalFormat, GLsizei width,
+                   GLsizei height, GLint border, GLenum format, GLenum type) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, accepted, accepted, level)) return;
     const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     const bool shapeOk =
         width >= 0 && height >= 0 && isPowerOfTwo(width) && isPowerOfTwo(height) && border == 0;
     if (!shapeOk) return setError(ctx, GL_INVALID_VALUE);
     if (!checkSourceFormat(ctx, format, type)) return;
-    TextureImage& image = ctx.proxyTexture2D.levels[level];
+    TextureImage& image = (accepted == GL_TEXTURE_1D ? ctx.proxyTexture1D : ctx.proxyTexture2D).levels[level];
     const int maxSize = kMaxTextureSize2D >> level;
     if (width > maxSize || height > maxSize) { // no size; the format stays the one asked for, as in Mesa
         image = TextureImage{};
@@ -176,13 +178,14 @@ void proxyTexImage2D(Context& ctx, GLint level, GLint internalFormat, GLsizei wi
     image.baseFormat = *base;
 }
 
-void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
-                GLint border, GLenum format, GLenum type, const Texels& rgba) {
-    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+// glTexImage2D, and glTexImage1D as an image one row high (`accepted`: the target the command takes).
+void texImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLint internalFormat, GLsizei width,
+              GLsizei height, GLint border, GLenum format, GLenum type, const Texels& rgba) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, accepted, level)) return;
     const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border) || !checkSourceFormat(ctx, format, type)) return;
-    TextureImage& image = boundTextureToChange(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
     image.width = width;
     image.height = height;
     image.internalFormat = static_cast<GLenum>(internalFormat);
@@ -192,10 +195,10 @@ void texImage2D(Context& ctx, GLenum target, GLint level, GLint internalFormat, 
     ctx.dirty |= kDirtyTexture;
 }
 
-void texSubImage2D(Context& ctx, GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
-                   GLenum format, GLenum type, const Texels& rgba) {
-    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
-    TextureImage& image = boundTextureToChange(ctx).levels[level];
+void texSubImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLint x, GLint y, GLsizei width,
+                 GLsizei height, GLenum format, GLenum type, const Texels& rgba) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, accepted, level)) return;
+    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
     if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
     const bool inside = x >= 0 && y >= 0 && width >= 0 && height >= 0 && width <= image.width - x &&
                         height <= image.height - y;
@@ -224,13 +227,13 @@ SourceImage readFramebuffer(const Context& ctx, int x, int y, int width, int hei
     return image;
 }
 
-void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y,
-                    GLsizei width, GLsizei height, GLint border) {
-    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
+void copyTexImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLenum internalFormat, GLint x,
+                  GLint y, GLsizei width, GLsizei height, GLint border) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, accepted, level)) return;
     const raster::TextureBaseFormat* base = findBaseFormat(internalFormat);
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border)) return;
-    TextureImage& image = boundTextureToChange(ctx).levels[level];
+    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
     image.width = width;
     image.height = height;
     image.internalFormat = internalFormat;
@@ -242,10 +245,10 @@ void copyTexImage2D(Context& ctx, GLenum target, GLint level, GLenum internalFor
     ctx.dirty |= kDirtyTexture;
 }
 
-void copyTexSubImage2D(Context& ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
-                       GLint y, GLsizei width, GLsizei height) {
-    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, level)) return;
-    TextureImage& image = boundTextureToChange(ctx).levels[level];
+void copyTexSubImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                     GLint x, GLint y, GLsizei width, GLsizei height) {
+    if (rejectInsideBeginEnd(ctx) || !checkTargetAndLevel(ctx, target, accepted, level)) return;
+    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
     if (!image.defined()) return setError(ctx, GL_INVALID_OPERATION);
     const bool inside = xoffset >= 0 && yoffset >= 0 && width >= 0 && height >= 0 &&
                         width <= image.width - xoffset && height <= image.height - yoffset;
@@ -274,7 +277,8 @@ void glDeleteTextures(GLsizei n, const GLuint* textures) {
         if (n < 0) return setError(ctx, GL_INVALID_VALUE);
         finishQueuedDrawing(ctx); // queued triangles may read the texels of the textures deleted
         for (GLsizei i = 0; textures && i < n; ++i) {
-            // Deleting the bound texture binds 0 in its place (GL 1.5 section 3.8.12).
+            // Deleting a bound texture binds 0 in its place (GL 1.5 section 3.8.12).
+            if (textures[i] == ctx.texture.binding1D) ctx.texture.binding1D = 0;
             if (textures[i] == ctx.texture.binding2D) ctx.texture.binding2D = 0;
             ctx.textures.erase(textures[i]);
         }
@@ -294,9 +298,15 @@ GLboolean glIsTexture(GLuint texture) {
 void glBindTexture(GLenum target, GLuint texture) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
-        ctx.textures.bind(texture);
-        ctx.texture.binding2D = texture;
+        if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        if (texture != 0) {
+            // A texture keeps the target it was first bound to.
+            TextureObject& object = ctx.textures.bind(texture);
+            if (object.target != GL_NONE && object.target != target)
+                return setError(ctx, GL_INVALID_OPERATION);
+            object.target = target;
+        }
+        (target == GL_TEXTURE_1D ? ctx.texture.binding1D : ctx.texture.binding2D) = texture;
         ctx.dirty |= kDirtyTexture;
     });
 }
@@ -305,13 +315,29 @@ void glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei widt
                   GLint border, GLenum format, GLenum type, const void* pixels) {
     if (target == GL_PROXY_TEXTURE_2D) { // never compiled into a display list (section 5.4)
         runNowVoid([=](Context& ctx) {
-            proxyTexImage2D(ctx, level, internalFormat, width, height, border, format, type);
+            proxyTexImage(ctx, GL_TEXTURE_2D, level, internalFormat, width, height, border, format, type);
         });
         return;
     }
     const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
     submit([=](Context& ctx) {
-        texImage2D(ctx, target, level, internalFormat, width, height, border, format, type, rgba);
+        texImage(ctx, GL_TEXTURE_2D, target, level, internalFormat, width, height, border, format, type,
+                 rgba);
+    });
+}
+
+// A 1D texture is kept as an image one row high.
+void glTexImage1D(GLenum target, GLint level, GLint internalFormat, GLsizei width, GLint border,
+                  GLenum format, GLenum type, const void* pixels) {
+    if (target == GL_PROXY_TEXTURE_1D) {
+        runNowVoid([=](Context& ctx) {
+            proxyTexImage(ctx, GL_TEXTURE_1D, level, internalFormat, width, 1, border, format, type);
+        });
+        return;
+    }
+    const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
+    submit([=](Context& ctx) {
+        texImage(ctx, GL_TEXTURE_1D, target, level, internalFormat, width, 1, border, format, type, rgba);
     });
 }
 
@@ -319,7 +345,15 @@ void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, G
                      GLenum format, GLenum type, const void* pixels) {
     const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
     submit([=](Context& ctx) {
-        texSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type, rgba);
+        texSubImage(ctx, GL_TEXTURE_2D, target, level, xoffset, yoffset, width, height, format, type, rgba);
+    });
+}
+
+void glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type,
+                     const void* pixels) {
+    const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
+    submit([=](Context& ctx) {
+        texSubImage(ctx, GL_TEXTURE_1D, target, level, xoffset, 0, width, 1, format, type, rgba);
     });
 }
 
@@ -327,14 +361,28 @@ void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, G
 void glCopyTexImage2D(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
                       GLsizei height, GLint border) {
     submit([=](Context& ctx) {
-        copyTexImage2D(ctx, target, level, internalFormat, x, y, width, height, border);
+        copyTexImage(ctx, GL_TEXTURE_2D, target, level, internalFormat, x, y, width, height, border);
+    });
+}
+
+void glCopyTexImage1D(GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
+                      GLint border) {
+    submit([=](Context& ctx) {
+        copyTexImage(ctx, GL_TEXTURE_1D, target, level, internalFormat, x, y, width, 1, border);
     });
 }
 
 void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
                          GLsizei width, GLsizei height) {
-    submit(
-        [=](Context& ctx) { copyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, height); });
+    submit([=](Context& ctx) {
+        copyTexSubImage(ctx, GL_TEXTURE_2D, target, level, xoffset, yoffset, x, y, width, height);
+    });
+}
+
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) {
+    submit([=](Context& ctx) {
+        copyTexSubImage(ctx, GL_TEXTURE_1D, target, level, xoffset, 0, x, y, width, 1);
+    });
 }
 
 } // extern "C"

@@ -1,8 +1,10 @@
 // glTexParameter, glTexEnv and their queries, and glGetTexLevelParameter (GL 1.5 sections 3.8.4,
-// 3.8.13, 6.1.4) for GL_TEXTURE_2D and the environment (and LOD bias) of unit 0. Scalar and vector forms
-// share one path over float values; integer colours are normalized as section 2.14 says (i / (2^31 - 1)).
+// 3.8.13, 6.1.4) for GL_TEXTURE_1D and GL_TEXTURE_2D and the environment (and LOD bias) of unit 0. Scalar and
+// vector forms share one path over float values; integer colours are normalized as section 2.14 says (i /
+// (2^31 - 1)).
 
 #include "context/submit.h"
+#include "context/texture_binding.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -69,8 +71,8 @@ bool setLevel(Context& ctx, int& field, float value) {
 
 void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& values, bool isVector) {
     if (rejectInsideBeginEnd(ctx)) return;
-    if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
-    TextureObject& texture = ctx.textures.bind(ctx.texture.binding2D);
+    if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+    TextureObject& texture = boundTexture(ctx, target);
     bool stored = true;
     switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
@@ -261,8 +263,8 @@ void writeResult(const QueryResult& result, GLfloat* floats, GLint* ints) {
 void getTexParameter(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
-        const QueryResult result = queryTexParameter(ctx.textures.bind(ctx.texture.binding2D), pname);
+        if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        const QueryResult result = queryTexParameter(boundTexture(ctx, target), pname);
         if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
         writeResult(result, floats, ints);
     });
@@ -283,11 +285,23 @@ void getTexEnv(GLenum target, GLenum pname, GLfloat* floats, GLint* ints) {
 void getTexLevelParameter(GLenum target, GLint level, GLenum pname, GLfloat* floats, GLint* ints) {
     runNowVoid([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (target != GL_TEXTURE_2D && target != GL_PROXY_TEXTURE_2D) return setError(ctx, GL_INVALID_ENUM);
+        const TextureObject* texture = nullptr;
+        switch (target) {
+        case GL_TEXTURE_1D:
+        case GL_TEXTURE_2D:
+            texture = &boundTexture(ctx, target);
+            break;
+        case GL_PROXY_TEXTURE_1D:
+            texture = &ctx.proxyTexture1D;
+            break;
+        case GL_PROXY_TEXTURE_2D:
+            texture = &ctx.proxyTexture2D;
+            break;
+        default:
+            return setError(ctx, GL_INVALID_ENUM);
+        }
         if (level < 0 || level >= kMaxTextureLevels) return setError(ctx, GL_INVALID_VALUE);
-        const TextureObject& texture =
-            target == GL_PROXY_TEXTURE_2D ? ctx.proxyTexture2D : ctx.textures.bind(ctx.texture.binding2D);
-        const TextureImage& image = texture.levels[level];
+        const TextureImage& image = texture->levels[level];
         const QueryResult result = queryLevelParameter(image, pname);
         if (result.count == 0) return setError(ctx, GL_INVALID_ENUM);
         writeResult(result, floats, ints);

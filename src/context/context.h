@@ -63,8 +63,11 @@ struct Context : AttribGroups {
     DisplayListStore lists;
     AttribStack attribStack; // glPushAttrib / glPushClientAttrib (attrib_stack.h)
     TextureObjects textures;
-    // GL_PROXY_TEXTURE_2D's level state (GL 1.5 section 3.8.11): sizes and formats, never texels.
-    TextureObject proxyTexture2D;
+    // Texture 0 of GL_TEXTURE_1D (name 0 in `textures` is GL_TEXTURE_2D's): each target has its own
+    // default texture (GL 1.5 section 3.8.12).
+    TextureObject defaultTexture1D;
+    // GL_PROXY_TEXTURE_1D's and _2D's level state (section 3.8.11): sizes and formats, never texels.
+    TextureObject proxyTexture1D, proxyTexture2D;
     EvaluatorMaps evalMaps; // glMap1 / glMap2; no attribute group saves them (evaluators.h)
     // Buffer objects (GL 1.5 section 2.9); a shared_ptr so contexts that share objects can hold one table.
     std::shared_ptr<BufferObjects> buffers = std::make_shared<BufferObjects>();

@@ -1,6 +1,7 @@
 #include "context/derive_texture.h"
 
 #include "context/context.h"
+#include "context/texture_binding.h"
 
 #include <GL/glext.h>
 
@@ -106,11 +107,22 @@ raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
 
 void deriveTextureStage(const Context& ctx, raster::FragmentShading& shading) {
     raster::TextureStage& stage = shading.texture;
-    const TextureObject* texture = ctx.textures.find(ctx.texture.binding2D);
-    // A texture that is not complete disables texturing for the unit (section 3.8.10). The view points
-    // into the object's texels: every change to them or to the binding sets kDirtyTexture.
-    stage.enabled = ctx.texture.texture2D && texture && isComplete(*texture);
-    if (stage.enabled) stage.view = viewOf(*texture, ctx.texture.lodBias);
+    // GL_TEXTURE_2D takes precedence over GL_TEXTURE_1D (section 3.8.15), and as in Mesa an enabled
+    // target whose texture is not complete (section 3.8.10) gives way to the next: the unit textures
+    // with the first enabled target's complete texture, if any. The view points into the object's
+    // texels: every change to them or to the binding sets kDirtyTexture.
+    const auto completeIfEnabled = [&](bool enabled, GLenum target) -> const TextureObject* {
+        const TextureObject* texture = enabled ? findBoundTexture(ctx, target) : nullptr;
+        return texture && isComplete(*texture) ? texture : nullptr;
+    };
+    const TextureObject* texture2D = completeIfEnabled(ctx.texture.texture2D, GL_TEXTURE_2D);
+    const TextureObject* texture =
+        texture2D ? texture2D : completeIfEnabled(ctx.texture.texture1D, GL_TEXTURE_1D);
+    stage.enabled = texture != nullptr;
+    if (stage.enabled) {
+        stage.view = viewOf(*texture, ctx.texture.lodBias);
+        stage.view.oneDimensional = texture != texture2D;
+    }
     stage.envMode = toEnvMode(ctx.texture.envMode);
     const Vec4& envColor = ctx.texture.envColor;
     const float color[4] = {envColor.x, envColor.y, envColor.z, envColor.w};

@@ -214,6 +214,7 @@ const GetRow kRows[] = {
     {GL_BLEND_EQUATION_ALPHA, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.blendEquationAlpha; }},
     {GL_BLEND_COLOR, kN, 4, [](Context& c, double* v) { for (int i = 0; i < 4; ++i) v[i] = c.colorBuffer.blendColor[i]; }},
     {GL_LOGIC_OP_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.logicOp; }},
+    {GL_TEXTURE_BINDING_1D, kI, 1, [](Context& c, double* v) { v[0] = c.texture.binding1D; }},
     {GL_TEXTURE_BINDING_2D, kI, 1, [](Context& c, double* v) { v[0] = c.texture.binding2D; }},
     {GL_DRAW_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.colorBuffer.drawBuffer; }},
     {GL_READ_BUFFER, kE, 1, [](Context& c, double* v) { v[0] = c.pixelTransfer.readBuffer; }},

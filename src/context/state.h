@@ -146,6 +146,7 @@ struct TextureState {
                                   {false, GL_EYE_LINEAR, {0, 1, 0, 0}, {0, 1, 0, 0}},
                                   {},
                                   {}}; // S, T, R, Q
+    GLuint binding1D = 0;              // GL_TEXTURE_BINDING_1D
     GLuint binding2D = 0;              // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
     GLenum envMode = GL_MODULATE;
     Vec4 envColor{0, 0, 0, 0}; // clamped to [0, 1] by glTexEnv

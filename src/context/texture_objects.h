@@ -30,6 +30,7 @@ struct TextureImage {
 };
 
 struct TextureObject {
+    GLenum target = GL_NONE; // GL_TEXTURE_1D or _2D from its first glBindTexture on
     TextureImage levels[kMaxTextureLevels];
     GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT;
     GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR, magFilter = GL_LINEAR; // GL 1.5 table 6.16 defaults
@@ -47,8 +48,9 @@ int lastLevelRead(const TextureObject& texture);
 // Whether `minFilter` reads mipmap levels other than the base level.
 bool usesMipmaps(GLenum minFilter);
 
-// GL 1.5 section 3.8.10: level 0 defined, and with a mipmapping min filter every level down to 1x1,
-// each half the size of the one before (rounded down, at least 1) with the same internal format.
+// GL 1.5 section 3.8.10 with GL 1.2's level range: the base level defined, and with a mipmapping min
+// filter every level from it to lastLevelRead, each half the size of the one before (rounded down, at
+// least 1) with the same internal format.
 bool isComplete(const TextureObject& texture);
 
 class TextureObjects {

@@ -261,9 +261,12 @@ Texel minify(const TextureView& view, float lambda, float s, float t) {
 
 Texel sample(const TextureView& view, float s, float t, const TexCoordDerivatives* derivatives) {
     s = finiteOrZero(s);
-    t = finiteOrZero(t);
+    // A 1D texture's row read at its centre: every filter and wrap mode then reads that row alone.
+    t = view.oneDimensional ? 0.5f : finiteOrZero(t);
     if (derivatives && view.needsLod()) {
-        const float lambda = lambdaOf(view, rhoSquaredOf(view.levels[0], *derivatives));
+        TexCoordDerivatives alongS = *derivatives;
+        if (view.oneDimensional) alongS.dtdx = alongS.dtdy = 0.0f;
+        const float lambda = lambdaOf(view, rhoSquaredOf(view.levels[0], alongS));
         if (lambda > 0.0f) return minify(view, lambda, s, t); // NaN: magnified
     }
     return sampleLevel(view, 0, view.magFilter, s, t);

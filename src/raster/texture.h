@@ -39,6 +39,7 @@ struct TextureView {
     float borderColor[4] = {0, 0, 0, 0};
     // Lambda (relative to levels[0], the texture's base level) moved by the bias, then clamped.
     float lodBias = 0.0f, minLod = -1000.0f, maxLod = 1000.0f;
+    bool oneDimensional = false; // a 1D texture (its levels one row high): t is not read
 
     // Whether the scale factor lambda decides anything: the filters differ or mipmaps are read.
     bool needsLod() const { return mipmap != MipmapFilter::None || minFilter != magFilter; }

@@ -61,8 +61,10 @@ TEST_F(CopyTextureApi, Errors) {
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_BITMAP, out);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
-    glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glGetTexImage(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM)); // proxies have no texels
 }
 
 TEST_F(CopyTextureApi, GetTexImageReturnsLuminanceAsRedOnly) {

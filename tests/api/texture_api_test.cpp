@@ -241,6 +241,50 @@ TEST_F(TextureApi, ProxyTextureAnswersWithoutATexture) {
     glDeleteLists(list, 1);
 }
 
+// GL_TEXTURE_1D: its own binding and default texture, a name keeps its first target, an image one
+// row high sampled along s alone, and GL_TEXTURE_2D first where its texture is complete.
+TEST_F(TextureApi, OneDimensionalTextures) {
+    GLuint names[2] = {0, 0};
+    glGenTextures(2, names);
+    glBindTexture(GL_TEXTURE_1D, names[0]);
+    GLint value = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_1D, &value);
+    EXPECT_EQ(GLuint(value), names[0]);
+    glBindTexture(GL_TEXTURE_2D, names[0]);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION)); // a 1D texture now
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &value);
+    EXPECT_EQ(value, 0);
+    const uint8_t texels[2 * 3] = {255, 0, 0, 0, 0, 255}; // red, blue
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 3, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE)); // not a power of two
+    glTexImage1D(GL_TEXTURE_2D, 0, GL_RGB, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH, &value);
+    EXPECT_EQ(value, 2);
+    glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_HEIGHT, &value);
+    EXPECT_EQ(value, 1);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_1D);
+    EXPECT_EQ(drawAndRead(1, 6), (std::vector<uint8_t>{255, 0, 0, 255})); // s < 0.5, any t
+    EXPECT_EQ(drawAndRead(6, 1), (std::vector<uint8_t>{0, 0, 255, 255}));
+    // The 2D default texture: complete once its min filter needs no mipmaps; then it is used.
+    const uint8_t green[2 * 2 * 3] = {0, 255, 0, 0, 255, 0, 0, 255, 0, 0, 255, 0};
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, green); // no level 1
+    glEnable(GL_TEXTURE_2D);
+    EXPECT_EQ(drawAndRead(1, 6), (std::vector<uint8_t>{255, 0, 0, 255})); // incomplete: the 1D texture
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    EXPECT_EQ(drawAndRead(1, 6), (std::vector<uint8_t>{0, 255, 0, 255}));
+    glDisable(GL_TEXTURE_2D);
+    glDeleteTextures(1, &names[0]);
+    glGetIntegerv(GL_TEXTURE_BINDING_1D, &value);
+    EXPECT_EQ(value, 0); // deleting the bound texture binds 0
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
 TEST_F(TextureApi, TexturedQuadShowsTheTexelsAndIncompleteTexturesAreIgnored) {
     const uint8_t texels[2 * 2 * 3] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0};
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -348,6 +348,52 @@ template <GLenum MinFilter> void clampedMipmapGround(const Canvas& canvas) {
     glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.0f);
 }
 
+// A 1D texture (GL 1.5 section 3.8): 16 texels across a quad, t varying too (and ignored); a quad with
+// GL_TEXTURE_2D enabled as well, whose texture is incomplete (its default min filter wants mipmaps), so
+// the 1D texture stays in use (Mesa's rule: the first enabled target with a complete texture); then a
+// mipmapped 1D texture on a ground plane.
+void oneDimensional(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    GLuint names[2] = {0, 0};
+    glGenTextures(2, names);
+    glBindTexture(GL_TEXTURE_1D, names[0]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const std::vector<uint8_t> texels = patternBytes(16 * 4, 91);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    uploadTexture(GL_RGB, GL_RGB, 3, 4, 93);
+    glEnable(GL_TEXTURE_1D);
+    texturedRect(8, 64, 152, 112, -0.1f, 0.3f, 1.1f, 2.7f);
+    glEnable(GL_TEXTURE_2D);
+    texturedRect(8, 36, 152, 60, 0, 0, 1, 1);
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_1D, names[1]);
+    for (int level = 0, size = 16; size >= 1; ++level, size /= 2) {
+        std::vector<uint8_t> levelTexels = patternBytes(size * 3, 95 + uint32_t(level));
+        glTexImage1D(GL_TEXTURE_1D, level, GL_RGB, size, 0, GL_RGB, GL_UNSIGNED_BYTE, levelTexels.data());
+    }
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -0.75f, 0.75f, 1, 40);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glViewport(0, 0, canvas.width, canvas.height / 4);
+    glBegin(GL_TRIANGLES);
+    const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
+    const float sCoords[4] = {0, 0, 9.0f, 9.0f};
+    for (int index : {0, 1, 2, 0, 2, 3}) {
+        glTexCoord1f(sCoords[index]);
+        glVertex3fv(corners[index]);
+    }
+    glEnd();
+    glDisable(GL_TEXTURE_1D);
+}
+
 constexpr Scene kScenes[] = {
     {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
     {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
@@ -378,6 +424,7 @@ constexpr Scene kScenes[] = {
     {"texture_mipmap_linear_linear", minifiedGround<GL_LINEAR_MIPMAP_LINEAR>},
     {"texture_mipmap_clamped_nearest", clampedMipmapGround<GL_NEAREST_MIPMAP_NEAREST>},
     {"texture_mipmap_clamped_linear", clampedMipmapGround<GL_LINEAR_MIPMAP_LINEAR>},
+    {"texture_1d", oneDimensional},
 };
 
 } // namespace
