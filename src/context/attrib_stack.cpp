@@ -1,4 +1,5 @@
 #include "context/attrib_stack.h"
+#include "context/texture_binding.h"
 
 #include "context/capabilities.h"
 #include "context/context.h"
@@ -104,6 +105,18 @@ void restoreLine(PointLineState& to, const PointLineState& from) {
     to.lineStipplePattern = from.lineStipplePattern;
 }
 
+constexpr GLenum kTextureTargets[2] = {GL_TEXTURE_1D, GL_TEXTURE_2D}; // ServerAttribs::boundTextures
+
+// The unit's state and bindings, then the parameters saved onto the textures bound again (where the
+// name still has an object: a texture deleted since keeps nothing).
+void restoreTextures(Context& c, const ServerAttribs& s) {
+    c.texture = s.texture;
+    for (int k = 0; k < 2; ++k) {
+        TextureObject* bound = findBoundTexture(c, kTextureTargets[k]);
+        if (bound && s.boundTextures[k]) setParameters(*bound, *s.boundTextures[k]);
+    }
+}
+
 // What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT) are accepted
 // and restore nothing.
 struct GroupRestore {
@@ -131,7 +144,7 @@ const GroupRestore kGroupRestores[] = {
     {GL_COLOR_BUFFER_BIT, [](Context& c, const ServerAttribs& s) { c.colorBuffer = s.colorBuffer; }},
     {GL_HINT_BIT, [](Context& c, const ServerAttribs& s) { c.hints = s.hints; }},
     {GL_LIST_BIT, [](Context& c, const ServerAttribs& s) { c.lists.listBase = s.listBase; }},
-    {GL_TEXTURE_BIT, [](Context& c, const ServerAttribs& s) { c.texture = s.texture; }},
+    {GL_TEXTURE_BIT, restoreTextures},
     {GL_SCISSOR_BIT, [](Context& c, const ServerAttribs& s) { c.scissor = s.scissor; }},
     // The map enables, GL_AUTO_NORMAL and the grids; not the maps (table 6.28).
     {GL_EVAL_BIT, [](Context& c, const ServerAttribs& s) { c.eval = s.eval; }},
@@ -148,6 +161,9 @@ bool AttribStack::push(Context& ctx, GLbitfield mask) {
     static_cast<AttribGroups&>(saved) = ctx; // every group; the mask picks what a pop restores
     saved.listBase = ctx.lists.listBase;
     saveEnables(ctx, saved.enables);
+    for (int k = 0; k < 2; ++k)
+        if (const TextureObject* bound = findBoundTexture(ctx, kTextureTargets[k]))
+            saved.boundTextures[k] = parametersOf(*bound);
     return true;
 }
 

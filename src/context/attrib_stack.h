@@ -7,9 +7,11 @@
 
 #include "context/client_arrays.h"
 #include "context/state.h"
+#include "context/texture_objects.h"
 
 #include <GL/gl.h>
 
+#include <optional>
 #include <vector>
 
 namespace swgl::context {
@@ -28,6 +30,8 @@ struct ServerAttribs : AttribGroups {
     GLbitfield mask = 0;
     GLuint listBase = 0;
     bool enables[kEnableBitCapabilityCount] = {};
+    // The parameters of the textures bound to GL_TEXTURE_1D and GL_TEXTURE_2D (GL_TEXTURE_BIT).
+    std::optional<TextureParameters> boundTextures[2];
 };
 
 struct ClientAttribs {

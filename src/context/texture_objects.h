@@ -41,6 +41,18 @@ struct TextureObject {
     float minLod = -1000.0f, maxLod = 1000.0f, lodBias = 0.0f;
 };
 
+// A texture object's parameters without its images: what GL_TEXTURE_BIT saves of the bound textures
+// (GL 1.5 table 6.19).
+struct TextureParameters {
+    GLenum wrapS, wrapT, minFilter, magFilter;
+    float borderColor[4];
+    float priority;
+    int baseLevel, maxLevel;
+    float minLod, maxLod, lodBias;
+};
+TextureParameters parametersOf(const TextureObject& texture);
+void setParameters(TextureObject& texture, const TextureParameters& parameters);
+
 // The last level a complete texture's sampling reads (q of GL 1.5 section 3.8.8): the base level
 // without mipmaps, else the 1x1 level or maxLevel, whichever comes first.
 int lastLevelRead(const TextureObject& texture);

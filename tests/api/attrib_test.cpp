@@ -115,6 +115,22 @@ const GroupCase kGroups[] = {
      }},
     {"texture binding", GL_TEXTURE_BIT, [] { glBindTexture(GL_TEXTURE_2D, 5); },
      [] { return double(getInteger(GL_TEXTURE_BINDING_2D)); }},
+    {"texture 1D binding", GL_TEXTURE_BIT, [] { glBindTexture(GL_TEXTURE_1D, 6); },
+     [] { return double(getInteger(GL_TEXTURE_BINDING_1D)); }},
+    // The bound texture objects' parameters (table 6.19), not only the unit's state.
+    {"texture parameters", GL_TEXTURE_BIT,
+     [] { glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR); },
+     [] {
+         GLint filter = 0;
+         glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &filter);
+         return double(filter);
+     }},
+    {"texture 1D max level", GL_TEXTURE_BIT, [] { glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAX_LEVEL, 3); },
+     [] {
+         GLint level = 0;
+         glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MAX_LEVEL, &level);
+         return double(level);
+     }},
     {"scissor", GL_SCISSOR_BIT, [] { glScissor(1, 2, 3, 4); },
      [] {
          GLint s[4];
