@@ -1,8 +1,8 @@
 #include "context/attrib_stack.h"
-#include "context/texture_binding.h"
 
 #include "context/capabilities.h"
 #include "context/context.h"
+#include "context/texture_binding.h"
 
 #include <GL/glext.h>
 
