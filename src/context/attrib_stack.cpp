@@ -113,7 +113,7 @@ void restoreTextures(Context& c, const ServerAttribs& s) {
     c.texture = s.texture;
     for (int k = 0; k < 2; ++k) {
         TextureObject* bound = findBoundTexture(c, kTextureTargets[k]);
-        if (bound && s.boundTextures[k]) setParameters(*bound, *s.boundTextures[k]);
+        if (bound && s.boundTextures[k]) static_cast<TextureParameters&>(*bound) = *s.boundTextures[k];
     }
 }
 
@@ -163,7 +163,7 @@ bool AttribStack::push(Context& ctx, GLbitfield mask) {
     saveEnables(ctx, saved.enables);
     for (int k = 0; k < 2; ++k)
         if (const TextureObject* bound = findBoundTexture(ctx, kTextureTargets[k]))
-            saved.boundTextures[k] = parametersOf(*bound);
+            saved.boundTextures[k] = static_cast<const TextureParameters&>(*bound);
     return true;
 }
 

@@ -18,16 +18,11 @@ inline TextureObject& boundTexture(Context& ctx, GLenum target) {
     return ctx.textures.bind(name);
 }
 
-// The bound object of `target`, or nullptr when its name has none (no object is created).
-inline const TextureObject* findBoundTexture(const Context& ctx, GLenum target) {
+// The bound object of `target`, or nullptr when its name has none (no object is created); for a
+// const or a changeable Context alike.
+template <class ContextType> auto* findBoundTexture(ContextType& ctx, GLenum target) {
     const GLuint name = boundTextureName(ctx, target);
-    if (target == GL_TEXTURE_1D && name == 0) return &ctx.defaultTexture1D;
-    return ctx.textures.find(name);
-}
-inline TextureObject* findBoundTexture(Context& ctx, GLenum target) {
-    const GLuint name = boundTextureName(ctx, target);
-    if (target == GL_TEXTURE_1D && name == 0) return &ctx.defaultTexture1D;
-    return ctx.textures.find(name);
+    return target == GL_TEXTURE_1D && name == 0 ? &ctx.defaultTexture1D : ctx.textures.find(name);
 }
 
 } // namespace swgl::context

@@ -8,29 +8,6 @@ bool usesMipmaps(GLenum minFilter) {
     return minFilter != GL_NEAREST && minFilter != GL_LINEAR;
 }
 
-TextureParameters parametersOf(const TextureObject& texture) {
-    TextureParameters parameters{
-        texture.wrapS,    texture.wrapT,     texture.minFilter, texture.magFilter, {},
-        texture.priority, texture.baseLevel, texture.maxLevel,  texture.minLod,    texture.maxLod,
-        texture.lodBias};
-    std::copy_n(texture.borderColor, 4, parameters.borderColor);
-    return parameters;
-}
-
-void setParameters(TextureObject& texture, const TextureParameters& parameters) {
-    texture.wrapS = parameters.wrapS;
-    texture.wrapT = parameters.wrapT;
-    texture.minFilter = parameters.minFilter;
-    texture.magFilter = parameters.magFilter;
-    std::copy_n(parameters.borderColor, 4, texture.borderColor);
-    texture.priority = parameters.priority;
-    texture.baseLevel = parameters.baseLevel;
-    texture.maxLevel = parameters.maxLevel;
-    texture.minLod = parameters.minLod;
-    texture.maxLod = parameters.maxLod;
-    texture.lodBias = parameters.lodBias;
-}
-
 int lastLevelRead(const TextureObject& texture) {
     const int base = texture.baseLevel;
     if (!usesMipmaps(texture.minFilter) || base >= kMaxTextureLevels) return base;

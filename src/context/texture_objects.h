@@ -29,29 +29,22 @@ struct TextureImage {
     bool defined() const { return width > 0 && height > 0; }
 };
 
-struct TextureObject {
-    GLenum target = GL_NONE; // GL_TEXTURE_1D or _2D from its first glBindTexture on
-    TextureImage levels[kMaxTextureLevels];
+// A texture object's parameters, at their GL 1.5 table 6.16 defaults: apart from its images, so that
+// GL_TEXTURE_BIT can save and restore them as one (table 6.19).
+struct TextureParameters {
     GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT;
-    GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR, magFilter = GL_LINEAR; // GL 1.5 table 6.16 defaults
+    GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR, magFilter = GL_LINEAR;
     float borderColor[4] = {0, 0, 0, 0};
     float priority = 1.0f;
-    // GL 1.2's level range and lambda clamps and GL 1.4's bias, at their table 6.16 defaults.
+    // GL 1.2's level range and lambda clamps and GL 1.4's bias.
     int baseLevel = 0, maxLevel = 1000;
     float minLod = -1000.0f, maxLod = 1000.0f, lodBias = 0.0f;
 };
 
-// A texture object's parameters without its images: what GL_TEXTURE_BIT saves of the bound textures
-// (GL 1.5 table 6.19).
-struct TextureParameters {
-    GLenum wrapS, wrapT, minFilter, magFilter;
-    float borderColor[4];
-    float priority;
-    int baseLevel, maxLevel;
-    float minLod, maxLod, lodBias;
+struct TextureObject : TextureParameters {
+    GLenum target = GL_NONE; // GL_TEXTURE_1D or _2D from its first glBindTexture on
+    TextureImage levels[kMaxTextureLevels];
 };
-TextureParameters parametersOf(const TextureObject& texture);
-void setParameters(TextureObject& texture, const TextureParameters& parameters);
 
 // The last level a complete texture's sampling reads (q of GL 1.5 section 3.8.8): the base level
 // without mipmaps, else the 1x1 level or maxLevel, whichever comes first.

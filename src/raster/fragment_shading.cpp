@@ -40,13 +40,8 @@ void shadeLitFragment(const FragmentShading& shading, const FragmentInput& input
     const float* varyings = input.varyings;
     std::copy_n(primary, 4, rgbaOut);
     if (shading.texture.enabled && shading.texCoordVarying >= 0) {
-        const float* stpq = varyings + shading.texCoordVarying;
-        const float q = stpq[3] != 0.0f ? stpq[3] : 1.0f;
-        if (q == 1.0f) { // the usual q: the same quotients without two divisions
-            applyTexture(shading.texture, stpq[0], stpq[1], input.texDerivatives, rgbaOut);
-        } else {
-            applyTexture(shading.texture, stpq[0] / q, stpq[1] / q, input.texDerivatives, rgbaOut);
-        }
+        const ProjectedTexCoord coord = projectTexCoord(varyings + shading.texCoordVarying);
+        applyTexture(shading.texture, coord.s, coord.t, input.texDerivatives, rgbaOut);
     }
     // Colour sum (3.9): the secondary colour is added to RGB. Mesa leaves the sum unclamped until the
     // colour is written, so fog blends the unclamped sum (measured on a fogged highlight).

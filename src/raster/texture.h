@@ -58,6 +58,17 @@ struct TextureStage {
     float envColor[4] = {0, 0, 0, 0};
 };
 
+// The texture coordinates (s / q, t / q) of interpolated STRQ, as texturing reads them; a q of 0 is
+// taken as 1. The derivatives are of these too.
+struct ProjectedTexCoord {
+    float s, t;
+};
+inline ProjectedTexCoord projectTexCoord(const float stpq[4]) {
+    const float q = stpq[3];
+    if (q == 0.0f || q == 1.0f) return {stpq[0], stpq[1]}; // the usual q: no divisions
+    return {stpq[0] / q, stpq[1] / q};
+}
+
 // Applies texture unit 0 to `color` (RGBA, in/out) at texture coordinates (s, t, q already divided).
 // `derivatives` decide between minification and magnification and the mipmap level; without them
 // (points, lines) the texture is taken to be magnified.

@@ -168,20 +168,15 @@ void interpolateVaryings(const TriangleSetup& setup, uint32_t unreadGroups, int 
     }
 }
 
-// The texture coordinates (s / q, t / q) at pixel (px, py), as interpolateVaryings and
-// shadeLitFragment compute them.
-struct TexCoordAt {
-    float s, t;
-};
-TexCoordAt texCoordAt(const TriangleSetup& setup, int texCoordVarying, int px, int py) {
+// The texture coordinates (s / q, t / q) at pixel (px, py), interpolated as interpolateVaryings does.
+ProjectedTexCoord texCoordAt(const TriangleSetup& setup, int texCoordVarying, int px, int py) {
     const float w = setup.perspective ? 1.0f / setup.invW.at(px, py) : 1.0f;
-    const auto value = [&](int i) {
+    float stpq[4];
+    for (int i = 0; i < 4; ++i) {
         const float planeValue = setup.varyings[texCoordVarying + i].at(px, py);
-        return setup.perspective ? planeValue * w : planeValue;
-    };
-    const float q = value(3);
-    if (q == 0.0f || q == 1.0f) return {value(0), value(1)};
-    return {value(0) / q, value(1) / q};
+        stpq[i] = setup.perspective ? planeValue * w : planeValue;
+    }
+    return projectTexCoord(stpq);
 }
 
 // Whether fragments need the texture coordinates' derivatives (TextureView::needsLod), which only
@@ -196,9 +191,9 @@ bool needsTexDerivatives(const RasterState& state, const TriangleSetup& setup) {
 // first pixel against its neighbours to the right and above, the same for its four pixels.
 TexCoordDerivatives texDerivativesAt(const TriangleSetup& setup, int texCoordVarying, int px, int py) {
     const int quadX = px & ~1, quadY = py & ~1;
-    const TexCoordAt origin = texCoordAt(setup, texCoordVarying, quadX, quadY);
-    const TexCoordAt right = texCoordAt(setup, texCoordVarying, quadX + 1, quadY);
-    const TexCoordAt above = texCoordAt(setup, texCoordVarying, quadX, quadY + 1);
+    const ProjectedTexCoord origin = texCoordAt(setup, texCoordVarying, quadX, quadY);
+    const ProjectedTexCoord right = texCoordAt(setup, texCoordVarying, quadX + 1, quadY);
+    const ProjectedTexCoord above = texCoordAt(setup, texCoordVarying, quadX, quadY + 1);
     return {right.s - origin.s, right.t - origin.t, above.s - origin.s, above.t - origin.t};
 }
 

@@ -377,11 +377,7 @@ void oneDimensional(const Canvas& canvas) {
         glTexImage1D(GL_TEXTURE_1D, level, GL_RGB, size, 0, GL_RGB, GL_UNSIGNED_BYTE, levelTexels.data());
     }
     glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1, 1, -0.75f, 0.75f, 1, 40);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    useGroundPerspective(canvas);
     glViewport(0, 0, canvas.width, canvas.height / 4);
     glBegin(GL_TRIANGLES);
     const float corners[4][3] = {{-4, -1, -1.2f}, {4, -1, -1.2f}, {4, -1, -39}, {-4, -1, -39}};
