@@ -108,6 +108,11 @@ bool depthTestPasses(const RasterState& state, const FramebufferView& fb, int x,
     return compareDepth(state.depthFunc, depth24, stored & kDepthMax);
 }
 
+void useProvokingColors(int colorVarying, int secondaryVarying, const float* provoking, float* varyings) {
+    std::copy_n(provoking + colorVarying, 4, varyings + colorVarying);
+    if (secondaryVarying >= 0) std::copy_n(provoking + secondaryVarying, 3, varyings + secondaryVarying);
+}
+
 void writeFragment(const RasterState& state, const FramebufferView& fb, const Fragment& fragment) {
     // Texturing, colour sum, fog and per-pixel lighting come first (GL 1.5 sections 3.8-3.10).
     float shaded[4];

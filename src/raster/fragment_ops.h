@@ -31,6 +31,11 @@ struct Fragment {
     bool depthTestPassed = false;
 };
 
+// Flat shading (GL 1.5 section 2.14.7) where more than the colours is interpolated: the primary colour
+// (RGBA at colorVarying) and the secondary one (RGB at secondaryVarying, when >= 0) of `varyings`
+// replaced by the provoking vertex's.
+void useProvokingColors(int colorVarying, int secondaryVarying, const float* provoking, float* varyings);
+
 // True when fragments need nothing but the depth test and a plain colour write: no per-fragment
 // shading, alpha test, stencil, blending or logic op, every colour channel written (and no polygon
 // stipple). Those fragments take shortcuts (simple_span.h for triangles, line.cpp's for lines) that

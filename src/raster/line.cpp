@@ -112,19 +112,15 @@ class GenericLinePixels {
         if (interpolates_ && !interpolatedAtStep_) {
             interpolateLine(state_.perspectiveCorrect, line_.v0.invW, line_.v1.invW, line_.v0.varyings,
                             line_.v1.varyings, t_, count_, interpolated_);
-            if (state_.flatShading) useProvokingColors();
+            if (state_.flatShading)
+                useProvokingColors(state_.colorVarying, state_.shading.secondaryVarying, provoking_.varyings,
+                                   interpolated_);
             interpolatedAtStep_ = true;
         }
         writeFragment(state_, fb_, fragment_);
     }
 
   private:
-    void useProvokingColors() {
-        std::copy_n(provoking_.varyings + state_.colorVarying, 4, interpolated_ + state_.colorVarying);
-        const int secondary = state_.shading.secondaryVarying;
-        if (secondary >= 0) std::copy_n(provoking_.varyings + secondary, 3, interpolated_ + secondary);
-    }
-
     const RasterState& state_;
     const FramebufferView& fb_;
     const LineParameter& line_;

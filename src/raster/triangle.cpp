@@ -161,11 +161,8 @@ void interpolateVaryings(const TriangleSetup& setup, uint32_t unreadGroups, int 
                 interpolate(i + lane);
     for (; i < setup.varyingCount; ++i)
         interpolate(i);
-    if (setup.flatColorsFrom) {
-        std::copy_n(setup.flatColorsFrom + setup.colorVarying, 4, out + setup.colorVarying);
-        if (setup.secondaryVarying >= 0)
-            std::copy_n(setup.flatColorsFrom + setup.secondaryVarying, 3, out + setup.secondaryVarying);
-    }
+    if (setup.flatColorsFrom)
+        useProvokingColors(setup.colorVarying, setup.secondaryVarying, setup.flatColorsFrom, out);
 }
 
 // The texture coordinates (s / q, t / q) at pixel (px, py), interpolated as interpolateVaryings does.

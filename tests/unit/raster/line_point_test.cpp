@@ -85,6 +85,25 @@ TEST(Line, InterpolatesColourAndDepthAndClipsToScissor) {
     EXPECT_EQ(litPixels(fb), row(2, 2, 4));
 }
 
+// GL_FLAT takes the colour from the provoking vertex, but the fog distance is still interpolated
+// (GL 1.5 section 2.14.7): a black line fogged towards white from distance 0 to 1 brightens along it.
+TEST(Line, FlatShadingInterpolatesTheFogDistance) {
+    TestFramebuffer fb(16, 4);
+    RasterState s;
+    s.flatShading = true;
+    s.numVaryings = 5;
+    s.shading.enabled = true;
+    s.shading.fogDistanceVarying = 4;
+    s.shading.fog = {true, FogMode::Linear, 1, 0, 1, {1, 1, 1, 1}};
+    RasterVertex start = vertex(0, 1.5f, 0.5f, 0, 0, 0), end = vertex(16, 1.5f, 0.5f, 1, 1, 1);
+    start.varyings[4] = 0;
+    end.varyings[4] = 1;
+    drawLine(s, fb.view(), start, end, start); // the provoking vertex is black
+    EXPECT_EQ(fb.pixel(3, 1)[0], floatToUnorm8(3.5f / 16));
+    EXPECT_EQ(fb.pixel(12, 1)[0], floatToUnorm8(12.5f / 16));
+    EXPECT_EQ(fb.pixel(12, 1)[1], fb.pixel(12, 1)[0]); // the colour is black everywhere, fogged alike
+}
+
 TEST(Line, NonFiniteOrHugeEndpointsAreSafe) {
     TestFramebuffer fb(8, 8);
     RasterState s;
