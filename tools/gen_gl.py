@@ -3,11 +3,12 @@
 
 Reads the Khronos registry (gl.xml, glx.xml) and writes, relative to an output root:
     include/GL/gl.h, glext.h, glx.h, osmesa.h
-    src/api/generated/gl_stubs.cpp, gl_proc_table.cpp
+    src/api/generated/gl_stubs.cpp, gl_proc_table.cpp, foreign_stubs.cpp
     cmake/exports.map
     tests/api/generated/entry_point_lists.h
-Output depends only on the registry files, so it is committed and checked by the CTest test
-generated_files_up_to_date (`--check`). See tools/README.md.
+Output depends only on the registry files and the committed soname symbol lists
+(src/platform/sonames/*.symbols, tools/gen_soname_symbols.py), so it is committed and checked by the
+CTest test generated_files_up_to_date (`--check`). See tools/README.md.
 """
 
 import argparse
@@ -398,6 +399,44 @@ def gl_stubs_cpp(reg):
     return "\n".join(lines)
 
 
+def read_soname_symbols(root):
+    """Every function name some soname we stand in for exports (src/platform/sonames)."""
+    folder = os.path.join(root, "src", "platform", "sonames")
+    names = set()
+    for file_name in sorted(os.listdir(folder)):
+        if file_name.endswith(".symbols"):
+            with open(os.path.join(folder, file_name), encoding="utf-8") as f:
+                names.update(line.strip() for line in f if line.strip() and not line.startswith("#"))
+    return names
+
+
+def foreign_names(gl, soname_symbols):
+    """The GL names Mesa's or glvnd's libraries export that are no command of the registry's `gl`
+    api: OpenGL ES commands (glAlphaFuncx, ...) and vendor functions the registry does not list.
+    glX*, OSMesa* and egl* are the platform code's own (src/platform)."""
+    stubbed = set(cmd.name for cmd in gl.exported_commands())  # gl_stubs.cpp has these
+    return sorted(n for n in soname_symbols
+                  if n.startswith("gl") and not n.startswith("glX") and n not in stubbed)
+
+
+def foreign_stubs_cpp(names):
+    lines = ["// " + GENERATED_NOTICE,
+             "// The GL functions Mesa's libOSMesa.so.8 or glvnd's libGL.so.1 export that the registry",
+             "// does not give to desktop GL (OpenGL ES commands, vendor functions glvnd knows of): a",
+             "// program linked against those libraries with BIND_NOW may import them, so libswgl",
+             "// defines them too. No header declares them for desktop GL, so each takes no parameters",
+             "// (callers' arguments are ignored under the SysV calling convention) and returns an integer",
+             "// zero (a null pointer, GL_FALSE or 0 for whatever integer type the caller expects); each",
+             "// records GL_INVALID_OPERATION, as Mesa's no-op dispatch entry does.",
+             '#include "api/unimplemented.h"', "",
+             "#define SWGL_FOREIGN_ATTR __attribute__((visibility(\"default\")))", ""]
+    for name in names:
+        lines.append('extern "C" SWGL_FOREIGN_ATTR long %s() { swgl::api::recordUnimplemented("%s"); '
+                     "return 0; }" % (name, name))
+    lines.append("")
+    return "\n".join(lines)
+
+
 def proc_version(cmd):
     tagged = [TAGGED_VERSIONS[v] for v in cmd.versions if v in TAGGED_VERSIONS]
     return min(tagged) if tagged else 0
@@ -456,10 +495,11 @@ def check_own_enums_unused(gl):
                 sys.exit("gen_gl.py: %s %s collides with gl.xml" % (name, value))
 
 
-def render(registry_dir):
+def render(registry_dir, root):
     gl = Registry(os.path.join(registry_dir, "gl.xml"), "gl")
     glx = Registry(os.path.join(registry_dir, "glx.xml"), "glx")
     check_own_enums_unused(gl)
+    foreign = foreign_names(gl, read_soname_symbols(root))
     return {
         "include/GL/gl.h": gl_h(gl),
         "include/GL/glext.h": glext_h(gl),
@@ -467,6 +507,7 @@ def render(registry_dir):
         "include/GL/osmesa.h": osmesa_h(),
         "src/api/generated/gl_stubs.cpp": gl_stubs_cpp(gl),
         "src/api/generated/gl_proc_table.cpp": gl_proc_table_cpp(gl),
+        "src/api/generated/foreign_stubs.cpp": foreign_stubs_cpp(foreign),
         "cmake/exports.map": exports_map(),
         "tests/api/generated/entry_point_lists.h": entry_point_lists_h(gl),
     }
@@ -508,7 +549,7 @@ def main():
                         help="root the outputs are written under (the source tree)")
     parser.add_argument("--check", action="store_true", help="compare with --out instead of writing")
     args = parser.parse_args()
-    outputs = render(args.registry)
+    outputs = render(args.registry, args.out)
     if args.check:
         return 1 if check_all(outputs, args.out) else 0
     write_all(outputs, args.out)

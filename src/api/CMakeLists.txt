@@ -5,6 +5,7 @@
 set(SWGL_API_GENERATED_SOURCES
   generated/gl_stubs.cpp
   generated/gl_proc_table.cpp
+  generated/foreign_stubs.cpp
 )
 
 # Support code of the entry points.

@@ -213,4 +213,21 @@ Status glXGetTransparentIndexSUN(Display*, Window, Window, unsigned long*) {
     return 0;
 } // 0: no transparent index
 
+// Functions glx.xml does not list but Mesa's libGL (and so glvnd's libGL.so.1) exports
+// (src/platform/sonames/libGL.so.1.symbols); the signatures are those of Mesa's glx.h and
+// GL_NV_vertex_array_range.
+const char* glXGetScreenDriver(Display*, int) {
+    return nullptr; // no DRI driver behind this screen
+}
+const char* glXGetDriverConfig(const char*) {
+    return nullptr;
+}
+int glXGetRefreshRateSGI(unsigned int*) {
+    return GLX_BAD_CONTEXT; // the rate is left unwritten
+}
+void* glXAllocateMemoryNV(GLsizei, GLfloat, GLfloat, GLfloat) {
+    return nullptr; // the extension's answer when no such memory can be given
+}
+void glXFreeMemoryNV(GLvoid*) {}
+
 } // extern "C"
