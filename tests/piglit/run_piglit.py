@@ -38,6 +38,15 @@ REQUIRED = [
 ]
 
 # Mesa as the reference, limited to what a GL 1.5 driver of 2003 would offer (Xvfb: llvmpipe).
+# A test whose run peaks above this (either library) is named in the summary, so that a memory-heavy
+# test is noticed and judged for resource_bound.txt before some machine's outcome differs.
+HEAVY_MIB = 400
+
+# Ours may take three times Mesa's timeout: a test that passes here in 6 s must not turn into a
+# timeout on a slower or busier machine (a verdict may not depend on the machine). Mesa's own timeout
+# only decides whether a test is gated, and resource_bound.txt holds the tests where that varies.
+OURS_TIMEOUT_FACTOR = 3
+
 MESA_ENV = {"MESA_GL_VERSION_OVERRIDE": "1.5", "MESA_EXTENSION_MAX_YEAR": "2003",
             "GALLIUM_DRIVER": "llvmpipe"}
 
@@ -58,14 +67,20 @@ def read_tests():
     return tests
 
 
-def read_known_failures():
+def read_known_failures(file_name="known_failures.txt"):
     """known_failures.txt: `short-name: reason`, one a line."""
     known = {}
-    for line in (HERE / "known_failures.txt").read_text().splitlines():
+    for line in (HERE / file_name).read_text().splitlines():
         if line.strip() and not line.startswith("#"):
             name, _, reason = line.partition(":")
             known[name.strip()] = reason.strip()
     return known
+
+
+def read_resource_bound():
+    """resource_bound.txt: `short-name: what it costs`, the tests whose outcome depends on the machine's
+    memory or speed (on Mesa or on ours): run and reported, never gating."""
+    return read_known_failures("resource_bound.txt")
 
 
 def ctest_subset(tests):
@@ -107,20 +122,39 @@ def environment(config, lib_dir, display):
 
 
 def run_one(command, env, timeout, cwd):
-    """Returns (result, log). Judged as piglit does: the PIGLIT: lines of stdout, a signal is a
-    crash, a non-zero exit turns pass into warn and anything else into fail."""
+    """Returns (result, log, seconds, peak_rss_mib). Judged as piglit does: the PIGLIT: lines of
+    stdout, a signal is a crash, a non-zero exit turns pass into warn and anything else into fail.
+    The peak resident memory comes from wait4's rusage of the test process itself."""
     if not Path(command[0]).exists():
-        return "notrun", f"{command[0]} is not in this piglit package\n"
+        return "notrun", f"{command[0]} is not in this piglit package\n", 0.0, 0.0
     started = time.monotonic()
     process = subprocess.Popen(command, env=env, cwd=cwd, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, start_new_session=True, text=True,
                                errors="replace")
-    try:
-        out, err = process.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
+    streams = {}
+    readers = [threading.Thread(target=lambda name, f: streams.__setitem__(name, f.read()),
+                                args=(name, f)) for name, f in (("out", process.stdout),
+                                                                ("err", process.stderr))]
+    for reader in readers:
+        reader.start()
+    timed_out = threading.Event()
+
+    def kill_on_timeout():
+        timed_out.set()
         os.killpg(process.pid, signal.SIGKILL)  # its own session: only this test and its children
-        out, err = process.communicate()
-        return "timeout", out + err + f"\n[timeout after {timeout} s]\n"
+
+    timer = threading.Timer(timeout, kill_on_timeout)
+    timer.start()
+    _, status, usage = os.wait4(process.pid, 0)
+    timer.cancel()
+    process.returncode = os.waitstatus_to_exitcode(status)
+    for reader in readers:
+        reader.join()
+    out, err = streams.get("out", ""), streams.get("err", "")
+    seconds = time.monotonic() - started
+    peak_mib = usage.ru_maxrss / 1024
+    if timed_out.is_set():
+        return "timeout", out + err + f"\n[timeout after {timeout} s]\n", seconds, peak_mib
     result = None
     for line in out.split("\n"):
         if line.startswith("PIGLIT:"):
@@ -134,15 +168,15 @@ def run_one(command, env, timeout, cwd):
         result = "warn" if result == "pass" else "fail"
     elif result is None:
         result = "fail"  # piglit says notrun: the test printed no verdict
-    seconds = time.monotonic() - started
-    return result, f"{out}\n--- stderr ---\n{err}\n[exit {process.returncode}, {seconds:.1f} s]\n"
+    log = f"{out}\n--- stderr ---\n{err}\n[exit {process.returncode}, {seconds:.1f} s, {peak_mib:.0f} MiB]\n"
+    return result, log, seconds, peak_mib
 
 
 def which_libgl(config, lib_dir, display, cwd):
     """Which libGL.so.1 the dynamic loader really initialises (waffle dlopens it), and GL_VERSION."""
     env = environment(config, lib_dir, display)
     env["LD_DEBUG"] = "libs"
-    _, output = run_one([str(PIGLIT_BIN / "glinfo"), "-auto"], env, 20, cwd)
+    _, output, _, _ = run_one([str(PIGLIT_BIN / "glinfo"), "-auto"], env, 20, cwd)
     path = re.search(r"calling init: (\S*libGL\.so\.1)\s*$", output, re.M)
     version = re.search(r"^GL_VERSION = (.*)$", output, re.M)
     renderer = re.search(r"^GL_RENDERER = (.*)$", output, re.M)
@@ -156,13 +190,15 @@ def main():
     parser.add_argument("--out", required=True, type=Path)
     parser.add_argument("--subset", action="store_true", help="REQUIRED + every second test of the rest")
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--timeout", type=float, default=10)
+    parser.add_argument("--timeout", type=float, default=10,
+                        help="seconds a test may take on Mesa; ours gets OURS_TIMEOUT_FACTOR times it")
     parser.add_argument("names", nargs="*", help="short test names (default: the whole list)")
     args = parser.parse_args()
     lib_dir = args.lib_dir.resolve()
 
     tests = read_tests()
     known = read_known_failures()
+    resource_bound = read_resource_bound()
     if args.names:
         tests = [t for t in tests if t.short in args.names]
     elif args.subset:
@@ -175,7 +211,7 @@ def main():
     # One X server per worker so that no two test windows ever overlap (piglit runs its
     # run_concurrent=False tests alone for that reason).
     servers = [Xvfb() for _ in range(args.jobs)]
-    results = {}
+    results, costs = {}, {}
     try:
         loaded = {c: which_libgl(c, lib_dir, servers[0].display, scratch.name) for c in ("mesa", "ours")}
         for config, (path, version, renderer) in loaded.items():
@@ -197,8 +233,10 @@ def main():
                 command = [str(PIGLIT_BIN / test.command[0])] + test.command[1:] + ["-auto"]
                 for config in ("mesa", "ours"):
                     env = environment(config, lib_dir, server.display)
-                    result, output = run_one(command, env, args.timeout, scratch.name)
+                    timeout = args.timeout * (OURS_TIMEOUT_FACTOR if config == "ours" else 1)
+                    result, output, seconds, peak_mib = run_one(command, env, timeout, scratch.name)
                     results[test.name, config] = result
+                    costs[test.name, config] = (seconds, peak_mib)
                     log = logs / config / (re.sub(r"[^\w.-]+", "_", test.short) + ".txt")
                     log.write_text(" ".join(command) + "\n" + output)
 
@@ -212,13 +250,15 @@ def main():
             server.stop()
 
     # The verdict per test.
-    rows, failing, known_seen, stale = [], [], [], []
+    rows, failing, known_seen, stale, heavy = [], [], [], [], []
     for test in tests:
         mesa, ours = results[test.name, "mesa"], results[test.name, "ours"]
         required = test.short in REQUIRED
-        must_pass = required or mesa == "pass"
+        must_pass = required or (mesa == "pass" and test.short not in resource_bound)
         note = ""
-        if ours != "pass" and must_pass:
+        if test.short in resource_bound and not required:
+            note = "resource-bound, not gated: " + resource_bound[test.short]
+        elif ours != "pass" and must_pass:
             if test.short in known:
                 note = "known: " + known[test.short]
                 known_seen.append((test.short, ours, known[test.short]))
@@ -228,16 +268,22 @@ def main():
         elif test.short in known and ours == "pass":
             note = "passes: remove from known_failures.txt"
             stale.append(test.short)
-        rows.append((test.name, "yes" if required else "", mesa, ours, note))
+        (mesa_s, mesa_mib), (ours_s, ours_mib) = costs[test.name, "mesa"], costs[test.name, "ours"]
+        if test.short not in resource_bound and max(mesa_mib, ours_mib) > HEAVY_MIB:
+            heavy.append((test.short, mesa_mib, ours_mib))
+        rows.append((test.name, "yes" if required else "", mesa, ours, note,
+                     f"{mesa_s:.1f}", f"{mesa_mib:.0f}", f"{ours_s:.1f}", f"{ours_mib:.0f}"))
 
     args.out.mkdir(parents=True, exist_ok=True)
     with open(args.out / "piglit_gl1x.csv", "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["test", "required", "mesa", "ours", "note"])
+        writer.writerow(["test", "required", "mesa", "ours", "note", "mesa_s", "mesa_mib", "ours_s",
+                         "ours_mib"])
         writer.writerows(rows)
     with open(args.out / "piglit_gl1x.md", "w") as f:
         f.write(f"Mesa: {' -- '.join(loaded['mesa'])}\n\nours: {' -- '.join(loaded['ours'])}\n\n")
-        f.write("| test | required | Mesa | ours | note |\n|---|---|---|---|---|\n")
+        f.write("| test | required | Mesa | ours | note | Mesa s | Mesa MiB | ours s | ours MiB |\n"
+                "|---|---|---|---|---|---|---|---|---|\n")
         for row in rows:
             f.write("| " + " | ".join(row) + " |\n")
 
@@ -250,6 +296,9 @@ def main():
     print(f"  pass on both   {both:7}")
     for name, ours, reason in known_seen:
         print(f"known failure: {name} ({ours}): {reason}")
+    for name, mesa_mib, ours_mib in heavy:
+        print(f"note: {name} peaked at {mesa_mib:.0f} MiB on Mesa, {ours_mib:.0f} MiB on ours: "
+              "if its outcome can depend on the machine, list it in resource_bound.txt")
     for name in stale:
         print(f"now passes, remove from known_failures.txt: {name}")
     for name, mesa, ours in failing:
