@@ -31,3 +31,4 @@ add_library(swgl_platform STATIC
 # GLX presents through Xlib, with MIT-SHM from libXext where the display offers it.
 find_package(X11 REQUIRED)
 target_link_libraries(swgl_platform PUBLIC swgl_context X11::X11 X11::Xext)
+add_subdirectory(glvnd)
