@@ -1,0 +1,21 @@
+# Unmodified programs through the system's glvnd dispatchers (libGL.so.1, libEGL.so.1) selecting our
+# vendor libraries, each on a private Xvfb (the helper of tests/glx).
+if(NOT TARGET swgl_glx_vendor OR NOT TARGET swgl_xvfb_helper)
+  message(STATUS "glvnd vendor libraries or Xvfb missing: glvnd tests skipped")
+  return()
+endif()
+include_directories(${CMAKE_SOURCE_DIR}/tests/glx)
+
+function(swgl_glvnd_test target source label)
+  add_executable(${target} ${source})
+  target_compile_definitions(${target} PRIVATE SWGL_LIB_DIR="${SWGL_LIB_DIR}" SWGL_GLVND_DIR="${SWGL_GLVND_DIR}"
+    SWGL_EGL_VENDOR_JSON="${SWGL_EGL_VENDOR_JSON}")
+  target_link_libraries(${target} PRIVATE swgl_xvfb_helper GTest::gtest_main)
+  add_dependencies(${target} ${ARGN})
+  # gtest_add_tests (names read from the source) rather than gtest_discover_tests, whose PROPERTIES
+  # flatten a list: LABELS must hold two labels.
+  gtest_add_tests(TARGET ${target} SOURCES ${source} TEST_LIST tests)
+  set_tests_properties(${tests} PROPERTIES LABELS "glvnd;${label}" TIMEOUT 60)
+endfunction()
+swgl_glvnd_test(glvnd_glx_test glvnd_glx_test.cpp glx swgl swgl_glx_vendor)
+swgl_glvnd_test(glvnd_egl_test glvnd_egl_test.cpp egl swgl swgl_egl_vendor)
