@@ -16,6 +16,16 @@ function(swgl_glvnd_test target source label)
   # flatten a list: LABELS must hold two labels.
   gtest_add_tests(TARGET ${target} SOURCES ${source} TEST_LIST tests)
   set_tests_properties(${tests} PROPERTIES LABELS "glvnd;${label}" TIMEOUT 60)
+  set(${target}_tests ${tests} PARENT_SCOPE)
 endfunction()
 swgl_glvnd_test(glvnd_glx_test glvnd_glx_test.cpp glx swgl swgl_glx_vendor)
 swgl_glvnd_test(glvnd_egl_test glvnd_egl_test.cpp egl swgl swgl_egl_vendor)
+
+# Our own GLX program, linked against the system's libGL.so.1 (LEGACY: not libOpenGL + libGLX) and run with
+# glvnd choosing our vendor.
+set(OpenGL_GL_PREFERENCE LEGACY)
+find_package(OpenGL REQUIRED)
+swgl_glvnd_test(glvnd_glx_api_test glvnd_glx_api_test.cpp glx swgl swgl_glx_vendor)
+target_link_libraries(glvnd_glx_api_test PRIVATE OpenGL::GL)
+set_tests_properties(${glvnd_glx_api_test_tests} PROPERTIES
+  ENVIRONMENT "__GLX_VENDOR_LIBRARY_NAME=swgl;LD_LIBRARY_PATH=${SWGL_GLVND_DIR}")
