@@ -29,3 +29,30 @@ swgl_glvnd_test(glvnd_glx_api_test glvnd_glx_api_test.cpp glx swgl swgl_glx_vend
 target_link_libraries(glvnd_glx_api_test PRIVATE OpenGL::GL)
 set_tests_properties(${glvnd_glx_api_test_tests} PROPERTIES
   ENVIRONMENT "__GLX_VENDOR_LIBRARY_NAME=swgl;LD_LIBRARY_PATH=${SWGL_GLVND_DIR}")
+
+# PyOpenGL (Debian's python3-opengl, for the system's python3) on GLX and EGL, through glvnd's vendor
+# selection and through build/lib, each compared with Mesa's llvmpipe in the same run.
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  execute_process(COMMAND ${candidate} -c "import OpenGL.GL, OpenGL.GLU" RESULT_VARIABLE no_pyopengl
+    OUTPUT_QUIET ERROR_QUIET)
+  if(no_pyopengl EQUAL 0)
+    set(swgl_pyopengl_python ${candidate})
+    break()
+  endif()
+endforeach()
+if(NOT swgl_pyopengl_python)
+  message(STATUS "PyOpenGL (python3-opengl) not found: PyOpenGL tests skipped")
+  return()
+endif()
+foreach(platform glx egl)
+  foreach(route glvnd libdir)
+    set(test pyopengl.${platform}.${route})
+    add_test(NAME ${test} COMMAND ${swgl_pyopengl_python} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_test.py
+      ${platform} ${route} ${SWGL_LIB_DIR} ${SWGL_GLVND_DIR} ${SWGL_EGL_VENDOR_JSON})
+    set(labels "pyopengl;${platform}")
+    if(route STREQUAL "glvnd")
+      list(APPEND labels glvnd)
+    endif()
+    set_tests_properties(${test} PROPERTIES LABELS "${labels}" TIMEOUT 60)
+  endforeach()
+endforeach()
