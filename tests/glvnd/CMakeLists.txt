@@ -30,6 +30,14 @@ target_link_libraries(glvnd_glx_api_test PRIVATE OpenGL::GL)
 set_tests_properties(${glvnd_glx_api_test_tests} PROPERTIES
   ENVIRONMENT "__GLX_VENDOR_LIBRARY_NAME=swgl;LD_LIBRARY_PATH=${SWGL_GLVND_DIR}")
 
+# The same for EGL, linked against the system's libEGL.so.1 (tests/egl found it).
+if(SWGL_SYSTEM_EGL)
+  swgl_glvnd_test(glvnd_egl_api_test glvnd_egl_api_test.cpp egl swgl swgl_egl_vendor)
+  target_link_libraries(glvnd_egl_api_test PRIVATE ${SWGL_SYSTEM_EGL} OpenGL::GL)
+  set_tests_properties(${glvnd_egl_api_test_tests} PROPERTIES
+    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${SWGL_EGL_VENDOR_JSON}")
+endif()
+
 # PyOpenGL (Debian's python3-opengl, for the system's python3) on GLX and EGL, through glvnd's vendor
 # selection and through build/lib, each compared with Mesa's llvmpipe in the same run.
 foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
