@@ -28,6 +28,7 @@ void* coreSymbol(const char* name) {
 
 void* coreGlFunction(const char* name) {
     using GetProcAddress = __GLXextFuncPtr (*)(const GLubyte*);
+    // Looked up once: libGLdispatch asks for every GL function of its table in turn.
     static const auto getProcAddress = reinterpret_cast<GetProcAddress>(coreSymbol("glXGetProcAddressARB"));
     if (!getProcAddress || !name) return nullptr;
     return reinterpret_cast<void*>(getProcAddress(reinterpret_cast<const GLubyte*>(name)));

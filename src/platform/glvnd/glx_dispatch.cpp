@@ -13,10 +13,12 @@
 #include <array>
 #include <atomic>
 #include <cstring>
+#include <iterator>
 
 namespace swgl::platform::glvnd {
 namespace {
 
+// The functions whose implementation libGLX keeps in each vendor's table, in kDispatchFunctions' order.
 enum Slot {
     kChooseFBConfigSGIX,
     kGetFBConfigAttribSGIX,
@@ -31,19 +33,6 @@ enum Slot {
     kSlotCount
 };
 
-const char* const kSlotNames[kSlotCount] = {
-    "glXChooseFBConfigSGIX",
-    "glXGetFBConfigAttribSGIX",
-    "glXGetVisualFromFBConfigSGIX",
-    "glXGetFBConfigFromVisualSGIX",
-    "glXCreateContextWithConfigSGIX",
-    "glXCreateGLXPixmapWithConfigSGIX",
-    "glXSwapIntervalEXT",
-    "glXSwapIntervalMESA",
-    "glXGetSwapIntervalMESA",
-    "glXSwapIntervalSGI",
-};
-
 // libGLX's index of each slot's function, -1 until it tells us. Written under libGLX's lock, read by
 // dispatch functions on any thread, hence atomic; process-wide like the vendor record it belongs to.
 struct DispatchIndex {
@@ -52,12 +41,6 @@ struct DispatchIndex {
 std::array<DispatchIndex, kSlotCount>& dispatchIndexes() {
     static std::array<DispatchIndex, kSlotCount> indexes;
     return indexes;
-}
-
-int slotOf(const char* name) {
-    for (int slot = 0; slot < kSlotCount; ++slot)
-        if (name && std::strcmp(name, kSlotNames[slot]) == 0) return slot;
-    return -1;
 }
 
 // The implementation `vendor` (ours where libGLX found none) keeps in slot `slot`, or nullptr.
@@ -182,6 +165,7 @@ struct DispatchFunction {
     __GLXextFuncPtr function;
 };
 
+// The slots' dispatch functions first, then those that go through libGLX's public functions.
 const DispatchFunction kDispatchFunctions[] = {
     {"glXChooseFBConfigSGIX", entry(chooseFBConfigSGIX)},
     {"glXGetFBConfigAttribSGIX", entry(getFBConfigAttribSGIX)},
@@ -196,6 +180,14 @@ const DispatchFunction kDispatchFunctions[] = {
     {"glXMakeCurrentReadSGI", entry(makeCurrentReadSGI)},
     {"glXGetCurrentReadDrawableSGI", entry(getCurrentReadDrawableSGI)},
 };
+static_assert(std::size(kDispatchFunctions) == kSlotCount + 2,
+              "one dispatch function per slot, then the two SGI");
+
+int slotOf(const char* name) {
+    for (int slot = 0; slot < kSlotCount; ++slot)
+        if (name && std::strcmp(name, kDispatchFunctions[slot].name) == 0) return slot;
+    return -1;
+}
 
 } // namespace
 
