@@ -1,7 +1,7 @@
 # Unmodified programs through the system's glvnd dispatchers (libGL.so.1, libEGL.so.1) selecting our
-# vendor libraries, each on a private Xvfb (the helper of tests/glx).
-if(NOT TARGET swgl_glx_vendor OR NOT TARGET swgl_xvfb_helper)
-  message(STATUS "glvnd vendor libraries or Xvfb missing: glvnd tests skipped")
+# vendor libraries, and PyOpenGL on GLX and EGL, each on a private Xvfb (the helper of tests/glx).
+if(NOT TARGET swgl_xvfb_helper)
+  message(STATUS "Xvfb missing: glvnd and PyOpenGL tests skipped")
   return()
 endif()
 include_directories(${CMAKE_SOURCE_DIR}/tests/glx)
@@ -18,24 +18,28 @@ function(swgl_glvnd_test target source label)
   set_tests_properties(${tests} PROPERTIES LABELS "glvnd;${label}" TIMEOUT 60)
   set(${target}_tests ${tests} PARENT_SCOPE)
 endfunction()
-swgl_glvnd_test(glvnd_glx_test glvnd_glx_test.cpp glx swgl swgl_glx_vendor)
-swgl_glvnd_test(glvnd_egl_test glvnd_egl_test.cpp egl swgl swgl_egl_vendor)
 
-# Our own GLX program, linked against the system's libGL.so.1 (LEGACY: not libOpenGL + libGLX) and run with
-# glvnd choosing our vendor.
-set(OpenGL_GL_PREFERENCE LEGACY)
-find_package(OpenGL REQUIRED)
-swgl_glvnd_test(glvnd_glx_api_test glvnd_glx_api_test.cpp glx swgl swgl_glx_vendor)
-target_link_libraries(glvnd_glx_api_test PRIVATE OpenGL::GL)
-set_tests_properties(${glvnd_glx_api_test_tests} PROPERTIES
-  ENVIRONMENT "__GLX_VENDOR_LIBRARY_NAME=swgl;LD_LIBRARY_PATH=${SWGL_GLVND_DIR}")
+# The vendor libraries' tests, where they were built (glvnd's headers present). The two programs of our
+# own are linked against the system's libGL.so.1 (LEGACY: not libOpenGL + libGLX) and libEGL.so.1 (found
+# by tests/egl) and run with glvnd choosing our vendor.
+if(TARGET swgl_glx_vendor)
+  swgl_glvnd_test(glvnd_glx_test glvnd_glx_test.cpp glx swgl swgl_glx_vendor)
+  swgl_glvnd_test(glvnd_egl_test glvnd_egl_test.cpp egl swgl swgl_egl_vendor)
 
-# The same for EGL, linked against the system's libEGL.so.1 (tests/egl found it).
-if(SWGL_SYSTEM_EGL)
-  swgl_glvnd_test(glvnd_egl_api_test glvnd_egl_api_test.cpp egl swgl swgl_egl_vendor)
-  target_link_libraries(glvnd_egl_api_test PRIVATE ${SWGL_SYSTEM_EGL} OpenGL::GL)
-  set_tests_properties(${glvnd_egl_api_test_tests} PROPERTIES
-    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${SWGL_EGL_VENDOR_JSON}")
+  set(OpenGL_GL_PREFERENCE LEGACY)
+  find_package(OpenGL REQUIRED)
+  swgl_glvnd_test(glvnd_glx_api_test glvnd_glx_api_test.cpp glx swgl swgl_glx_vendor)
+  target_link_libraries(glvnd_glx_api_test PRIVATE OpenGL::GL)
+  set_tests_properties(${glvnd_glx_api_test_tests} PROPERTIES
+    ENVIRONMENT "__GLX_VENDOR_LIBRARY_NAME=swgl;LD_LIBRARY_PATH=${SWGL_GLVND_DIR}")
+  if(SWGL_SYSTEM_EGL)
+    swgl_glvnd_test(glvnd_egl_api_test glvnd_egl_api_test.cpp egl swgl swgl_egl_vendor)
+    target_link_libraries(glvnd_egl_api_test PRIVATE ${SWGL_SYSTEM_EGL} OpenGL::GL)
+    set_tests_properties(${glvnd_egl_api_test_tests} PROPERTIES
+      ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${SWGL_EGL_VENDOR_JSON}")
+  endif()
+else()
+  message(STATUS "glvnd vendor libraries not built: their tests skipped")
 endif()
 
 # PyOpenGL (Debian's python3-opengl, for the system's python3) on GLX and EGL, through glvnd's vendor
@@ -54,6 +58,9 @@ if(NOT swgl_pyopengl_python)
 endif()
 foreach(platform glx egl)
   foreach(route glvnd libdir)
+    if(route STREQUAL "glvnd" AND NOT TARGET swgl_glx_vendor)
+      continue()
+    endif()
     set(test pyopengl.${platform}.${route})
     add_test(NAME ${test} COMMAND ${swgl_pyopengl_python} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_test.py
       ${platform} ${route} ${SWGL_LIB_DIR} ${SWGL_GLVND_DIR} ${SWGL_EGL_VENDOR_JSON})
