@@ -38,6 +38,14 @@ if(TARGET swgl_glx_vendor)
     set_tests_properties(${glvnd_egl_api_test_tests} PROPERTIES
       ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${SWGL_EGL_VENDOR_JSON}")
   endif()
+
+  # The installed vendor files, in a temporary prefix (programs run on them once the core installs too);
+  # not where an install folder is absolute, which would install outside that prefix.
+  if(NOT IS_ABSOLUTE "${SWGL_INSTALL_VENDORDIR}" AND NOT IS_ABSOLUTE "${SWGL_INSTALL_LIBDIR}")
+    add_test(NAME glvnd.install COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.py
+      ${CMAKE_BINARY_DIR} ${SWGL_INSTALL_VENDORDIR} ${SWGL_INSTALL_LIBDIR})
+    set_tests_properties(glvnd.install PROPERTIES LABELS "glvnd;install" TIMEOUT 120)
+  endif()
 else()
   message(STATUS "glvnd vendor libraries not built: their tests skipped")
 endif()
