@@ -30,6 +30,8 @@ set(SWGL_REGISTRY_DIR /usr/share/khronos-api CACHE PATH "Folder holding gl.xml a
 include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
 add_compile_definitions(GL_GLEXT_PROTOTYPES)
 
+include(cmake/install_layout.cmake)
+
 add_subdirectory(src/math)
 add_subdirectory(src/raster)
 add_subdirectory(src/lighting)
@@ -78,6 +80,8 @@ swgl_soname(swgl_libOpenGL OpenGL 0)
 swgl_soname(swgl_libGLX GLX 0)
 swgl_soname(swgl_libOSMesa OSMesa 8)
 swgl_soname(swgl_libEGL EGL 1)
+
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

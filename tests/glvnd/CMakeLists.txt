@@ -41,11 +41,9 @@ if(TARGET swgl_glx_vendor)
 
   # The installed vendor files, in a temporary prefix (programs run on them once the core installs too);
   # not where an install folder is absolute, which would install outside that prefix.
-  if(NOT IS_ABSOLUTE "${SWGL_INSTALL_VENDORDIR}" AND NOT IS_ABSOLUTE "${SWGL_INSTALL_LIBDIR}")
-    add_test(NAME glvnd.install COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.py
-      ${CMAKE_BINARY_DIR} ${SWGL_INSTALL_VENDORDIR} ${SWGL_INSTALL_LIBDIR})
-    set_tests_properties(glvnd.install PROPERTIES LABELS "glvnd;install" TIMEOUT 120)
-  endif()
+  add_test(NAME glvnd.install COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.py
+    ${CMAKE_BINARY_DIR} ${SWGL_PREFIX_VENDORDIR} ${SWGL_PREFIX_LIBDIR})
+  set_tests_properties(glvnd.install PROPERTIES LABELS "glvnd;install" TIMEOUT 120)
 else()
   message(STATUS "glvnd vendor libraries not built: their tests skipped")
 endif()

@@ -8,38 +8,9 @@ if(NOT SWGL_GLVND_INCLUDE)
   return()
 endif()
 
-include(GNUInstallDirs)
-# The lead's top-level CMakeLists.txt defines these for every install rule; these guards only stand in
-# until then. VENDORDIR is where glvnd looks (Debian: the multiarch library folder).
-if(NOT DEFINED SWGL_INSTALL_LIBDIR)
-  set(SWGL_INSTALL_LIBDIR ${CMAKE_INSTALL_LIBDIR} CACHE STRING "Where libswgl.so.0 and our sonames are installed")
-endif()
-if(NOT DEFINED SWGL_INSTALL_VENDORDIR)
-  set(SWGL_INSTALL_VENDORDIR ${CMAKE_INSTALL_LIBDIR}/glvnd CACHE STRING "Where the glvnd vendor libraries are installed")
-endif()
-
 # Not build/lib: LD_LIBRARY_PATH=build/lib would put our own libGL.so.1 ahead of glvnd's.
 set(SWGL_GLVND_DIR ${SWGL_LIB_DIR}/glvnd CACHE INTERNAL "Build folder of the glvnd vendor libraries")
 set(SWGL_EGL_VENDOR_JSON ${SWGL_GLVND_DIR}/swgl_egl_vendor.json CACHE INTERNAL "Build tree EGL vendor file")
-
-# The installed vendor libraries find libswgl.so.0 relative to themselves.
-function(swgl_relative_install_dir from to result)
-  foreach(dir from to)
-    if(IS_ABSOLUTE "${${dir}}")
-      set(${dir}_abs "${${dir}}")
-    else()
-      set(${dir}_abs "${CMAKE_INSTALL_PREFIX}/${${dir}}")
-    endif()
-  endforeach()
-  file(RELATIVE_PATH relative "${from_abs}" "${to_abs}")
-  string(REGEX REPLACE "/$" "" relative "${relative}")
-  if(relative STREQUAL "")
-    set(${result} "$ORIGIN" PARENT_SCOPE)
-  else()
-    set(${result} "$ORIGIN/${relative}" PARENT_SCOPE)
-  endif()
-endfunction()
-swgl_relative_install_dir("${SWGL_INSTALL_VENDORDIR}" "${SWGL_INSTALL_LIBDIR}" swgl_vendor_install_rpath)
 
 add_library(swgl_glvnd_core STATIC core_symbols.cpp)
 target_compile_definitions(swgl_glvnd_core PRIVATE SWGL_CORE_SONAME="$<TARGET_SONAME_FILE_NAME:swgl>")
@@ -50,12 +21,12 @@ function(swgl_glvnd_vendor target output)
   add_library(${target} SHARED ${ARGN})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output} SOVERSION 0
     LIBRARY_OUTPUT_DIRECTORY ${SWGL_GLVND_DIR}
-    BUILD_RPATH "$ORIGIN/.." INSTALL_RPATH "${swgl_vendor_install_rpath}")
+    BUILD_RPATH "$ORIGIN/.." INSTALL_RPATH "${SWGL_VENDOR_INSTALL_RPATH}")
   # Nothing in the vendor references the core by symbol (core_symbols.h says why), so --no-as-needed
   # keeps the NEEDED entry that loads it.
   target_link_options(${target} PRIVATE -Wl,--no-as-needed -Wl,--no-undefined)
   target_link_libraries(${target} PRIVATE swgl_glvnd_core swgl X11::X11)
-  install(TARGETS ${target} LIBRARY DESTINATION ${SWGL_INSTALL_VENDORDIR} NAMELINK_SKIP)
+  install(TARGETS ${target} LIBRARY DESTINATION "${SWGL_INSTALL_VENDORDIR}" NAMELINK_SKIP)
 endfunction()
 swgl_glvnd_vendor(swgl_glx_vendor GLX_swgl glx_vendor.cpp glx_dispatch.cpp)
 swgl_glvnd_vendor(swgl_egl_vendor EGL_swgl egl_vendor.cpp)
@@ -79,7 +50,7 @@ install(CODE "
   endif()
   file(READ \"${swgl_egl_json_template}\" json_text)
   string(REPLACE \"@path@\" \"\${vendor_dir}/$<TARGET_SONAME_FILE_NAME:swgl_egl_vendor>\" json_text \"\${json_text}\")
-  set(json_file \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/glvnd/egl_vendor.d/50_swgl.json\")
+  set(json_file \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/\${SWGL_DATADIR}/glvnd/egl_vendor.d/50_swgl.json\")
   message(STATUS \"Installing: \${json_file}\")
   file(WRITE \"\${json_file}\" \"\${json_text}\")
   list(APPEND CMAKE_INSTALL_MANIFEST_FILES \"\${json_file}\")
