@@ -35,7 +35,9 @@ def check_vendor_library(path, build_dir, vendor_dir, lib_dir):
     check("[" + os.path.basename(path) + "]" in section, path + ": soname is not its file name")
     relative = os.path.relpath(lib_dir, vendor_dir)
     expected = "$ORIGIN" if relative == "." else "$ORIGIN/" + relative
-    check("runpath: [" + expected + "]" in section, path + ": RUNPATH is not " + expected + "\n" + section)
+    runpath = [line.split("[", 1)[1].rstrip("]") for line in section.splitlines() if "(RUNPATH)" in line]
+    # One RUNPATH serves both install layouts (cmake/install_layout.cmake): this one's entry must be in it.
+    check(runpath and expected in runpath[0].split(":"), path + ": RUNPATH has no " + expected + "\n" + section)
     check(build_dir not in section, path + " names the build folder")
 
 

@@ -215,19 +215,19 @@ Status glXGetTransparentIndexSUN(Display*, Window, Window, unsigned long*) {
 
 // Functions glx.xml does not list but Mesa's libGL (and so glvnd's libGL.so.1) exports
 // (src/platform/sonames/libGL.so.1.symbols); the signatures are those of Mesa's glx.h and
-// GL_NV_vertex_array_range.
-const char* glXGetScreenDriver(Display*, int) {
+// GL_NV_vertex_array_range. No header of ours declares them, so each states its export itself.
+__attribute__((visibility("default"))) const char* glXGetScreenDriver(Display*, int) {
     return nullptr; // no DRI driver behind this screen
 }
-const char* glXGetDriverConfig(const char*) {
+__attribute__((visibility("default"))) const char* glXGetDriverConfig(const char*) {
     return nullptr;
 }
-int glXGetRefreshRateSGI(unsigned int*) {
+__attribute__((visibility("default"))) int glXGetRefreshRateSGI(unsigned int*) {
     return GLX_BAD_CONTEXT; // the rate is left unwritten
 }
-void* glXAllocateMemoryNV(GLsizei, GLfloat, GLfloat, GLfloat) {
+__attribute__((visibility("default"))) void* glXAllocateMemoryNV(GLsizei, GLfloat, GLfloat, GLfloat) {
     return nullptr; // the extension's answer when no such memory can be given
 }
-void glXFreeMemoryNV(GLvoid*) {}
+__attribute__((visibility("default"))) void glXFreeMemoryNV(GLvoid*) {}
 
 } // extern "C"
