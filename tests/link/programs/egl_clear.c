@@ -11,7 +11,8 @@ typedef const GLubyte* (*GetString)(GLenum);
 
 int main(void) {
     EGLDisplay display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-    EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                  EGL_NONE};
     EGLint surface_attributes[] = {EGL_WIDTH, 16, EGL_HEIGHT, 16, EGL_NONE};
     EGLConfig config;
     EGLint count = 0;
@@ -29,8 +30,8 @@ int main(void) {
     ((Clear)eglGetProcAddress("glClear"))(GL_COLOR_BUFFER_BIT);
     ((ReadPixels)eglGetProcAddress("glReadPixels"))(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
     printf("renderer: %s\npixel: %u %u %u %u\n",
-           (const char*)((GetString)eglGetProcAddress("glGetString"))(GL_RENDERER), pixel[0], pixel[1], pixel[2],
-           pixel[3]);
+           (const char*)((GetString)eglGetProcAddress("glGetString"))(GL_RENDERER), pixel[0], pixel[1],
+           pixel[2], pixel[3]);
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglTerminate(display);
     return pixel[0] == 0 && pixel[1] == 255 && pixel[2] == 0 ? 0 : 1;

@@ -6,7 +6,8 @@
 
 int main(void) {
     Display* display = XOpenDisplay(NULL);
-    int attributes[] = {GLX_RGBA, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DOUBLEBUFFER, None};
+    int attributes[] = {GLX_RGBA, GLX_RED_SIZE,     8,   GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE,
+                        8,        GLX_DOUBLEBUFFER, None};
     XVisualInfo* visual = display ? glXChooseVisual(display, DefaultScreen(display), attributes) : NULL;
     if (!visual) {
         return 2;
@@ -14,8 +15,8 @@ int main(void) {
     XSetWindowAttributes window_attributes = {0};
     window_attributes.colormap =
         XCreateColormap(display, RootWindow(display, visual->screen), visual->visual, AllocNone);
-    Window window = XCreateWindow(display, RootWindow(display, visual->screen), 0, 0, 32, 32, 0, visual->depth,
-                                  InputOutput, visual->visual, CWColormap, &window_attributes);
+    Window window = XCreateWindow(display, RootWindow(display, visual->screen), 0, 0, 32, 32, 0,
+                                  visual->depth, InputOutput, visual->visual, CWColormap, &window_attributes);
     GLXContext context = glXCreateContext(display, visual, NULL, True);
     if (!context || !glXMakeCurrent(display, window, context)) {
         return 3;
