@@ -77,3 +77,11 @@ foreach(platform glx egl)
     set_tests_properties(${test} PROPERTIES LABELS "${labels}" TIMEOUT 60)
   endforeach()
 endforeach()
+# PYOPENGL_PLATFORM=osmesa, a real OSMesa client: our libOSMesa.so.8 from the build tree and from an
+# installed prefix.
+foreach(route libdir installed)
+  add_test(NAME pyopengl.osmesa.${route} COMMAND ${swgl_pyopengl_python} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_test.py
+    osmesa ${route} ${SWGL_LIB_DIR} ${SWGL_GLVND_DIR} ${SWGL_EGL_VENDOR_JSON})
+  set_tests_properties(pyopengl.osmesa.${route} PROPERTIES LABELS "pyopengl;osmesa" TIMEOUT 120)
+endforeach()
+set_tests_properties(pyopengl.osmesa.installed PROPERTIES RESOURCE_LOCK swgl_install)

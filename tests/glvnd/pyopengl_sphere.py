@@ -1,6 +1,6 @@
 """Draws a lit GLU sphere with PyOpenGL into a 64x64 pbuffer and writes its RGBA bytes to a file.
 
-Usage: pyopengl_sphere.py glx|egl OUTPUT. PYOPENGL_PLATFORM must name the same platform; the environment
+Usage: pyopengl_sphere.py glx|egl|osmesa OUTPUT (osmesa: a 64x64 OSMesa buffer). PYOPENGL_PLATFORM must name the same platform; the environment
 decides which library renders (glvnd's vendor selection, or LD_LIBRARY_PATH). Prints GL_VENDOR and
 GL_RENDERER on the first line so that the caller can tell who drew.
 """
@@ -64,6 +64,16 @@ def egl_context():
         sys.exit("EGL pbuffer context failed")
 
 
+def osmesa_context():
+    from OpenGL import GL, arrays, osmesa
+
+    global osmesa_buffer  # the context renders into it until the process ends
+    context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
+    osmesa_buffer = arrays.GLubyteArray.zeros((SIZE, SIZE, 4))
+    if not context or not osmesa.OSMesaMakeCurrent(context, osmesa_buffer, GL.GL_UNSIGNED_BYTE, SIZE, SIZE):
+        sys.exit("OSMesa context failed")
+
+
 def draw_sphere():
     from OpenGL import GL, GLU
 
@@ -92,7 +102,7 @@ def draw_sphere():
 
 def main():
     platform, output = sys.argv[1], sys.argv[2]
-    {"glx": glx_context, "egl": egl_context}[platform]()
+    {"glx": glx_context, "egl": egl_context, "osmesa": osmesa_context}[platform]()
     from OpenGL import GL
 
     print(GL.glGetString(GL.GL_VENDOR).decode(), "|", GL.glGetString(GL.GL_RENDERER).decode(), flush=True)

@@ -1,10 +1,11 @@
 """CTest driver: PyOpenGL (Debian's python3-opengl) draws pyopengl_sphere.py's lit GLU sphere on us and on
 Mesa in the same run, on a private Xvfb; our bytes must equal llvmpipe's.
 
-Usage: pyopengl_test.py glx|egl glvnd|libdir SWGL_LIB_DIR SWGL_GLVND_DIR SWGL_EGL_VENDOR_JSON
+Usage: pyopengl_test.py glx|egl|osmesa glvnd|libdir|installed SWGL_LIB_DIR SWGL_GLVND_DIR SWGL_EGL_VENDOR_JSON
   glvnd:  the system's glvnd libGL.so.1 / libEGL.so.1 select our vendor library (__GLX_VENDOR_LIBRARY_NAME,
           LD_LIBRARY_PATH = the vendor's folder alone; __EGL_VENDOR_LIBRARY_FILENAMES, no LD_LIBRARY_PATH).
   libdir: LD_LIBRARY_PATH = our build/lib, whose libGL.so / libEGL.so PyOpenGL loads instead of glvnd's.
+  installed: the build installed (cmake --install) into a temporary prefix, LD_LIBRARY_PATH = its lib.
 """
 
 import os
@@ -67,11 +68,20 @@ def differing_pixels(ours, theirs):
     return sum(1 for i in range(0, len(ours), 4) if ours[i:i + 4] != theirs[i:i + 4])
 
 
+def install_into(folder, lib_dir):
+    prefix = os.path.join(folder, "prefix")
+    subprocess.run(["cmake", "--install", os.path.dirname(lib_dir), "--prefix", prefix], check=True,
+                   capture_output=True)
+    return os.path.join(prefix, "lib")
+
+
 def main():
     platform, route, lib_dir, glvnd_dir, egl_json = sys.argv[1:6]
     server, display = start_xvfb()
     try:
         with tempfile.TemporaryDirectory() as folder:
+            if route == "installed":
+                lib_dir, route = install_into(folder, lib_dir), "libdir"
             our_strings, ours = draw(platform, our_environment(display, platform, route, lib_dir, glvnd_dir,
                                                                egl_json), os.path.join(folder, "ours"))
             mesa_strings, mesa = draw(platform, mesa_environment(display, platform), os.path.join(folder, "mesa"))
