@@ -28,6 +28,18 @@ WAYS = {
     "opengl_glx": ("glx_clear.c", ["-lOpenGL", "-lGLX", "-lX11"], True),
     "egl": ("egl_clear.c", ["-lEGL"], True),
 }
+# A program that finds OSMesa with dlopen at run time, as PyOpenGL and many plugins do.
+DLOPEN_OSMESA = """
+import ctypes
+osmesa = ctypes.CDLL("libOSMesa.so.8")
+osmesa.OSMesaCreateContextExt.restype = ctypes.c_void_p
+osmesa.OSMesaGetCurrentContext.restype = ctypes.c_void_p
+osmesa.glGetString.restype = ctypes.c_char_p
+context = osmesa.OSMesaCreateContextExt(0x1908, 16, 0, 0, None)
+pixels = ctypes.create_string_buffer(16 * 16 * 4)
+osmesa.OSMesaMakeCurrent(ctypes.c_void_p(context), pixels, 0x1401, 16, 16)
+print(osmesa.glGetString(0x1F00).decode())
+"""
 SONAMES = ["libOSMesa.so.8", "libGL.so.1", "libOpenGL.so.0", "libGLX.so.0", "libEGL.so.1"]
 failures = []
 
@@ -206,10 +218,20 @@ def check_swgl_run(prefix, work):
     missing = run([swgl_run, os.path.join(work, "no-such-program")], env=clean_environment())
     check(missing.returncode == 127 and "no such program" in missing.stderr,
           f"swgl-run of a missing program: exit {missing.returncode}, {missing.stderr}")
-    # An unmodified Debian program linked against the system's libGL.so.1 (glvnd).
+    # Programs that know nothing of swgl: linked against the system's libOSMesa.so.8 (Mesa), libGL.so.1
+    # (glvnd: glxinfo), libEGL.so.1 (eglinfo), and one that dlopens libOSMesa.so.8 (ctypes).
+    system_osmesa = os.path.join(work, "osmesa_system")
+    if run(["cc", os.path.join(PROGRAMS, "osmesa_clear.c"), "-o", system_osmesa, "-lOSMesa"]).returncode == 0:
+        linked = run([swgl_run, system_osmesa], env=clean_environment())
+        check(RENDERER in linked.stdout, f"swgl-run of a program linked against Mesa's OSMesa: {linked.stdout}")
+    dlopened = run([swgl_run, sys.executable, "-c", DLOPEN_OSMESA], env=clean_environment())
+    check(dlopened.stdout.startswith("swgl"), f"swgl-run of a program that dlopens OSMesa: {dlopened.stdout}"
+          f"{dlopened.stderr}")
     with Xvfb() as server:
         glxinfo = run([swgl_run, "glxinfo", "-B"], env=clean_environment(DISPLAY=server.display))
         check("OpenGL renderer string: swgl" in glxinfo.stdout, f"swgl-run glxinfo -B: {glxinfo.stdout}")
+        eglinfo = run([swgl_run, "eglinfo"], env=clean_environment(DISPLAY=server.display))
+        check("EGL vendor string: swgl" in eglinfo.stdout, f"swgl-run eglinfo: {eglinfo.stdout}")
 
 
 def test_deb(build, source):
