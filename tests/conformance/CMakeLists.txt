@@ -9,7 +9,7 @@ pkg_check_modules(SWGL_CONF_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_file(SWGL_MESA_OSMESA libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib REQUIRED
   NO_DEFAULT_PATH)
 
-add_library(conformance_images STATIC image.cpp image_diff.cpp scene_comparison.cpp report.cpp)
+add_library(conformance_images STATIC image.cpp image_diff.cpp scene_comparison.cpp report.cpp ratchet.cpp)
 target_link_libraries(conformance_images PUBLIC PkgConfig::SWGL_CONF_OIIO)
 
 add_executable(conformance_compare compare_main.cpp)
@@ -86,7 +86,8 @@ set(CONFORMANCE_ALL_FIXTURES "conformance_llvmpipe;conformance_softpipe;conforma
 add_test(NAME conformance.compare
   COMMAND conformance_compare report --scene-list ${CONFORMANCE_SCENE_LIST}
     --llvmpipe ${CONFORMANCE_IMAGES}/llvmpipe --softpipe ${CONFORMANCE_IMAGES}/softpipe
-    --candidate ${CONFORMANCE_IMAGES}/swgl --out ${CONFORMANCE_REPORT})
+    --candidate ${CONFORMANCE_IMAGES}/swgl --out ${CONFORMANCE_REPORT}
+    --ratchet ${CMAKE_CURRENT_SOURCE_DIR}/ratchet.txt)
 set_tests_properties(conformance.compare PROPERTIES
   FIXTURES_REQUIRED "${CONFORMANCE_ALL_FIXTURES}" FIXTURES_SETUP conformance_verdicts)
 

@@ -3,7 +3,10 @@
 //   conformance_compare check --scene NAME --llvmpipe DIR --softpipe DIR --candidate DIR
 //       exit 0 when the candidate's image of NAME obeys the rule (see image_diff.h), 1 otherwise
 //   conformance_compare report --scene-list FILE --llvmpipe DIR --softpipe DIR --candidate DIR --out DIR
-//       writes conformance.csv, conformance.md and index.html for every scene in FILE
+//                              [--ratchet FILE]
+//       writes conformance.csv, conformance.md and index.html for every scene in FILE; with --ratchet,
+//       each scene must also hold its line of FILE (ratchet.h) where FILE was recorded against the
+//       llvmpipe of this run (DIR/renderer.txt), and OUT/ratchet.txt has this run's figures
 //   conformance_compare identical --dir DIR --scene A --scene B...
 //       exit 0 when all the named images in DIR have byte-identical pixels
 #include "report.h"
@@ -12,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +27,7 @@ struct Arguments {
     std::string mode;
     std::vector<std::string> scenes;
     ImageFolders folders;
-    std::string sceneList, outDir, dir;
+    std::string sceneList, outDir, dir, ratchetFile;
 };
 
 bool parse(int argc, char** argv, Arguments& args) {
@@ -45,6 +49,8 @@ bool parse(int argc, char** argv, Arguments& args) {
             args.outDir = value;
         else if (key == "--dir")
             args.dir = value;
+        else if (key == "--ratchet")
+            args.ratchetFile = value;
         else
             return false;
     }
@@ -69,23 +75,57 @@ int check(const Arguments& args) {
     return comparison.verdict.pass ? 0 : 1;
 }
 
+std::string firstLine(const std::string& path) {
+    std::ifstream file(path);
+    std::string line;
+    std::getline(file, line);
+    return line;
+}
+
+// The ratchet to hold this run to: none without --ratchet or where it was recorded against another
+// llvmpipe (then said once, and softpipe's rule alone judges).
+std::optional<Ratchet> ratchetFor(const Arguments& args, const std::string& llvmpipeRenderer,
+                                  bool* unreadable) {
+    if (args.ratchetFile.empty()) return std::nullopt;
+    std::string error;
+    auto ratchet = readRatchet(args.ratchetFile, &error);
+    if (!ratchet) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        *unreadable = true;
+        return std::nullopt;
+    }
+    if (ratchet->llvmpipeRenderer != llvmpipeRenderer) {
+        std::printf("ratchet not applied: recorded against \"%s\", this run's llvmpipe is \"%s\"\n",
+                    ratchet->llvmpipeRenderer.c_str(), llvmpipeRenderer.c_str());
+        return std::nullopt;
+    }
+    return ratchet;
+}
+
 int report(const Arguments& args) {
     std::ifstream list(args.sceneList);
     if (!list || args.outDir.empty()) {
         std::fprintf(stderr, "cannot read the scene list %s\n", args.sceneList.c_str());
         return 2;
     }
+    const std::string llvmpipeRenderer = firstLine(args.folders.llvmpipe + "/renderer.txt");
+    bool unreadable = false;
+    const auto ratchet = ratchetFor(args, llvmpipeRenderer, &unreadable);
+    if (unreadable) return 2;
     std::vector<SceneComparison> comparisons;
+    std::vector<std::pair<std::string, DiffStats>> figures;
     int passed = 0;
     for (std::string scene; std::getline(list, scene);) {
         if (scene.empty()) continue;
-        comparisons.push_back(compareScene(scene, args.folders));
+        comparisons.push_back(compareScene(scene, args.folders, ratchet ? &*ratchet : nullptr));
         passed += comparisons.back().verdict.pass;
+        figures.emplace_back(scene, comparisons.back().candidateStats);
     }
     if (auto error = writeReport(args.outDir, args.folders, comparisons); !error.empty()) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return 2;
     }
+    std::ofstream(args.outDir + "/ratchet.txt") << ratchetText(llvmpipeRenderer, figures);
     std::printf("%d of %zu scenes pass; report in %s/index.html\n", passed, comparisons.size(),
                 args.outDir.c_str());
     return 0;

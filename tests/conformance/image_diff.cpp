@@ -31,6 +31,8 @@ DiffStats compareImages(const Image& reference, const Image& candidate) {
     stats.shareDiffering = differing / count;
     stats.shareOver1 = over1 / count;
     stats.shareOver8 = over8 / count;
+    stats.pixelsOver1 = int(over1);
+    stats.pixelsOver8 = int(over8);
     const double meanSquaredError = squaredErrorSum / (count * 4);
     stats.psnr = meanSquaredError == 0 ? std::numeric_limits<double>::infinity()
                                        : 10.0 * std::log10(255.0 * 255.0 / meanSquaredError);

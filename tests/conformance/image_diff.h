@@ -13,7 +13,9 @@ struct DiffStats {
     double shareDiffering = 0; // share of pixels with any channel different
     double shareOver1 = 0;     // share of pixels with a channel off by more than 1 LSB
     double shareOver8 = 0;     // share of pixels with a channel off by more than 8 LSB
-    double psnr = 0;           // dB over all four channels; infinite for identical images
+    int pixelsOver1 = 0;       // how many pixels shareOver1 and shareOver8 count (exact, for the ratchet)
+    int pixelsOver8 = 0;
+    double psnr = 0; // dB over all four channels; infinite for identical images
 };
 
 DiffStats compareImages(const Image& reference, const Image& candidate);

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -119,8 +120,9 @@ int renderScene(const Scene& scene, const Options& options) {
     return 0;
 }
 
-// Creates a context only to read GL_RENDERER (run in a child like the scenes, see below).
-int checkRenderer(const std::string& expected) {
+// Creates a context only to read GL_RENDERER (run in a child like the scenes, see below), and writes
+// it to OUT/renderer.txt: the comparer tells by it which llvmpipe the ratchet's figures apply to.
+int checkRenderer(const std::string& expected, const std::string& outDir) {
     OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
     std::uint8_t pixel[4] = {};
     if (!context || !OSMesaMakeCurrent(context, pixel, GL_UNSIGNED_BYTE, 1, 1)) {
@@ -128,6 +130,8 @@ int checkRenderer(const std::string& expected) {
         return 2;
     }
     const int result = rendererMatches(expected) ? 0 : 2;
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    std::ofstream(outDir + "/renderer.txt") << (renderer ? renderer : "") << '\n';
     OSMesaDestroyContext(context);
     return result;
 }
@@ -187,13 +191,13 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!options.expectLibDir.empty() && !symbolsComeFrom(options.expectLibDir)) return 2;
+    std::filesystem::create_directories(options.outDir);
     if (!options.expectRenderer.empty() &&
-        !runIsolated("renderer check", [&] { return checkRenderer(options.expectRenderer); }))
+        !runIsolated("renderer check", [&] { return checkRenderer(options.expectRenderer, options.outDir); }))
         return 2;
     const auto scenes = selectScenes(options);
     if (scenes.empty()) return 2;
 
-    std::filesystem::create_directories(options.outDir);
     // Stale images from an earlier run must never stand in for a scene that fails now.
     for (const Scene* scene : scenes)
         std::filesystem::remove(options.outDir + "/" + std::string(scene->name) + ".png");

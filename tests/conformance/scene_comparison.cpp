@@ -18,7 +18,7 @@ std::optional<Image> load(const std::string& folder, const std::string& scene, c
 
 } // namespace
 
-SceneComparison compareScene(const std::string& scene, const ImageFolders& folders) {
+SceneComparison compareScene(const std::string& scene, const ImageFolders& folders, const Ratchet* ratchet) {
     SceneComparison result;
     result.scene = scene;
     result.llvmpipe = load(folders.llvmpipe, scene, "llvmpipe", result.loadErrors);
@@ -36,6 +36,10 @@ SceneComparison compareScene(const std::string& scene, const ImageFolders& folde
     }
     result.candidateStats = compareImages(*result.llvmpipe, *result.candidate);
     result.verdict = judge(result.candidateStats, result.allowance);
+    if (ratchet) {
+        const Verdict held = judgeAgainstRatchet(scene, result.candidateStats, *ratchet);
+        result.verdict = {result.verdict.pass && held.pass, result.verdict.reason + "; " + held.reason};
+    }
     return result;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "image_diff.h"
+#include "ratchet.h"
 
 #include <optional>
 #include <string>
@@ -26,6 +27,8 @@ struct SceneComparison {
 
 std::string imagePath(const std::string& folder, const std::string& scene);
 
-SceneComparison compareScene(const std::string& scene, const ImageFolders& folders);
+// ratchet: where given, the candidate must also hold the scene's recorded figures (ratchet.h).
+SceneComparison compareScene(const std::string& scene, const ImageFolders& folders,
+                             const Ratchet* ratchet = nullptr);
 
 } // namespace conformance
