@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs every benchmark scene through swgl and through Mesa's OSMesa (llvmpipe with 1 and 2 threads,
-softpipe on the smaller sizes), interleaved per scene, and writes a Markdown table, a CSV and a PNG plot of
-run time against error. Python standard library only. See bench/README.md."""
+softpipe on the smaller sizes), interleaved per scene, and writes a Markdown table, a CSV and PNG plots of
+run time against error (matplotlib). See bench/README.md."""
 import argparse
 import csv
 import json
@@ -12,8 +12,18 @@ import sys
 import time
 from pathlib import Path
 
+# The plots need Debian's python3-matplotlib, which is installed for Debian's own python3: a python3
+# found first on PATH (pyenv, a virtualenv) that lacks it hands the run over to /usr/bin/python3.
+DEBIAN_PYTHON = "/usr/bin/python3"
+try:
+    import matplotlib  # noqa: F401
+except ImportError:
+    if os.path.exists(DEBIAN_PYTHON) and os.path.realpath(sys.executable) != os.path.realpath(DEBIAN_PYTHON):
+        os.execv(DEBIAN_PYTHON, [DEBIAN_PYTHON] + sys.argv)
+    raise
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import plot_png  # noqa: E402
+import plots  # noqa: E402
 
 REFERENCE = "llvmpipe-2"
 # Our double-precision reference: swgl with SWGL_ACCURACY=reference (vertex stage and per-pixel lighting in
@@ -304,8 +314,9 @@ def write_outputs(args, rows, cases, impl_names, header):
         series = {}
         for row in rows:
             if "ratio" in row and key in row and row["impl"] != against:
-                series.setdefault(row["impl"], []).append((row["ratio"], row[key]))
-        plot_png.scatter(out / name, series, against.upper())
+                label = f"{row['scene']} {row['param']}".strip()
+                series.setdefault(row["impl"], []).append((row["ratio"], row[key], label))
+        plots.scatter(out / name, series, against)
 
 
 def main():

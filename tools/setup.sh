@@ -16,6 +16,7 @@ packages=(
   freeglut3-dev libglu1-mesa-dev  # freeglut and GLU programs run on our libraries in the tests
   libegl-dev xscreensaver-gl  # EGL headers (no egl.xml in khronos-api) and the EGL programs tests/egl runs
   piglit              # tests/piglit: the GL 1.x piglit tests, on ours and on Mesa
+  python3-matplotlib  # bench/plots.py: the run-time-against-error plots
   libglvnd-core-dev python3-opengl  # glvnd's vendor ABI headers (src/platform/glvnd); PyOpenGL (tests/glvnd)
 )
 
