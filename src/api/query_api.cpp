@@ -13,11 +13,16 @@ constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
 // Only what is built: buffer objects, glWindowPos, vertex arrays, secondary colours and fog
-// coordinates under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector
-// specular option. Ends with a space like Mesa's: some programs print it and rely on the separator.
-constexpr const char* kExtensions = "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_fog_coord "
-                                    "GL_EXT_secondary_color GL_EXT_vertex_array GL_WIN_phong_shading "
-                                    "GL_SWGL_reflection_specular ";
+// coordinates under their ARB and EXT names, the GL_ADD and GL_COMBINE texture environments (with the
+// GL 1.3 dot products; not EXT_texture_env_dot3, whose functions ignore the scales), per-pixel Phong
+// shading, and our reflection-vector specular option. Ends with a space like Mesa's: some programs
+// print it and rely on the separator.
+constexpr const char* kExtensions =
+    "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_dot3 "
+    "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_fog_coord "
+    "GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_env_combine "
+    "GL_EXT_vertex_array GL_WIN_phong_shading "
+    "GL_SWGL_reflection_specular ";
 
 void flushToPlatform(Context& ctx) {
     finishQueuedDrawing(ctx);
@@ -46,11 +51,21 @@ const GLubyte* glGetString(GLenum name) {
             if (rejectInsideBeginEnd(ctx)) return nullptr;
             const char* text = nullptr;
             switch (name) {
-            case GL_VENDOR: text = kVendor; break;
-            case GL_RENDERER: text = kRenderer; break;
-            case GL_VERSION: text = kVersion; break;
-            case GL_EXTENSIONS: text = kExtensions; break;
-            default: setError(ctx, GL_INVALID_ENUM); return nullptr;
+            case GL_VENDOR:
+                text = kVendor;
+                break;
+            case GL_RENDERER:
+                text = kRenderer;
+                break;
+            case GL_VERSION:
+                text = kVersion;
+                break;
+            case GL_EXTENSIONS:
+                text = kExtensions;
+                break;
+            default:
+                setError(ctx, GL_INVALID_ENUM);
+                return nullptr;
             }
             return reinterpret_cast<const GLubyte*>(text);
         },

@@ -13,6 +13,7 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <initializer_list>
 
 using namespace swgl;
 using namespace swgl::context;
@@ -49,7 +50,65 @@ bool isWrapMode(GLenum wrap) {
 
 bool isEnvMode(GLenum mode) {
     return mode == GL_MODULATE || mode == GL_REPLACE || mode == GL_DECAL || mode == GL_BLEND ||
-           mode == GL_ADD;
+           mode == GL_ADD || mode == GL_COMBINE;
+}
+
+bool isOneOf(GLenum value, std::initializer_list<GLenum> accepted) {
+    return std::find(accepted.begin(), accepted.end(), value) != accepted.end();
+}
+bool isAlphaCombineFunction(GLenum function) {
+    return isOneOf(function, {GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT});
+}
+bool isRgbCombineFunction(GLenum function) {
+    return isAlphaCombineFunction(function) || function == GL_DOT3_RGB || function == GL_DOT3_RGBA;
+}
+// GL_TEXTURE0 is the crossbar's name (GL 1.4) for unit 0's texture, the only unit.
+bool isCombineSource(GLenum source) {
+    return isOneOf(source, {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0});
+}
+bool isAlphaOperand(GLenum operand) {
+    return operand == GL_SRC_ALPHA || operand == GL_ONE_MINUS_SRC_ALPHA;
+}
+bool isRgbOperand(GLenum operand) {
+    return isAlphaOperand(operand) || operand == GL_SRC_COLOR || operand == GL_ONE_MINUS_SRC_COLOR;
+}
+
+// GL_COMBINE's enum-valued parameters (table 6.19): one row per pname, read by glTexEnv and glGetTexEnv.
+struct CombineEnumParameter {
+    GLenum pname;
+    GLenum& (*field)(TexEnvCombineState&);
+    bool (*accept)(GLenum);
+};
+// clang-format off
+constexpr CombineEnumParameter kCombineEnumParameters[] = {
+    {GL_COMBINE_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbFunction; }, isRgbCombineFunction},
+    {GL_COMBINE_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaFunction; }, isAlphaCombineFunction},
+    {GL_SOURCE0_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbSource[0]; }, isCombineSource},
+    {GL_SOURCE1_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbSource[1]; }, isCombineSource},
+    {GL_SOURCE2_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbSource[2]; }, isCombineSource},
+    {GL_SOURCE0_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaSource[0]; }, isCombineSource},
+    {GL_SOURCE1_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaSource[1]; }, isCombineSource},
+    {GL_SOURCE2_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaSource[2]; }, isCombineSource},
+    {GL_OPERAND0_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbOperand[0]; }, isRgbOperand},
+    {GL_OPERAND1_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbOperand[1]; }, isRgbOperand},
+    {GL_OPERAND2_RGB, [](TexEnvCombineState& c) -> GLenum& { return c.rgbOperand[2]; }, isRgbOperand},
+    {GL_OPERAND0_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaOperand[0]; }, isAlphaOperand},
+    {GL_OPERAND1_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaOperand[1]; }, isAlphaOperand},
+    {GL_OPERAND2_ALPHA, [](TexEnvCombineState& c) -> GLenum& { return c.alphaOperand[2]; }, isAlphaOperand},
+};
+// clang-format on
+
+const CombineEnumParameter* findCombineEnumParameter(GLenum pname) {
+    for (const CombineEnumParameter& parameter : kCombineEnumParameters)
+        if (parameter.pname == pname) return &parameter;
+    return nullptr;
+}
+
+// GL_RGB_SCALE and GL_ALPHA_SCALE: 1, 2 or 4, anything else GL_INVALID_VALUE (section 3.8.13).
+float* combineScale(TexEnvCombineState& combine, GLenum pname) {
+    return pname == GL_RGB_SCALE     ? &combine.rgbScale
+           : pname == GL_ALPHA_SCALE ? &combine.alphaScale
+                                     : nullptr;
 }
 
 // Stores an enum-valued parameter if `accept` takes it.
@@ -87,6 +146,9 @@ void texParameter(Context& ctx, GLenum target, GLenum pname, const Values& value
         break;
     case GL_TEXTURE_WRAP_T:
         stored = setEnum(ctx, texture.wrapT, values[0], isWrapMode);
+        break;
+    case GL_TEXTURE_WRAP_R:
+        stored = setEnum(ctx, texture.wrapR, values[0], isWrapMode);
         break;
     case GL_TEXTURE_PRIORITY:
         texture.priority = clamp01(values[0]);
@@ -128,6 +190,12 @@ void texEnv(Context& ctx, GLenum target, GLenum pname, const Values& values, boo
     if (target != GL_TEXTURE_ENV) return setError(ctx, GL_INVALID_ENUM);
     if (pname == GL_TEXTURE_ENV_MODE) {
         if (!setEnum(ctx, ctx.texture.envMode, values[0], isEnvMode)) return;
+    } else if (const CombineEnumParameter* parameter = findCombineEnumParameter(pname)) {
+        if (!setEnum(ctx, parameter->field(ctx.texture.combine), values[0], parameter->accept)) return;
+    } else if (float* scale = combineScale(ctx.texture.combine, pname)) {
+        if (values[0] != 1.0f && values[0] != 2.0f && values[0] != 4.0f)
+            return setError(ctx, GL_INVALID_VALUE);
+        *scale = values[0];
     } else if (pname == GL_TEXTURE_ENV_COLOR && isVector) {
         ctx.texture.envColor = {clamp01(values[0]), clamp01(values[1]), clamp01(values[2]),
                                 clamp01(values[3])};
@@ -170,6 +238,8 @@ QueryResult queryTexParameter(const TextureObject& texture, GLenum pname) {
         return one(static_cast<float>(texture.wrapS));
     case GL_TEXTURE_WRAP_T:
         return one(static_cast<float>(texture.wrapT));
+    case GL_TEXTURE_WRAP_R:
+        return one(static_cast<float>(texture.wrapR));
     case GL_TEXTURE_PRIORITY:
         return one(texture.priority);
     case GL_TEXTURE_RESIDENT:
@@ -195,6 +265,10 @@ QueryResult queryTexParameter(const TextureObject& texture, GLenum pname) {
 
 QueryResult queryTexEnv(const Context& ctx, GLenum pname) {
     if (pname == GL_TEXTURE_ENV_MODE) return {1, false, {static_cast<float>(ctx.texture.envMode), 0, 0, 0}};
+    TexEnvCombineState combine = ctx.texture.combine; // the table's fields are reached through a copy
+    if (const CombineEnumParameter* parameter = findCombineEnumParameter(pname))
+        return {1, false, {static_cast<float>(parameter->field(combine)), 0, 0, 0}};
+    if (const float* scale = combineScale(combine, pname)) return {1, false, {*scale, 0, 0, 0}};
     if (pname == GL_TEXTURE_ENV_COLOR) {
         const Vec4& c = ctx.texture.envColor;
         return {4, true, {c.x, c.y, c.z, c.w}};

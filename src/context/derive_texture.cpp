@@ -58,9 +58,57 @@ raster::TexEnvMode toEnvMode(GLenum mode) {
         return raster::TexEnvMode::Blend;
     case GL_ADD:
         return raster::TexEnvMode::Add;
+    case GL_COMBINE:
+        return raster::TexEnvMode::Combine;
     default:
         return raster::TexEnvMode::Modulate;
     }
+}
+
+// The raster's names for GL_COMBINE's enums, as the tables of section 3.8.13 list them.
+template <typename Raster> struct EnumName {
+    GLenum name;
+    Raster value;
+};
+template <typename Raster, std::size_t N> Raster fromTable(const EnumName<Raster> (&table)[N], GLenum name) {
+    for (const auto& entry : table)
+        if (entry.name == name) return entry.value;
+    return table[0].value; // glTexEnv accepts nothing else
+}
+using raster::CombineFunction, raster::CombineOperand, raster::CombineSource;
+constexpr EnumName<CombineFunction> kCombineFunctions[] = {{GL_MODULATE, CombineFunction::Modulate},
+                                                           {GL_REPLACE, CombineFunction::Replace},
+                                                           {GL_ADD, CombineFunction::Add},
+                                                           {GL_ADD_SIGNED, CombineFunction::AddSigned},
+                                                           {GL_INTERPOLATE, CombineFunction::Interpolate},
+                                                           {GL_SUBTRACT, CombineFunction::Subtract},
+                                                           {GL_DOT3_RGB, CombineFunction::Dot3Rgb},
+                                                           {GL_DOT3_RGBA, CombineFunction::Dot3Rgba}};
+// GL_TEXTURE0 (the crossbar's name for unit 0, the only unit) is unit 0's own texture.
+constexpr EnumName<CombineSource> kCombineSources[] = {{GL_TEXTURE, CombineSource::Texture},
+                                                       {GL_TEXTURE0, CombineSource::Texture},
+                                                       {GL_CONSTANT, CombineSource::Constant},
+                                                       {GL_PRIMARY_COLOR, CombineSource::PrimaryColor},
+                                                       {GL_PREVIOUS, CombineSource::Previous}};
+constexpr EnumName<CombineOperand> kCombineOperands[] = {
+    {GL_SRC_COLOR, CombineOperand::SrcColor},
+    {GL_ONE_MINUS_SRC_COLOR, CombineOperand::OneMinusSrcColor},
+    {GL_SRC_ALPHA, CombineOperand::SrcAlpha},
+    {GL_ONE_MINUS_SRC_ALPHA, CombineOperand::OneMinusSrcAlpha}};
+
+raster::TexEnvCombine toCombine(const TexEnvCombineState& state) {
+    raster::TexEnvCombine combine;
+    combine.rgbFunction = fromTable(kCombineFunctions, state.rgbFunction);
+    combine.alphaFunction = fromTable(kCombineFunctions, state.alphaFunction);
+    for (int i = 0; i < 3; ++i) {
+        combine.rgbSource[i] = fromTable(kCombineSources, state.rgbSource[i]);
+        combine.alphaSource[i] = fromTable(kCombineSources, state.alphaSource[i]);
+        combine.rgbOperand[i] = fromTable(kCombineOperands, state.rgbOperand[i]);
+        combine.alphaOperand[i] = fromTable(kCombineOperands, state.alphaOperand[i]);
+    }
+    combine.rgbScale = state.rgbScale;
+    combine.alphaScale = state.alphaScale;
+    return combine;
 }
 
 geometry::TexGenMode toTexGenMode(GLenum mode) {
@@ -80,6 +128,34 @@ geometry::TexGenMode toTexGenMode(GLenum mode) {
 
 // The view of a complete texture (isComplete): its base level, and with a mipmapping min filter every
 // level down to lastLevelRead; lambda's bias is the texture's and the unit's (GL 1.4 section 3.8.8).
+// The border colour as the texture's base format keeps it (section 3.8.8: the border colour is taken as an
+// RGBA pixel and converted like a texel, table 3.15): an RGB texture's border is opaque, a luminance
+// one's grey from its red. Mesa samples it so (piglit texwrap bordercolor on GL_RGB5: alpha 255).
+void borderInBaseFormat(raster::TextureBaseFormat base, const float rgba[4], float border[4]) {
+    using raster::TextureBaseFormat;
+    const float r = rgba[0], a = rgba[3];
+    switch (base) {
+    case TextureBaseFormat::Alpha:
+        border[0] = border[1] = border[2] = 0, border[3] = a;
+        break;
+    case TextureBaseFormat::Luminance:
+        border[0] = border[1] = border[2] = r, border[3] = 1;
+        break;
+    case TextureBaseFormat::LuminanceAlpha:
+        border[0] = border[1] = border[2] = r, border[3] = a;
+        break;
+    case TextureBaseFormat::Intensity:
+        border[0] = border[1] = border[2] = border[3] = r;
+        break;
+    case TextureBaseFormat::Rgb:
+        border[0] = r, border[1] = rgba[1], border[2] = rgba[2], border[3] = 1;
+        break;
+    case TextureBaseFormat::Rgba:
+        std::copy_n(rgba, 4, border);
+        break;
+    }
+}
+
 raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
     raster::TextureView view;
     view.mipmap = toMipmapFilter(texture.minFilter);
@@ -99,7 +175,7 @@ raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
     view.wrapT = toWrap(texture.wrapT);
     view.minFilter = toFilter(texture.minFilter);
     view.magFilter = toFilter(texture.magFilter);
-    std::copy_n(texture.borderColor, 4, view.borderColor);
+    borderInBaseFormat(view.baseFormat, texture.borderColor, view.borderColor);
     return view;
 }
 
@@ -127,6 +203,7 @@ void deriveTextureStage(const Context& ctx, raster::FragmentShading& shading) {
     const Vec4& envColor = ctx.texture.envColor;
     const float color[4] = {envColor.x, envColor.y, envColor.z, envColor.w};
     std::copy_n(color, 4, stage.envColor);
+    stage.combine = toCombine(ctx.texture.combine);
     shading.texCoordVarying = geometry::kTexCoordVarying;
 }
 

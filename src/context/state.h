@@ -140,6 +140,17 @@ struct TexGenCoordState {
     Vec4 eyePlane; // stored multiplied by the inverse modelview current at glTexGen
 };
 
+// GL_COMBINE's parameters of the texture environment (GL 1.5 section 3.8.13, table 6.19), as glTexEnv
+// set them; index i of the arrays is argument i (GL_SOURCE0_RGB ... GL_OPERAND2_ALPHA).
+struct TexEnvCombineState {
+    GLenum rgbFunction = GL_MODULATE, alphaFunction = GL_MODULATE; // GL_COMBINE_RGB, GL_COMBINE_ALPHA
+    GLenum rgbSource[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+    GLenum alphaSource[3] = {GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT};
+    GLenum rgbOperand[3] = {GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+    GLenum alphaOperand[3] = {GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+    float rgbScale = 1.0f, alphaScale = 1.0f; // GL_RGB_SCALE, GL_ALPHA_SCALE: 1, 2 or 4
+};
+
 struct TextureState {
     bool texture1D = false, texture2D = false;
     TexGenCoordState texGen[4] = {{false, GL_EYE_LINEAR, {1, 0, 0, 0}, {1, 0, 0, 0}},
@@ -150,7 +161,8 @@ struct TextureState {
     GLuint binding2D = 0;              // GL_TEXTURE_BINDING_2D; the objects are in Context::textures
     GLenum envMode = GL_MODULATE;
     Vec4 envColor{0, 0, 0, 0}; // clamped to [0, 1] by glTexEnv
-    float lodBias = 0.0f;      // GL 1.4: GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS, as given
+    TexEnvCombineState combine;
+    float lodBias = 0.0f; // GL 1.4: GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS, as given
 };
 
 struct PointLineState {

@@ -32,7 +32,8 @@ struct TextureImage {
 // A texture object's parameters, at their GL 1.5 table 6.16 defaults: apart from its images, so that
 // GL_TEXTURE_BIT can save and restore them as one (table 6.19).
 struct TextureParameters {
-    GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT;
+    // GL_TEXTURE_WRAP_R (GL 1.2) is every texture's state, whatever its target; only 3D textures read it.
+    GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT, wrapR = GL_REPEAT;
     GLenum minFilter = GL_NEAREST_MIPMAP_LINEAR, magFilter = GL_LINEAR;
     float borderColor[4] = {0, 0, 0, 0};
     float priority = 1.0f;

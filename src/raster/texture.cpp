@@ -296,6 +296,89 @@ FormatChannels channelsOf(TextureBaseFormat format) {
     }
 }
 
+// One argument of GL_COMBINE: a source's colour or alpha read through its operand (table 3.20).
+// `primary` is the fragment's colour before this unit; for unit 0 it is also the previous result.
+struct CombineSources {
+    const float* texel;
+    const float* constant;
+    const float* primary;
+
+    const float* of(CombineSource source) const {
+        return source == CombineSource::Texture    ? texel
+               : source == CombineSource::Constant ? constant
+                                                   : primary;
+    }
+};
+
+void rgbArgument(const CombineSources& sources, CombineSource source, CombineOperand operand,
+                 float argument[3]) {
+    const float* value = sources.of(source);
+    for (int c = 0; c < 3; ++c) {
+        const bool alpha = operand == CombineOperand::SrcAlpha || operand == CombineOperand::OneMinusSrcAlpha;
+        const float read = alpha ? value[3] : value[c];
+        const bool inverted =
+            operand == CombineOperand::OneMinusSrcColor || operand == CombineOperand::OneMinusSrcAlpha;
+        argument[c] = inverted ? 1.0f - read : read;
+    }
+}
+
+float alphaArgument(const CombineSources& sources, CombineSource source, CombineOperand operand) {
+    const float read = sources.of(source)[3];
+    return operand == CombineOperand::OneMinusSrcAlpha ? 1.0f - read : read;
+}
+
+// The function of table 3.19 on one channel; the dot products are done by the caller.
+float combineChannel(CombineFunction function, float a0, float a1, float a2) {
+    switch (function) {
+    case CombineFunction::Replace:
+        return a0;
+    case CombineFunction::Modulate:
+        return a0 * a1;
+    case CombineFunction::Add:
+        return a0 + a1;
+    case CombineFunction::AddSigned:
+        return a0 + a1 - 0.5f;
+    case CombineFunction::Interpolate: // a0 a2 + a1 (1 - a2), as the lerp a1 + a2 (a0 - a1), fused
+        return std::fma(a2, a0 - a1, a1);
+    case CombineFunction::Subtract:
+        return a0 - a1;
+    default:
+        return 0.0f; // the dot products
+    }
+}
+
+// 4 ((r0 - 0.5)(r1 - 0.5) + (g0 - 0.5)(g1 - 0.5) + (b0 - 0.5)(b1 - 0.5)), the DOT3 functions' value,
+// computed as Mesa's fixed-function shader does: the dot product of (2 a0 - 1) and (2 a1 - 1).
+float dot3(const float a0[3], const float a1[3]) {
+    float sum = 0.0f;
+    for (int c = 0; c < 3; ++c)
+        sum += (2.0f * a0[c] - 1.0f) * (2.0f * a1[c] - 1.0f);
+    return sum;
+}
+
+void applyCombine(const TexEnvCombine& combine, const CombineSources& sources, float color[4]) {
+    float rgb[3][3];
+    float alpha[3];
+    for (int i = 0; i < 3; ++i) {
+        rgbArgument(sources, combine.rgbSource[i], combine.rgbOperand[i], rgb[i]);
+        alpha[i] = alphaArgument(sources, combine.alphaSource[i], combine.alphaOperand[i]);
+    }
+    const bool dot =
+        combine.rgbFunction == CombineFunction::Dot3Rgb || combine.rgbFunction == CombineFunction::Dot3Rgba;
+    const float dotValue = dot ? dot3(rgb[0], rgb[1]) : 0.0f;
+    float result[4];
+    for (int c = 0; c < 3; ++c)
+        result[c] = dot ? dotValue : combineChannel(combine.rgbFunction, rgb[0][c], rgb[1][c], rgb[2][c]);
+    // DOT3_RGBA writes its value into alpha too, and GL_COMBINE_ALPHA is then not used; GL_ALPHA_SCALE
+    // still scales it (Mesa, for the GL 1.3 names; only EXT_texture_env_dot3's ignored the scales).
+    result[3] = combine.rgbFunction == CombineFunction::Dot3Rgba
+                    ? dotValue
+                    : combineChannel(combine.alphaFunction, alpha[0], alpha[1], alpha[2]);
+    for (int c = 0; c < 3; ++c)
+        color[c] = clamp01(result[c] * combine.rgbScale);
+    color[3] = clamp01(result[3] * combine.alphaScale);
+}
+
 void applyEnvironment(const TextureStage& stage, const Texel& texel, float color[4]) {
     const TextureBaseFormat format = stage.view.baseFormat;
     const FormatChannels has = channelsOf(format);
@@ -334,6 +417,11 @@ void applyEnvironment(const TextureStage& stage, const Texel& texel, float color
         else if (has.alpha)
             color[3] *= at;
         break;
+    case TexEnvMode::Combine: {
+        const float primary[4] = {color[0], color[1], color[2], color[3]};
+        applyCombine(stage.combine, {ct, stage.envColor, primary}, color);
+        break;
+    }
     }
 }
 

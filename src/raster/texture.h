@@ -9,7 +9,7 @@ namespace swgl::raster {
 
 enum class TextureWrap : uint8_t { Repeat, Clamp, ClampToEdge, ClampToBorder, MirroredRepeat };
 enum class TextureFilter : uint8_t { Nearest, Linear };
-enum class TexEnvMode : uint8_t { Modulate, Replace, Decal, Blend, Add };
+enum class TexEnvMode : uint8_t { Modulate, Replace, Decal, Blend, Add, Combine };
 // Base internal format of the texture (GL 1.5 table 3.15): which of R, G, B, A, L, I it holds.
 enum class TextureBaseFormat : uint8_t { Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba };
 
@@ -51,11 +51,40 @@ struct TexCoordDerivatives {
     float dsdx = 0, dtdx = 0, dsdy = 0, dtdy = 0;
 };
 
+// GL_COMBINE (GL 1.5 section 3.8.13, table 3.20): each of RGB and alpha is a function of up to three
+// arguments, each a source (the texel, the environment colour, the fragment's primary colour or the
+// previous unit's result: for unit 0 the last two are the same) read through an operand, then scaled by
+// 1, 2 or 4 and clamped to [0, 1].
+enum class CombineFunction : uint8_t {
+    Replace,
+    Modulate,
+    Add,
+    AddSigned,
+    Interpolate,
+    Subtract,
+    Dot3Rgb,
+    Dot3Rgba
+};
+enum class CombineSource : uint8_t { Texture, Constant, PrimaryColor, Previous };
+enum class CombineOperand : uint8_t { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
+
+struct TexEnvCombine {
+    CombineFunction rgbFunction = CombineFunction::Modulate, alphaFunction = CombineFunction::Modulate;
+    CombineSource rgbSource[3] = {CombineSource::Texture, CombineSource::Previous, CombineSource::Constant};
+    CombineSource alphaSource[3] = {CombineSource::Texture, CombineSource::Previous, CombineSource::Constant};
+    CombineOperand rgbOperand[3] = {CombineOperand::SrcColor, CombineOperand::SrcColor,
+                                    CombineOperand::SrcAlpha};
+    CombineOperand alphaOperand[3] = {CombineOperand::SrcAlpha, CombineOperand::SrcAlpha,
+                                      CombineOperand::SrcAlpha};
+    float rgbScale = 1.0f, alphaScale = 1.0f;
+};
+
 struct TextureStage {
     bool enabled = false; // GL_TEXTURE_2D enabled and the bound texture complete
     TextureView view;
     TexEnvMode envMode = TexEnvMode::Modulate;
     float envColor[4] = {0, 0, 0, 0};
+    TexEnvCombine combine; // read where envMode is Combine
 };
 
 // The texture coordinates (s / q, t / q) of interpolated STRQ, as texturing reads them; a q of 0 is

@@ -106,3 +106,7 @@ gtest_discover_tests(polygon_stipple_test)
 add_executable(secondary_color_test secondary_color_test.cpp)
 target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(secondary_color_test)
+
+add_executable(texture_combine_test texture_combine_test.cpp)
+target_link_libraries(texture_combine_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(texture_combine_test)

@@ -390,6 +390,105 @@ void oneDimensional(const Canvas& canvas) {
     glDisable(GL_TEXTURE_1D);
 }
 
+// One GL_COMBINE set-up (GL 1.5 section 3.8.13): functions, the three arguments' sources and operands
+// for RGB and alpha, and the scales.
+struct CombineSetup {
+    GLenum rgbFunction, alphaFunction;
+    GLenum rgbSource[3], alphaSource[3];
+    GLenum rgbOperand[3], alphaOperand[3];
+    float rgbScale, alphaScale;
+};
+
+void applyCombine(const CombineSetup& setup) {
+    constexpr GLenum kRgbSources[] = {GL_SOURCE0_RGB, GL_SOURCE1_RGB, GL_SOURCE2_RGB};
+    constexpr GLenum kAlphaSources[] = {GL_SOURCE0_ALPHA, GL_SOURCE1_ALPHA, GL_SOURCE2_ALPHA};
+    constexpr GLenum kRgbOperands[] = {GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB};
+    constexpr GLenum kAlphaOperands[] = {GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA};
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, setup.rgbFunction);
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, setup.alphaFunction);
+    for (int i = 0; i < 3; ++i) {
+        glTexEnvi(GL_TEXTURE_ENV, kRgbSources[i], setup.rgbSource[i]);
+        glTexEnvi(GL_TEXTURE_ENV, kAlphaSources[i], setup.alphaSource[i]);
+        glTexEnvi(GL_TEXTURE_ENV, kRgbOperands[i], setup.rgbOperand[i]);
+        glTexEnvi(GL_TEXTURE_ENV, kAlphaOperands[i], setup.alphaOperand[i]);
+    }
+    glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, setup.rgbScale);
+    glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, setup.alphaScale);
+}
+
+constexpr GLenum kTex = GL_TEXTURE, kPrimary = GL_PRIMARY_COLOR, kConst = GL_CONSTANT, kPrev = GL_PREVIOUS;
+constexpr GLenum kColor = GL_SRC_COLOR, kInvColor = GL_ONE_MINUS_SRC_COLOR, kAlpha = GL_SRC_ALPHA,
+                 kInvAlpha = GL_ONE_MINUS_SRC_ALPHA;
+// clang-format off
+// Every function of GL_COMBINE_RGB (with the alpha functions beside them), the default operands.
+constexpr CombineSetup kCombineFunctions[] = {
+    {GL_REPLACE, GL_REPLACE, {kTex, kPrimary, kConst}, {kPrimary, kTex, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_MODULATE, GL_MODULATE, {kTex, kPrimary, kConst}, {kTex, kPrimary, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_ADD, GL_ADD, {kTex, kPrimary, kConst}, {kTex, kConst, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_ADD_SIGNED, GL_ADD_SIGNED, {kTex, kPrev, kConst}, {kTex, kPrev, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_INTERPOLATE, GL_INTERPOLATE, {kTex, kConst, kPrimary}, {kTex, kConst, kPrimary}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_SUBTRACT, GL_SUBTRACT, {kTex, kPrimary, kConst}, {kPrimary, kTex, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_DOT3_RGB, GL_MODULATE, {kTex, kPrimary, kConst}, {kTex, kPrimary, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_DOT3_RGBA, GL_REPLACE, {kTex, kConst, kConst}, {kPrimary, kTex, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 1, 1},
+};
+// The other operands, and the scales 2 and 4 (with the clamp they lead to).
+constexpr CombineSetup kCombineOperandsAndScales[] = {
+    {GL_MODULATE, GL_MODULATE, {kTex, kPrimary, kConst}, {kTex, kPrimary, kConst}, {kInvColor, kColor, kAlpha}, {kInvAlpha, kAlpha, kAlpha}, 1, 1},
+    {GL_MODULATE, GL_ADD, {kTex, kPrimary, kConst}, {kTex, kPrimary, kConst}, {kAlpha, kInvAlpha, kAlpha}, {kAlpha, kInvAlpha, kAlpha}, 1, 1},
+    {GL_INTERPOLATE, GL_INTERPOLATE, {kPrimary, kConst, kTex}, {kPrimary, kConst, kTex}, {kColor, kInvColor, kInvColor}, {kAlpha, kInvAlpha, kInvAlpha}, 1, 1},
+    {GL_INTERPOLATE, GL_SUBTRACT, {kTex, kPrimary, kTex}, {kConst, kTex, kTex}, {kColor, kColor, kAlpha}, {kInvAlpha, kAlpha, kAlpha}, 2, 1},
+    {GL_MODULATE, GL_MODULATE, {kTex, kPrimary, kConst}, {kTex, kPrimary, kConst}, {kColor, kColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 2, 4},
+    {GL_ADD_SIGNED, GL_ADD_SIGNED, {kTex, kConst, kConst}, {kTex, kConst, kConst}, {kColor, kInvColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 4, 2},
+    {GL_DOT3_RGBA, GL_REPLACE, {kTex, kPrimary, kConst}, {kTex, kTex, kConst}, {kColor, kInvColor, kAlpha}, {kAlpha, kAlpha, kAlpha}, 2, 4},
+    {GL_SUBTRACT, GL_ADD, {kConst, kTex, kConst}, {kConst, kTex, kConst}, {kColor, kAlpha, kAlpha}, {kInvAlpha, kAlpha, kAlpha}, 4, 4},
+};
+// clang-format on
+
+// Eight quads in a 4 x 2 grid, each with one set-up, over an 8x8 RGBA texture (texture coordinates
+// past its edges, linear filtering) and the colour gradient of texturedRect.
+template <const CombineSetup (&Setups)[8]> void combine(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.1f, 0.1f, 0.3f);
+    const float envColor[4] = {0.3f, 0.8f, 0.1f, 0.6f};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColor);
+    uploadTexture(GL_RGBA, GL_RGBA, 4, 8, 23);
+    setSampler(GL_LINEAR, GL_REPEAT);
+    glEnable(GL_TEXTURE_2D);
+    for (int i = 0; i < 8; ++i) {
+        applyCombine(Setups[i]);
+        const float left = 4 + (i % 4) * 39.0f, bottom = 4 + (i / 4) * 57.0f;
+        texturedRect(left, bottom, left + 36, bottom + 54, -0.3f, -0.2f, 1.4f, 1.3f);
+    }
+}
+
+// INTERPOLATE and DOT3_RGB of the texture with the constant on every base format (table 3.21 says
+// which texel components each gives the sources).
+void combineFormats(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0.1f, 0.1f, 0.3f);
+    const float envColor[4] = {0.7f, 0.2f, 0.9f, 0.4f};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envColor);
+    glEnable(GL_TEXTURE_2D);
+    for (int i = 0; i < 12; ++i) {
+        const BaseFormat& format = kBaseFormats[i % 6];
+        uploadTexture(format.internalFormat, format.format, format.components, 4, 31 + i);
+        setSampler(GL_NEAREST, GL_REPEAT);
+        const CombineSetup setup = {i < 6 ? GLenum(GL_INTERPOLATE) : GLenum(GL_DOT3_RGB),
+                                    GL_INTERPOLATE,
+                                    {kTex, kPrimary, kConst},
+                                    {kTex, kPrimary, kConst},
+                                    {kColor, kColor, kAlpha},
+                                    {kAlpha, kAlpha, kAlpha},
+                                    1,
+                                    1};
+        applyCombine(setup);
+        const float left = 4 + (i % 6) * 26.0f, bottom = 4 + (i / 6) * 57.0f;
+        // 6 x 13 pixels a texel: no pixel centre on a texel edge, where NEAREST would follow rounding.
+        texturedRect(left, bottom, left + 24, bottom + 52, 0.0f, 0.0f, 1.0f, 1.0f);
+    }
+}
+
 constexpr Scene kScenes[] = {
     {"texture_nearest_repeat", filterAndWrap<GL_NEAREST, GL_REPEAT>},
     {"texture_nearest_clamp", filterAndWrap<GL_NEAREST, GL_CLAMP>},
@@ -421,6 +520,9 @@ constexpr Scene kScenes[] = {
     {"texture_mipmap_clamped_nearest", clampedMipmapGround<GL_NEAREST_MIPMAP_NEAREST>},
     {"texture_mipmap_clamped_linear", clampedMipmapGround<GL_LINEAR_MIPMAP_LINEAR>},
     {"texture_1d", oneDimensional},
+    {"texture_combine_functions", combine<kCombineFunctions>},
+    {"texture_combine_operands_scales", combine<kCombineOperandsAndScales>},
+    {"texture_combine_formats", combineFormats},
 };
 
 } // namespace
