@@ -135,9 +135,23 @@ void glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) {
 void glBlendColor(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        ctx.colorBuffer.blendColor = {red, green, blue, alpha};
+        // Clamped when specified (GL 1.5 section 4.1.7), so glGet reads it clamped, as Mesa does.
+        ctx.colorBuffer.blendColor = {clamp01(red), clamp01(green), clamp01(blue), clamp01(alpha)};
         ctx.dirty |= kDirtyRaster;
     });
+}
+
+// GL_EXT_blend_color, GL_EXT_blend_minmax and GL_EXT_blend_func_separate names, exported by Mesa.
+void glBlendColorEXT(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
+    glBlendColor(red, green, blue, alpha);
+}
+
+void glBlendEquationEXT(GLenum mode) {
+    glBlendEquation(mode);
+}
+
+void glBlendFuncSeparateEXT(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+    glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha);
 }
 
 void glLogicOp(GLenum opcode) {

@@ -85,8 +85,8 @@ raster::StencilOp toStencilOp(GLenum op) {
     }
 }
 
-// The blend colour is clamped to [0, 1] for a fixed-point target (GL 1.4 section 4.1.7) and used
-// as unorm8, like the other blend inputs.
+// The blend colour (clamped to [0, 1] by glBlendColor, GL 1.4 section 4.1.7) is used as unorm8,
+// like the other blend inputs.
 uint8_t toUnorm8(float value) {
     const float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f; // NaN -> 0
     return static_cast<uint8_t>(std::nearbyint(clamped * 255.0f));

@@ -65,7 +65,7 @@ struct ColorBufferState {
     GLenum blendSrcRGB = GL_ONE, blendDstRGB = GL_ZERO;
     GLenum blendSrcAlpha = GL_ONE, blendDstAlpha = GL_ZERO;
     GLenum blendEquationRGB = GL_FUNC_ADD, blendEquationAlpha = GL_FUNC_ADD;
-    Vec4 blendColor{0, 0, 0, 0}; // stored unclamped, as GL 1.4 glGet reports it; clamped when used
+    Vec4 blendColor{0, 0, 0, 0}; // clamped to [0, 1] by glBlendColor (GL 1.4), as Mesa reads it back
     GLenum logicOp = GL_COPY;
     GLenum drawBuffer = GL_FRONT; // set to GL_BACK at the first binding to a double-buffered surface
 };

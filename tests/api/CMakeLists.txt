@@ -106,3 +106,7 @@ gtest_discover_tests(polygon_stipple_test)
 add_executable(secondary_color_test secondary_color_test.cpp)
 target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(secondary_color_test)
+
+add_executable(blend_test blend_test.cpp)
+target_link_libraries(blend_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(blend_test)

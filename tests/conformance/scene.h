@@ -38,5 +38,6 @@ std::span<const Scene> pixelScenes();
 std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
 std::span<const Scene> evaluatorScenes();
 std::span<const Scene> secondaryScenes(); // GL 1.4 secondary colour and fog coordinate
+std::span<const Scene> blendScenes();     // GL 1.4 blend equations, constant colour, separate functions
 
 } // namespace conformance
