@@ -456,6 +456,16 @@ void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const v
     multiDrawElements(mode, count, type, indices, drawcount);
 }
 
+// GL_EXT_multi_draw_arrays' names, exported by Mesa.
+void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    multiDrawArrays(mode, first, count, drawcount);
+}
+
+void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                            GLsizei drawcount) {
+    multiDrawElements(mode, count, type, indices, drawcount);
+}
+
 // ---------------------------------------------------------------- EXT_vertex_array names
 // The GL 1.1 commands under the extension's names. The pointer commands' `count` (how many elements
 // the application has stored) is ignored, as Mesa 22 ignores it: draws read what they index.

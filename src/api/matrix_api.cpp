@@ -42,8 +42,12 @@ void frustumOrOrtho(bool perspective, double l, double r, double b, double t, do
     });
 }
 
-Mat4 transposedFrom(const float* values) { return Mat4::fromColumnMajor(values).transposed(); }
-Mat4 transposedFrom(const double* values) { return Mat4::fromColumnMajor(values).transposed(); }
+Mat4 transposedFrom(const float* values) {
+    return Mat4::fromColumnMajor(values).transposed();
+}
+Mat4 transposedFrom(const double* values) {
+    return Mat4::fromColumnMajor(values).transposed();
+}
 
 } // namespace
 
@@ -58,7 +62,9 @@ void glMatrixMode(GLenum mode) {
     });
 }
 
-void glLoadIdentity() { loadCurrent(Mat4::identity()); }
+void glLoadIdentity() {
+    loadCurrent(Mat4::identity());
+}
 void glLoadMatrixf(const GLfloat* m) {
     if (m) loadCurrent(Mat4::fromColumnMajor(m));
 }
@@ -84,16 +90,36 @@ void glMultTransposeMatrixd(const GLdouble* m) {
     if (m) multiplyCurrent(transposedFrom(m));
 }
 
-void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) { multiplyCurrent(Mat4::rotation(angle, x, y, z)); }
+// GL_ARB_transpose_matrix's names, exported by Mesa.
+void glLoadTransposeMatrixfARB(const GLfloat* m) {
+    glLoadTransposeMatrixf(m);
+}
+void glLoadTransposeMatrixdARB(const GLdouble* m) {
+    glLoadTransposeMatrixd(m);
+}
+void glMultTransposeMatrixfARB(const GLfloat* m) {
+    glMultTransposeMatrixf(m);
+}
+void glMultTransposeMatrixdARB(const GLdouble* m) {
+    glMultTransposeMatrixd(m);
+}
+
+void glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
+    multiplyCurrent(Mat4::rotation(angle, x, y, z));
+}
 void glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) {
     multiplyCurrent(Mat4::rotation(static_cast<float>(angle), static_cast<float>(x), static_cast<float>(y),
                                    static_cast<float>(z)));
 }
-void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { multiplyCurrent(Mat4::translation(x, y, z)); }
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+    multiplyCurrent(Mat4::translation(x, y, z));
+}
 void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
     multiplyCurrent(Mat4::translation(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
 }
-void glScalef(GLfloat x, GLfloat y, GLfloat z) { multiplyCurrent(Mat4::scaling(x, y, z)); }
+void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+    multiplyCurrent(Mat4::scaling(x, y, z));
+}
 void glScaled(GLdouble x, GLdouble y, GLdouble z) {
     multiplyCurrent(Mat4::scaling(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
 }

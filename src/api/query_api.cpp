@@ -12,13 +12,14 @@ namespace {
 constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
-// Only what is built: buffer objects, glWindowPos, GL 1.4's blending, vertex arrays, secondary
-// colours and fog coordinates under their ARB and EXT names, per-pixel Phong shading, and our
-// reflection-vector specular option. Ends with a space like Mesa's: some programs print it and rely on
-// the separator.
-constexpr const char* kExtensions = "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_blend_color "
-                                    "GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract "
-                                    "GL_EXT_fog_coord GL_EXT_secondary_color GL_EXT_vertex_array "
+// Only what is built: transposed matrices, buffer objects, glWindowPos, GL 1.4's blending and
+// multi-draws, vertex arrays, secondary colours and fog coordinates under their ARB and EXT names,
+// per-pixel Phong shading, and our reflection-vector specular option. Ends with a space like Mesa's: some
+// programs print it and rely on the separator.
+constexpr const char* kExtensions = "GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos "
+                                    "GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+                                    "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_multi_draw_arrays "
+                                    "GL_EXT_secondary_color GL_EXT_vertex_array "
                                     "GL_WIN_phong_shading GL_SWGL_reflection_specular ";
 
 void flushToPlatform(Context& ctx) {

@@ -35,6 +35,13 @@ void readMatrix(const MatrixStack& stack, double* out) {
         out[i] = stack.top().m[i];
 }
 
+// GL 1.3's GL_TRANSPOSE_*_MATRIX: the same matrix, row-major.
+void readTransposedMatrix(const MatrixStack& stack, double* out) {
+    for (int row = 0; row < 4; ++row)
+        for (int column = 0; column < 4; ++column)
+            out[row * 4 + column] = stack.top().m[column * 4 + row];
+}
+
 void readArray(const ArrayBinding& array, int field, double* out) {
     if (field == 0)
         *out = array.size;
@@ -134,6 +141,9 @@ const GetRow kRows[] = {
     {GL_MODELVIEW_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.modelview, v); }},
     {GL_PROJECTION_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.projection, v); }},
     {GL_TEXTURE_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.textureMatrix, v); }},
+    {GL_TRANSPOSE_MODELVIEW_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.modelview, v); }},
+    {GL_TRANSPOSE_PROJECTION_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.projection, v); }},
+    {GL_TRANSPOSE_TEXTURE_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.textureMatrix, v); }},
     {GL_MODELVIEW_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.modelview.depth(); }},
     {GL_PROJECTION_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.projection.depth(); }},
     {GL_TEXTURE_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.textureMatrix.depth(); }},

@@ -110,3 +110,7 @@ gtest_discover_tests(secondary_color_test)
 add_executable(blend_test blend_test.cpp)
 target_link_libraries(blend_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(blend_test)
+
+add_executable(transpose_multidraw_test transpose_multidraw_test.cpp)
+target_link_libraries(transpose_multidraw_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(transpose_multidraw_test)
