@@ -34,6 +34,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   pixel_rect_api.cpp
   polygon_stipple_api.cpp
   query_api.cpp
+  select_feedback_api.cpp
   raster_pos_api.cpp
   raster_state_api.cpp
   secondary_fog_coord_api.cpp

@@ -152,9 +152,12 @@ void getPointer(Context& ctx, GLenum pname, void** params) {
         *params = const_cast<void*>(query.select(ctx).pointer);
         return;
     }
-    // Feedback and selection are not built yet; their buffers read as null until they are.
-    if (pname == GL_FEEDBACK_BUFFER_POINTER || pname == GL_SELECTION_BUFFER_POINTER) {
-        *params = nullptr;
+    if (pname == GL_FEEDBACK_BUFFER_POINTER) {
+        *params = ctx.renderMode.feedback.buffer;
+        return;
+    }
+    if (pname == GL_SELECTION_BUFFER_POINTER) {
+        *params = ctx.renderMode.selection.buffer;
         return;
     }
     setError(ctx, GL_INVALID_ENUM);

@@ -131,7 +131,8 @@ void drawBitmap(Context& ctx, int width, int height, float xorig, float yorig, f
                 const std::vector<uint8_t>& coverage) {
     RasterPosState& raster = ctx.rasterPos;
     if (!raster.valid) return;
-    if (ctx.drawSurface && width > 0 && height > 0) {
+    // Feedback gets the token, selection nothing; the raster position moves in every mode.
+    if (pixelsAreRendered(ctx, GL_BITMAP_TOKEN) && ctx.drawSurface && width > 0 && height > 0) {
         finishQueuedDrawing(ctx);
         const raster::RasterState state = pixelRasterState(ctx);
         const raster::PixelPlacement placement{int(std::floor(raster.windowPos.x - xorig + kBitmapEpsilon)),
@@ -303,7 +304,8 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     auto image = std::make_shared<const UnpackedImage>(
         api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
     submit([image](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) drawImage(ctx, *image);
+        if (rejectInsideBeginEnd(ctx) || !pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) return;
+        drawImage(ctx, *image);
     });
 }
 
@@ -324,7 +326,8 @@ void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) 
     if (GLenum error = copyKind(type, kind); error != GL_NO_ERROR) return raise(error);
     if (width < 0 || height < 0) return raise(GL_INVALID_VALUE);
     submit([=](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) copyPixels(ctx, x, y, width, height, kind);
+        if (rejectInsideBeginEnd(ctx) || !pixelsAreRendered(ctx, GL_COPY_PIXEL_TOKEN)) return;
+        copyPixels(ctx, x, y, width, height, kind);
     });
 }
 

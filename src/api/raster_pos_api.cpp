@@ -82,6 +82,7 @@ void setRasterPos(Context& ctx, const Vec4& objectPos) {
                                                   : ctx.current.texCoord;
     raster.texCoord =
         pipeline.textureMatrixIsIdentity ? texCoord : pipeline.textureMatrix.transform(texCoord);
+    recordRasterPosHit(ctx);
 }
 
 // GL 1.4: the window position is given directly; z maps through the depth range; always valid; the
@@ -97,6 +98,7 @@ void setWindowPos(Context& ctx, float x, float y, float z) {
     raster.distance = 0.0f;
     raster.color = clampColor(ctx.current.color);
     raster.texCoord = ctx.current.texCoord;
+    recordRasterPosHit(ctx);
 }
 
 void rasterPos(double x, double y, double z, double w) {

@@ -13,6 +13,7 @@ add_library(swgl_context STATIC
   evaluators.cpp
   framebuffer.cpp
   get_table.cpp
+  select_feedback.cpp
   texture_objects.cpp
   texture_unpack.cpp
   validate.cpp

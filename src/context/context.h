@@ -8,6 +8,7 @@
 #include "context/display_list.h"
 #include "context/framebuffer.h"
 #include "context/matrix_stack.h"
+#include "context/select_feedback.h"
 #include "context/state.h"
 #include "context/texture_objects.h"
 #include "geometry/pipeline.h"
@@ -68,7 +69,8 @@ struct Context : AttribGroups {
     TextureObject defaultTexture1D;
     // GL_PROXY_TEXTURE_1D's and _2D's level state (section 3.8.11): sizes and formats, never texels.
     TextureObject proxyTexture1D, proxyTexture2D;
-    EvaluatorMaps evalMaps; // glMap1 / glMap2; no attribute group saves them (evaluators.h)
+    EvaluatorMaps evalMaps;     // glMap1 / glMap2; no attribute group saves them (evaluators.h)
+    RenderModeState renderMode; // glRenderMode, the name stack, selection and feedback buffers
     // Buffer objects (GL 1.5 section 2.9); a shared_ptr so contexts that share objects can hold one table.
     std::shared_ptr<BufferObjects> buffers = std::make_shared<BufferObjects>();
 

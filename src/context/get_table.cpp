@@ -276,6 +276,13 @@ const GetRow kRows[] = {
     {GL_MAX_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_LIST_NESTING, kI, 1, [](Context&, double* v) { v[0] = kMaxListNesting; }},
+    {GL_MAX_NAME_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxNameStackDepth; }},
+    // --- selection and feedback (table 6.31) ---
+    {GL_RENDER_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.renderMode.mode; }},
+    {GL_NAME_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = double(c.renderMode.selection.names.size()); }},
+    {GL_SELECTION_BUFFER_SIZE, kI, 1, [](Context& c, double* v) { v[0] = c.renderMode.selection.size; }},
+    {GL_FEEDBACK_BUFFER_SIZE, kI, 1, [](Context& c, double* v) { v[0] = c.renderMode.feedback.size; }},
+    {GL_FEEDBACK_BUFFER_TYPE, kE, 1, [](Context& c, double* v) { v[0] = c.renderMode.feedback.type; }},
     {GL_MAX_PIXEL_MAP_TABLE, kI, 1, [](Context&, double* v) { v[0] = kMaxPixelMapTable; }},
     {GL_MAX_EVAL_ORDER, kI, 1, [](Context&, double* v) { v[0] = kMaxEvalOrder; }},
     {GL_MAX_VIEWPORT_DIMS, kI, 2, [](Context&, double* v) { v[0] = v[1] = kMaxViewportSize; }},

@@ -233,6 +233,9 @@ void validate(Context& ctx) {
         pipeline.textureMatrixIsIdentity = pipeline.textureMatrix.isIdentity();
     }
     if (ctx.dirty & (kDirtyTexture | kDirtyTransform | kDirtyLighting)) deriveTexGen(ctx, pipeline.texGen);
+    if (ctx.dirty & kDirtyTexture)
+        pipeline.recordTexCoords =
+            ctx.renderMode.mode == GL_FEEDBACK && feedbackHasTexCoords(ctx.renderMode.feedback.type);
     // Texturing first: deriveShading ORs shading.texture.enabled into shading.enabled.
     if (ctx.dirty & (kDirtyTexture | kDirtyRaster)) deriveTextureStage(ctx, pipeline.raster.shading);
     if (ctx.dirty & (kDirtyLighting | kDirtyFog | kDirtyRaster | kDirtyTransform | kDirtyTexture))
@@ -253,7 +256,11 @@ raster::TriangleQueue& queueForDrawSurface(Context& ctx) {
 }
 
 void flushBatch(Context& ctx, GLenum mode) {
-    if (ctx.batch.size() > 0 && ctx.drawSurface) {
+    // GL_SELECT and GL_FEEDBACK: the primitives go to the hits or the buffer, never to a pixel.
+    if (ctx.batch.size() > 0 && ctx.renderMode.mode != GL_RENDER) {
+        validate(ctx);
+        recordBatchForRenderMode(ctx, mode);
+    } else if (ctx.batch.size() > 0 && ctx.drawSurface) {
         validate(ctx);
         drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
             // After the pass has set up its buffers (which finishes what was pending).

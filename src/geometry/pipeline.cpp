@@ -159,8 +159,8 @@ void finishVertex(const VertexBatch& batch, const PipelineState& state, const Vi
         storeVec3(varyings + kEyeNormalVarying,
                   convertVector<float>(eyeNormalOf<Real>(lighting, batch.normal[i])));
     }
-    // Texture coordinates matter only to texturing (they stay 0 otherwise).
-    if (state.raster.shading.texture.enabled)
+    // Texture coordinates matter only to texturing and feedback (they stay 0 otherwise).
+    if (state.raster.shading.texture.enabled || state.recordTexCoords)
         storeTexCoord(state, batch, i, vertex.eyePos, varyings + kTexCoordVarying);
     // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
     // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
@@ -275,12 +275,16 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
                           [&](int begin, int end) { transformVertices(batch, state, begin, end, out); });
 }
 
-// Receives assembled primitives and carries each through clipping, facing and rasterization.
+// Receives assembled primitives and carries each through clipping, facing and rasterization, or with a
+// recorder (selection, feedback) through the same steps to the recorder instead of the rasterizer.
 class PrimitiveSink {
   public:
-    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed)
+    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed,
+                  PrimitiveRecorder* recorder)
         : batch_(scratch.transformed), state_(state), type_(type),
-          sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles) {
+          sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles),
+          recorder_(recorder) {
+        if (recorder_) return;
         const bool perPixelLighting = state.raster.shading.lighting != nullptr;
         triangles_.setTarget(state.raster, state.framebuffer,
                              perPixelLighting ? &state.perPixelLighting : nullptr,
@@ -290,7 +294,7 @@ class PrimitiveSink {
 
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        triangles_.addPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
+        emitPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
     }
 
     void line(const AssembledLine& line) {
@@ -307,6 +311,7 @@ class PrimitiveSink {
     }
 
     void triangle(const AssembledTriangle& triangle) {
+        ++assembledTriangles_;
         uint32_t codeOr = 0, codeAnd = ~0u;
         for (int corner : triangle.corner) {
             codeOr |= batch_.clipCodes[corner];
@@ -337,7 +342,53 @@ class PrimitiveSink {
     // per-vertex window coordinates directly; anything else takes the general path below.
     bool sharesWindowVertices() const {
         const bool twoSided = state_.lighting.enabled && state_.lighting.prepared.twoSide;
-        return state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill && !twoSided;
+        return state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill && !twoSided &&
+               !recorder_;
+    }
+
+    void emitPoint(const raster::RasterVertex& vertex) {
+        if (recorder_) return recorder_->point(vertex);
+        triangles_.addPoint(vertex);
+    }
+
+    // Whether a recorded outline's first edge restarts the stipple: Mesa 22 returns GL_LINE_RESET_TOKEN
+    // for the first edge of every triangle of GL_TRIANGLES, strips and fans, of each quad (GL_QUADS and
+    // GL_QUAD_STRIP), of a polygon, and of every triangle the clipper cut (measured through
+    // glFeedbackBuffer).
+    bool recordedOutlineResets(bool clipped) const {
+        const int triangle = assembledTriangles_ - 1; // culled and clipped-away ones count too
+        switch (type_) {
+        case PrimitiveType::Quads:
+        case PrimitiveType::QuadStrip:
+            return clipped || triangle % 2 == 0;
+        case PrimitiveType::Polygon:
+            return clipped || triangle == 0;
+        default:
+            return true;
+        }
+    }
+
+    // GL_POINT polygons the clipper cut, for the recorder: gallium dots each fan triangle (v[i-1], v[i],
+    // v[0]) at the corners that start a shown edge, in that order (measured through glFeedbackBuffer).
+    void recordClippedDots(const raster::RasterVertex* window, const bool* edgeFlags, int count) {
+        for (int i = 2; i < count; ++i) {
+            if (edgeFlags[i - 1]) recorder_->point(window[i - 1]);
+            if (i == count - 1 && edgeFlags[i]) recorder_->point(window[i]);
+            if (i == 2 && edgeFlags[0]) recorder_->point(window[0]);
+        }
+    }
+
+    // A polygon outline for the recorder: the clipper's fan (v[i-1], v[i], v[0]) outlined triangle by
+    // triangle shows the edges in polygon order from v0; an unclipped triangle starts at its closing
+    // edge, as the rasterizer's outline does.
+    void recordOutline(const raster::RasterVertex* window, const bool* edgeFlags, int count, bool clipped) {
+        bool reset = recordedOutlineResets(clipped);
+        for (int k = 0; k < count; ++k) {
+            const int from = clipped ? k : raster::kOutlineEdgeOrder[k];
+            if (!edgeFlags[from]) continue;
+            recorder_->line(window[from], window[(from + 1) % count], reset);
+            reset = false;
+        }
     }
 
     // Where triangles share vertices (indexed, strips, fans, quads), queued by vertex number: the queue
@@ -378,6 +429,7 @@ class PrimitiveSink {
 
     void drawWindowLine(const raster::RasterVertex& a, const raster::RasterVertex& b,
                         const raster::RasterVertex& provoking) {
+        if (recorder_) return recorder_->line(a, b, false);
         triangles_.addLine(a, b, provoking, stippleCounter_);
         stippleCounter_ += raster::lineStippleAdvance(state_.raster, a, b);
     }
@@ -464,7 +516,9 @@ class PrimitiveSink {
         if (facingMatters)
             for (int i = 1; i + 1 < count; ++i)
                 polygonArea += raster::snappedTriangleArea(window[0], window[i], window[i + 1]);
-        if (polygonArea == 0 && state_.frontMode == PolygonMode::Fill && state_.backMode == PolygonMode::Fill)
+        // Selection and feedback see zero-area triangles too (Mesa 22 returns them).
+        if (polygonArea == 0 && state_.frontMode == PolygonMode::Fill &&
+            state_.backMode == PolygonMode::Fill && !recorder_)
             return;
         const bool front = !facingMatters || isFrontFacing(polygonArea);
         if (isCulled(front)) return;
@@ -476,13 +530,15 @@ class PrimitiveSink {
         PolygonMode mode = front ? state_.frontMode : state_.backMode;
         if (mode == PolygonMode::Point) {
             offsetOutline(window, count, state_.raster.offsetPoint);
+            if (recorder_ && clipped) return recordClippedDots(window, edgeFlags, count);
             for (int i = 0; i < count; ++i)
-                if (edgeFlags[i]) triangles_.addPoint(window[i]);
+                if (edgeFlags[i]) emitPoint(window[i]);
             return;
         }
         if (mode == PolygonMode::Line) {
             offsetOutline(window, count, state_.raster.offsetLine);
             restartOutlineStipple();
+            if (recorder_) return recordOutline(window, edgeFlags, count, clipped);
             if (count == 3) return drawWindowOutline(window, edgeFlags, provoking);
             // gallium's unfilled stage emits the closing edge first: (last, 0), then (0, 1), (1, 2), ...
             for (int k = 0; k < count; ++k) {
@@ -513,16 +569,20 @@ class PrimitiveSink {
 
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
                             const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
-        if (!isCulledOrEmpty(a, b, c)) triangles_.add(a, b, c, provoking);
+        if (isCulledOrEmpty(a, b, c)) return;
+        if (recorder_) return recorder_->triangle(a, b, c);
+        triangles_.add(a, b, c, provoking);
     }
 
     const TransformedBatch& batch_;
     const PipelineState& state_;
     PrimitiveType type_;
-    bool sharedCorners_;       // triangles may name one vertex several times
-    int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
-    int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
+    bool sharedCorners_;         // triangles may name one vertex several times
+    int stippleCounter_ = 0;     // line stipple position, carried along strips and loops
+    int outlineTriangles_ = 0;   // GL_LINE polygons drawn, for the stipple restarts of quads
+    int assembledTriangles_ = 0; // triangles assembled, for the recorded outlines' restarts
     raster::TriangleQueue& triangles_;
+    PrimitiveRecorder* recorder_; // null: rasterize
 };
 
 // Turns element numbers (positions in an index list) into vertex numbers for the sink.
@@ -551,10 +611,12 @@ template <class Sink> class IndexedSink {
 
 } // namespace
 
-void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
-               DrawScratch& scratch) {
+namespace {
+
+void processBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+                  DrawScratch& scratch, PrimitiveRecorder* recorder) {
     transformBatch(batch, state, scratch);
-    PrimitiveSink sink(scratch, state, type, !batch.indices.empty());
+    PrimitiveSink sink(scratch, state, type, !batch.indices.empty(), recorder);
     if (batch.indices.empty()) {
         assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
     } else {
@@ -565,6 +627,18 @@ void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
         assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
     }
+}
+
+} // namespace
+
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+               DrawScratch& scratch) {
+    processBatch(type, batch, state, scratch, nullptr);
+}
+
+void recordBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+                 DrawScratch& scratch, PrimitiveRecorder& recorder) {
+    processBatch(type, batch, state, scratch, &recorder);
 }
 
 } // namespace swgl::geometry

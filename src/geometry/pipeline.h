@@ -4,6 +4,7 @@
 // rasterizer. See README.md in this folder.
 
 #include "geometry/clip.h"
+#include "geometry/primitive_recorder.h"
 #include "geometry/texgen.h"
 #include "geometry/vertex_batch.h"
 #include "geometry/viewport.h"
@@ -88,6 +89,7 @@ struct PipelineState {
     bool textureMatrixIsIdentity = true;
     Mat4 textureMatrix = Mat4::identity();
     int clipVaryingCount = kRasterVaryingCount; // varyings carried through clipping
+    bool recordTexCoords = false;               // texture coordinates for feedback, even with texturing off
 };
 
 // Per-vertex results of one draw; owned by the caller and reused so draws do not reallocate.
@@ -115,5 +117,10 @@ struct DrawScratch {
 // framebuffer.
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch);
+
+// The same primitives, through the same transform, clipping, facing, culling and polygon mode, handed
+// to `recorder` instead of the rasterizer (GL_SELECT and GL_FEEDBACK); nothing is queued.
+void recordBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
+                 DrawScratch& scratch, PrimitiveRecorder& recorder);
 
 } // namespace swgl::geometry

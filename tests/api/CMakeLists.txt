@@ -114,3 +114,22 @@ gtest_discover_tests(blend_test)
 add_executable(transpose_multidraw_test transpose_multidraw_test.cpp)
 target_link_libraries(transpose_multidraw_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(transpose_multidraw_test)
+
+# Selection and feedback against Mesa's libOSMesa.so.8 in the same process (both dlopened).
+find_file(SWGL_MESA_OSMESA libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib NO_DEFAULT_PATH)
+if(SWGL_MESA_OSMESA)
+  add_executable(select_feedback_mesa_test select_feedback_mesa_test.cpp)
+  target_compile_definitions(select_feedback_mesa_test PRIVATE SWGL_LIB_DIR="${SWGL_LIB_DIR}"
+                             SWGL_MESA_OSMESA="${SWGL_MESA_OSMESA}")
+  target_link_libraries(select_feedback_mesa_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
+  add_dependencies(select_feedback_mesa_test swgl swgl_libOSMesa)
+  gtest_discover_tests(select_feedback_mesa_test)
+endif()
+
+# Picking through GLU's gluPickMatrix and GL_SELECT, hit records as Mesa gives them.
+if(SWGL_GLU_LIBRARY)
+  add_executable(pick_test pick_test.cpp)
+  target_link_libraries(pick_test PRIVATE swgl ${SWGL_GLU_LIBRARY} GTest::gtest_main)
+  add_dependencies(pick_test swgl_libOpenGL)
+  gtest_discover_tests(pick_test PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
+endif()
