@@ -69,6 +69,7 @@ struct Gl {
     decltype(&glNewList) NewList;
     decltype(&glEndList) EndList;
     decltype(&glCallList) CallList;
+    decltype(&glGetPointerv) GetPointerv;
 
     explicit Gl(const std::string& path) {
         library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
@@ -89,7 +90,7 @@ struct Gl {
         bind(DrawPixels, "glDrawPixels"), bind(CopyPixels, "glCopyPixels"), bind(GetError, "glGetError");
         bind(GetIntegerv, "glGetIntegerv"), bind(ClearColor, "glClearColor"), bind(Clear, "glClear");
         bind(ReadPixels, "glReadPixels"), bind(GenLists, "glGenLists"), bind(NewList, "glNewList");
-        bind(EndList, "glEndList"), bind(CallList, "glCallList");
+        bind(EndList, "glEndList"), bind(CallList, "glCallList"), bind(GetPointerv, "glGetPointerv");
     }
 };
 
@@ -437,6 +438,12 @@ TEST_F(AgainstMesa, BufferErrorsAndQueries) {
         gl.SelectBuffer(0, nullptr);
         gl.RenderMode(GL_SELECT), logErrorAnd(GL_RENDER_MODE); // no room: an error, yet selecting
         gl.RenderMode(GL_RENDER), logErrorAnd(GL_MAX_NAME_STACK_DEPTH);
+        void* pointer = nullptr;
+        gl.SelectBuffer(4, words);
+        gl.GetPointerv(GL_SELECTION_BUFFER_POINTER, &pointer);
+        log.push_back(pointer == words);
+        gl.GetPointerv(GL_FEEDBACK_BUFFER_POINTER, &pointer);
+        log.push_back(pointer == feedback);
     });
 }
 
