@@ -304,8 +304,10 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     auto image = std::make_shared<const UnpackedImage>(
         api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
     submit([image](Context& ctx) {
-        if (rejectInsideBeginEnd(ctx) || !pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) return;
-        drawImage(ctx, *image);
+        if (rejectInsideBeginEnd(ctx)) return;
+        // The buffer check comes first in every render mode (Mesa 22: no token after the error).
+        if (surfaceLacks(ctx, image->kind)) return setError(ctx, GL_INVALID_OPERATION);
+        if (pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) drawImage(ctx, *image);
     });
 }
 
@@ -326,8 +328,9 @@ void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) 
     if (GLenum error = copyKind(type, kind); error != GL_NO_ERROR) return raise(error);
     if (width < 0 || height < 0) return raise(GL_INVALID_VALUE);
     submit([=](Context& ctx) {
-        if (rejectInsideBeginEnd(ctx) || !pixelsAreRendered(ctx, GL_COPY_PIXEL_TOKEN)) return;
-        copyPixels(ctx, x, y, width, height, kind);
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (surfaceLacks(ctx, kind)) return setError(ctx, GL_INVALID_OPERATION);
+        if (pixelsAreRendered(ctx, GL_COPY_PIXEL_TOKEN)) copyPixels(ctx, x, y, width, height, kind);
     });
 }
 

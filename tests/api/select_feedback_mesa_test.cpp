@@ -100,9 +100,9 @@ using Scenario = std::function<void(const Gl&, Log&)>;
 
 constexpr int kWidth = 100, kHeight = 80;
 
-Log run(const Gl& gl, const Scenario& scenario) {
+Log run(const Gl& gl, const Scenario& scenario, int depthBits) {
     std::vector<unsigned char> pixels(kWidth * kHeight * 4);
-    OSMesaContext context = gl.createContext(OSMESA_RGBA, 24, 8, 0, nullptr);
+    OSMesaContext context = gl.createContext(OSMESA_RGBA, depthBits, 8, 0, nullptr);
     gl.makeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, kWidth, kHeight);
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
@@ -181,8 +181,8 @@ class AgainstMesa : public testing::Test {
         ASSERT_NE(mesa->library, nullptr) << dlerror();
         ASSERT_EQ(ours->missing + mesa->missing, "");
     }
-    void expectSame(const Scenario& scenario) {
-        const Log expected = run(*mesa, scenario), actual = run(*ours, scenario);
+    void expectSame(const Scenario& scenario, int depthBits = 24) {
+        const Log expected = run(*mesa, scenario, depthBits), actual = run(*ours, scenario, depthBits);
         ASSERT_EQ(actual.size(), expected.size());
         for (size_t i = 0; i < expected.size(); ++i)
             EXPECT_EQ(std::memcmp(&actual[i], &expected[i], sizeof(float)), 0)
@@ -496,6 +496,23 @@ TEST_F(AgainstMesa, SelectionAndFeedbackLeaveThePixels) {
             log.insert(log.end(), pixels, pixels + 16);
         }
     });
+}
+
+// Without a depth buffer, depth images are GL_INVALID_OPERATION in feedback too, and give no token.
+TEST_F(AgainstMesa, PixelRectangleErrorsComeBeforeTheirTokens) {
+    expectSame(
+        [](const Gl& gl, Log& log) {
+            logFeedback(gl, log, GL_2D, [&] {
+                const GLfloat depths[4] = {};
+                gl.RasterPos3f(5, 5, 0);
+                gl.DrawPixels(2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, depths);
+                log.push_back(float(gl.GetError()));
+                gl.CopyPixels(0, 0, 2, 2, GL_DEPTH);
+                log.push_back(float(gl.GetError()));
+                gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+            });
+        },
+        0);
 }
 
 } // namespace
