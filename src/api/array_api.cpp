@@ -152,9 +152,12 @@ void getPointer(Context& ctx, GLenum pname, void** params) {
         *params = const_cast<void*>(query.select(ctx).pointer);
         return;
     }
-    // Feedback and selection are not built yet; their buffers read as null until they are.
-    if (pname == GL_FEEDBACK_BUFFER_POINTER || pname == GL_SELECTION_BUFFER_POINTER) {
-        *params = nullptr;
+    if (pname == GL_FEEDBACK_BUFFER_POINTER) {
+        *params = ctx.renderMode.feedback.buffer;
+        return;
+    }
+    if (pname == GL_SELECTION_BUFFER_POINTER) {
+        *params = ctx.renderMode.selection.buffer;
         return;
     }
     setError(ctx, GL_INVALID_ENUM);
@@ -453,6 +456,16 @@ void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GL
 
 void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                          GLsizei drawcount) {
+    multiDrawElements(mode, count, type, indices, drawcount);
+}
+
+// GL_EXT_multi_draw_arrays' names, exported by Mesa.
+void glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    multiDrawArrays(mode, first, count, drawcount);
+}
+
+void glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                            GLsizei drawcount) {
     multiDrawElements(mode, count, type, indices, drawcount);
 }
 

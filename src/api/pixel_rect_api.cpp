@@ -131,7 +131,8 @@ void drawBitmap(Context& ctx, int width, int height, float xorig, float yorig, f
                 const std::vector<uint8_t>& coverage) {
     RasterPosState& raster = ctx.rasterPos;
     if (!raster.valid) return;
-    if (ctx.drawSurface && width > 0 && height > 0) {
+    // Feedback gets the token, selection nothing; the raster position moves in every mode.
+    if (pixelsAreRendered(ctx, GL_BITMAP_TOKEN) && ctx.drawSurface && width > 0 && height > 0) {
         finishQueuedDrawing(ctx);
         const raster::RasterState state = pixelRasterState(ctx);
         const raster::PixelPlacement placement{int(std::floor(raster.windowPos.x - xorig + kBitmapEpsilon)),
@@ -303,7 +304,10 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     auto image = std::make_shared<const UnpackedImage>(
         api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
     submit([image](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) drawImage(ctx, *image);
+        if (rejectInsideBeginEnd(ctx)) return;
+        // The buffer check comes first in every render mode (Mesa 22: no token after the error).
+        if (surfaceLacks(ctx, image->kind)) return setError(ctx, GL_INVALID_OPERATION);
+        if (pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) drawImage(ctx, *image);
     });
 }
 
@@ -324,7 +328,9 @@ void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) 
     if (GLenum error = copyKind(type, kind); error != GL_NO_ERROR) return raise(error);
     if (width < 0 || height < 0) return raise(GL_INVALID_VALUE);
     submit([=](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) copyPixels(ctx, x, y, width, height, kind);
+        if (rejectInsideBeginEnd(ctx)) return;
+        if (surfaceLacks(ctx, kind)) return setError(ctx, GL_INVALID_OPERATION);
+        if (pixelsAreRendered(ctx, GL_COPY_PIXEL_TOKEN)) copyPixels(ctx, x, y, width, height, kind);
     });
 }
 

@@ -35,6 +35,13 @@ void readMatrix(const MatrixStack& stack, double* out) {
         out[i] = stack.top().m[i];
 }
 
+// GL 1.3's GL_TRANSPOSE_*_MATRIX: the same matrix, row-major.
+void readTransposedMatrix(const MatrixStack& stack, double* out) {
+    for (int row = 0; row < 4; ++row)
+        for (int column = 0; column < 4; ++column)
+            out[row * 4 + column] = stack.top().m[column * 4 + row];
+}
+
 void readArray(const ArrayBinding& array, int field, double* out) {
     if (field == 0)
         *out = array.size;
@@ -134,6 +141,9 @@ const GetRow kRows[] = {
     {GL_MODELVIEW_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.modelview, v); }},
     {GL_PROJECTION_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.projection, v); }},
     {GL_TEXTURE_MATRIX, kM, 16, [](Context& c, double* v) { readMatrix(c.textureMatrix, v); }},
+    {GL_TRANSPOSE_MODELVIEW_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.modelview, v); }},
+    {GL_TRANSPOSE_PROJECTION_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.projection, v); }},
+    {GL_TRANSPOSE_TEXTURE_MATRIX, kM, 16, [](Context& c, double* v) { readTransposedMatrix(c.textureMatrix, v); }},
     {GL_MODELVIEW_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.modelview.depth(); }},
     {GL_PROJECTION_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.projection.depth(); }},
     {GL_TEXTURE_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.textureMatrix.depth(); }},
@@ -266,6 +276,13 @@ const GetRow kRows[] = {
     {GL_MAX_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxAttribStackDepth; }},
     {GL_MAX_LIST_NESTING, kI, 1, [](Context&, double* v) { v[0] = kMaxListNesting; }},
+    {GL_MAX_NAME_STACK_DEPTH, kI, 1, [](Context&, double* v) { v[0] = kMaxNameStackDepth; }},
+    // --- selection and feedback (table 6.31) ---
+    {GL_RENDER_MODE, kE, 1, [](Context& c, double* v) { v[0] = c.renderMode.mode; }},
+    {GL_NAME_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = double(c.renderMode.selection.names.size()); }},
+    {GL_SELECTION_BUFFER_SIZE, kI, 1, [](Context& c, double* v) { v[0] = c.renderMode.selection.size; }},
+    {GL_FEEDBACK_BUFFER_SIZE, kI, 1, [](Context& c, double* v) { v[0] = c.renderMode.feedback.size; }},
+    {GL_FEEDBACK_BUFFER_TYPE, kE, 1, [](Context& c, double* v) { v[0] = c.renderMode.feedback.type; }},
     {GL_MAX_PIXEL_MAP_TABLE, kI, 1, [](Context&, double* v) { v[0] = kMaxPixelMapTable; }},
     {GL_MAX_EVAL_ORDER, kI, 1, [](Context&, double* v) { v[0] = kMaxEvalOrder; }},
     {GL_MAX_VIEWPORT_DIMS, kI, 2, [](Context&, double* v) { v[0] = v[1] = kMaxViewportSize; }},
