@@ -15,6 +15,7 @@
 // the enabled arrays); glArrayElement sets them, being defined as glColor, glNormal, ... then glVertex.
 
 #include "context/array_fetch.h"
+#include "context/begin_end.h"
 #include "context/interleaved_formats.h"
 #include "context/submit.h"
 
@@ -172,8 +173,8 @@ void applyArrayElement(Context& ctx, const ArrayElementValues& values) {
     if (values.normal) current.normal = *values.normal;
     // As glVertex: outside glBegin/glEnd a vertex has no effect and raises no error.
     if (values.position && ctx.insideBeginEnd)
-        ctx.batch.append(*values.position, current.color, current.secondaryColor, current.fogCoord,
-                         current.normal, current.texCoord, current.edgeFlag);
+        batchForNextVertex(ctx).append(*values.position, current.color, current.secondaryColor,
+                                       current.fogCoord, current.normal, current.texCoord, current.edgeFlag);
 }
 
 void arrayElement(GLint index) {

@@ -2,6 +2,7 @@
 // glEdgeFlag and glRect (GL 1.5 sections 2.6-2.7, 2.10). All are compiled into display lists.
 
 #include "context/attribute_conversion.h"
+#include "context/begin_end.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -12,15 +13,17 @@ using namespace swgl::context;
 
 namespace {
 
-bool isPrimitiveMode(GLenum mode) { return mode <= GL_POLYGON; }
+bool isPrimitiveMode(GLenum mode) {
+    return mode <= GL_POLYGON;
+}
 
 void vertex(float x, float y, float z, float w) {
     submit([=](Context& ctx) {
         // A vertex outside glBegin/glEnd has no defined effect; GL raises no error for it.
         if (!ctx.insideBeginEnd) return;
         const CurrentState& current = ctx.current;
-        ctx.batch.append({x, y, z, w}, current.color, current.secondaryColor, current.fogCoord,
-                         current.normal, current.texCoord, current.edgeFlag);
+        batchForNextVertex(ctx).append({x, y, z, w}, current.color, current.secondaryColor, current.fogCoord,
+                                       current.normal, current.texCoord, current.edgeFlag);
     });
 }
 
@@ -56,8 +59,7 @@ void begin(GLenum mode) {
         if (ctx.insideBeginEnd) return setError(ctx, GL_INVALID_OPERATION);
         if (!isPrimitiveMode(mode)) return setError(ctx, GL_INVALID_ENUM);
         ctx.insideBeginEnd = true;
-        ctx.beginMode = mode;
-        ctx.batch.clear();
+        beginPrimitive(ctx, mode);
     });
 }
 
@@ -65,7 +67,7 @@ void end() {
     submit([](Context& ctx) {
         if (!ctx.insideBeginEnd) return setError(ctx, GL_INVALID_OPERATION);
         ctx.insideBeginEnd = false;
-        flushBatch(ctx, ctx.beginMode);
+        endPrimitive(ctx);
     });
 }
 

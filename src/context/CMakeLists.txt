@@ -1,6 +1,7 @@
 add_library(swgl_context STATIC
   array_fetch.cpp
   attrib_stack.cpp
+  begin_end.cpp
   buffer_objects.cpp
   capabilities.cpp
   context.cpp

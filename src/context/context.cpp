@@ -1,5 +1,6 @@
 #include "context/context.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -10,6 +11,9 @@ Context::Context() {
     const char* accuracy = std::getenv("SWGL_ACCURACY");
     if (accuracy && std::strcmp(accuracy, "fast") == 0) this->accuracy = Accuracy::Fast;
     if (accuracy && std::strcmp(accuracy, "reference") == 0) this->accuracy = Accuracy::Reference;
+    // Tests draw long primitives in small blocks, so that every split a primitive type has is reached.
+    if (const char* block = std::getenv("SWGL_STREAM_BLOCK"))
+        streamBlockVertices = std::max(geometry::kMinStreamBlockVertices, std::atoi(block));
 }
 
 Context::~Context() {

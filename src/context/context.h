@@ -11,6 +11,7 @@
 #include "context/state.h"
 #include "context/texture_objects.h"
 #include "geometry/pipeline.h"
+#include "geometry/primitive_stream.h"
 #include "geometry/vertex_batch.h"
 
 #include <GL/gl.h>
@@ -72,10 +73,13 @@ struct Context : AttribGroups {
     // Buffer objects (GL 1.5 section 2.9); a shared_ptr so contexts that share objects can hold one table.
     std::shared_ptr<BufferObjects> buffers = std::make_shared<BufferObjects>();
 
-    // --- glBegin/glEnd in progress ---
+    // --- glBegin/glEnd in progress (begin_end.h), or an evaluator mesh being generated ---
     bool insideBeginEnd = false;
     GLenum beginMode = GL_POINTS;
     geometry::VertexBatch batch;
+    // Where the batch lies in the primitive, which is drawn a block of streamBlockVertices at a time.
+    geometry::PrimitivePiece piece;
+    int streamBlockVertices = geometry::kStreamBlockVertices; // SWGL_STREAM_BLOCK (tests make it small)
 
     // --- errors: the first one sticks until glGetError (GL 1.5 section 2.5) ---
     GLenum pendingError = GL_NO_ERROR;
@@ -123,6 +127,10 @@ void validate(Context& ctx);
 
 // Draws ctx.batch as `mode` and empties it.
 void flushBatch(Context& ctx, GLenum mode);
+
+// Draws ctx.batch as `piece` of a `mode` primitive (into every draw buffer) and leaves in `piece` the
+// stipple position and outline count the next piece starts from; the batch is left as it is.
+void drawBatchPiece(Context& ctx, GLenum mode, geometry::PrimitivePiece& piece);
 
 // The queue that will draw into ctx.drawSurface (non-null), its threads started (SWGL_THREADS) and the
 // surface told that it holds pending drawing; for whatever queues work (drawing, glClear).

@@ -252,16 +252,23 @@ raster::TriangleQueue& queueForDrawSurface(Context& ctx) {
     return ctx.scratch.triangles;
 }
 
+void drawBatchPiece(Context& ctx, GLenum mode, geometry::PrimitivePiece& piece) {
+    if (ctx.batch.size() == 0 || !ctx.drawSurface) return;
+    validate(ctx);
+    const geometry::PrimitivePiece start = piece;
+    drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
+        // After the pass has set up its buffers (which finishes what was pending). Every buffer's pass
+        // starts from the same stipple position.
+        queueForDrawSurface(ctx);
+        piece = start;
+        geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline, ctx.scratch,
+                            piece);
+    });
+}
+
 void flushBatch(Context& ctx, GLenum mode) {
-    if (ctx.batch.size() > 0 && ctx.drawSurface) {
-        validate(ctx);
-        drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
-            // After the pass has set up its buffers (which finishes what was pending).
-            queueForDrawSurface(ctx);
-            geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline,
-                                ctx.scratch);
-        });
-    }
+    geometry::PrimitivePiece whole;
+    drawBatchPiece(ctx, mode, whole);
     ctx.batch.clear();
 }
 

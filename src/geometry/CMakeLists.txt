@@ -1,6 +1,7 @@
 add_library(swgl_geometry STATIC
   clip.cpp
   pipeline.cpp
+  primitive_stream.cpp
   texgen.cpp
   viewport.cpp
 )

@@ -278,14 +278,22 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
 // Receives assembled primitives and carries each through clipping, facing and rasterization.
 class PrimitiveSink {
   public:
-    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed)
+    PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed,
+                  const PrimitivePiece& piece)
         : batch_(scratch.transformed), state_(state), type_(type),
-          sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles) {
+          sharedCorners_(indexed || type != PrimitiveType::Triangles), stippleCounter_(piece.stippleCounter),
+          outlineTriangles_(piece.outlineTriangles), triangles_(scratch.triangles) {
         const bool perPixelLighting = state.raster.shading.lighting != nullptr;
         triangles_.setTarget(state.raster, state.framebuffer,
                              perPixelLighting ? &state.perPixelLighting : nullptr,
                              sizeof(state.perPixelLighting));
         triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
+    }
+
+    // Where the next piece of the primitive starts its stipple and outline count.
+    void handOn(PrimitivePiece& piece) const {
+        piece.stippleCounter = stippleCounter_;
+        piece.outlineTriangles = outlineTriangles_;
     }
 
     void point(int index) {
@@ -553,18 +561,25 @@ template <class Sink> class IndexedSink {
 
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch) {
+    PrimitivePiece whole;
+    drawBatch(type, batch, state, scratch, whole);
+}
+
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch,
+               PrimitivePiece& piece) {
     transformBatch(batch, state, scratch);
-    PrimitiveSink sink(scratch, state, type, !batch.indices.empty());
+    PrimitiveSink sink(scratch, state, type, !batch.indices.empty(), piece);
     if (batch.indices.empty()) {
-        assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
+        assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), piece, sink);
     } else {
         std::vector<uint8_t>& edgeFlags = scratch.elementEdgeFlags;
         edgeFlags.resize(batch.indices.size());
         for (size_t i = 0; i < batch.indices.size(); ++i)
             edgeFlags[i] = batch.edgeFlag[batch.indices[i]];
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
-        assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
+        assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), piece, indexed);
     }
+    sink.handOn(piece);
 }
 
 } // namespace swgl::geometry

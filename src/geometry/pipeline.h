@@ -109,11 +109,30 @@ struct DrawScratch {
     std::vector<uint8_t> elementEdgeFlags; // edge flags per element of an indexed batch
 };
 
+// Where one batch lies in a primitive drawn in pieces: a glBegin/glEnd longer than a block is drawn a
+// block at a time (primitive_stream.h), each piece starting with the vertices the one before handed on.
+// The default is a whole primitive.
+struct PrimitivePiece {
+    bool first = true; // begins the primitive: a polygon's first edge, a loop's first line are here
+    bool last = true;  // ends it (glEnd): a loop's closing line, a polygon's closing edge are here
+    // Triangle strip: the piece's first triangle is an odd one of the strip (its winding swapped).
+    bool oddFirstTriangle = false;
+    // Carried out of one piece into the next, as a whole primitive carries them from primitive to
+    // primitive: the line stipple position, and the GL_LINE polygons drawn so far (quads restart the
+    // stipple at every other one).
+    int stippleCounter = 0;
+    int outlineTriangles = 0;
+};
+
 // Draws `batch` as primitives of `type` (incomplete trailing primitives are ignored, GL 1.5 section 2.6.1).
 // The primitives may still be in scratch.triangles when it returns (textured ones never are), drawn in
 // order with later draws': call scratch.triangles.finish() before anything else reads or writes the
 // framebuffer.
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch);
+// The same for one piece of a primitive; leaves in `piece` the stipple position and outline count the
+// next piece starts from.
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch,
+               PrimitivePiece& piece);
 
 } // namespace swgl::geometry

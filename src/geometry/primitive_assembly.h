@@ -26,9 +26,13 @@ struct AssembledLine {
 
 // Calls sink.triangle(AssembledTriangle), sink.line(AssembledLine) or sink.point(int) for each
 // primitive of `type` over vertices 0..count-1. `edgeFlags` holds the per-vertex glEdgeFlag values,
-// which apply to independent triangles, quads and polygons only.
+// which apply to independent triangles, quads and polygons only. `piece` says where the vertices lie in
+// a primitive drawn in pieces (primitive_stream.h): a later piece of a loop starts with its first vertex
+// and the last one drawn, and draws no line between them; a polygon's first and closing edges lie in its
+// first and last pieces; a strip's triangle parity goes on from the piece before.
 template <class Sink>
-void assemblePrimitives(PrimitiveType type, int count, const uint8_t* edgeFlags, Sink& sink);
+void assemblePrimitives(PrimitiveType type, int count, const uint8_t* edgeFlags, const PrimitivePiece& piece,
+                        Sink& sink);
 
 } // namespace swgl::geometry
 

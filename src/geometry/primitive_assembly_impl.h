@@ -15,19 +15,45 @@ inline uint8_t flagBit(const uint8_t* edgeFlags, int vertex, int bit) {
     return edgeFlags[vertex] ? static_cast<uint8_t>(1u << bit) : 0;
 }
 
-template <class Sink> void emitLines(PrimitiveType type, int count, Sink& sink) {
+template <class Sink> void emitLines(PrimitiveType type, int count, const PrimitivePiece& piece, Sink& sink) {
     if (type == PrimitiveType::Lines) {
-        for (int i = 0; i + 1 < count; i += 2) sink.line({{i, i + 1}, i + 1});
+        for (int i = 0; i + 1 < count; i += 2)
+            sink.line({{i, i + 1}, i + 1});
         return;
     }
     if (count < 2) return;
-    for (int i = 0; i + 1 < count; ++i) sink.line({{i, i + 1}, i + 1});
-    if (type == PrimitiveType::LineLoop) sink.line({{count - 1, 0}, 0});
+    // A later piece of a loop holds the loop's first vertex, then the last one drawn: no line joins them.
+    const bool loop = type == PrimitiveType::LineLoop;
+    for (int i = loop && !piece.first ? 1 : 0; i + 1 < count; ++i)
+        sink.line({{i, i + 1}, i + 1});
+    if (loop && piece.last) sink.line({{count - 1, 0}, 0});
+}
+
+template <class Sink> void emitTriangleStrip(int count, bool oddFirst, Sink& sink) {
+    for (int i = 0; i + 2 < count; ++i) {
+        if ((i + oddFirst) & 1)
+            sink.triangle({{i + 1, i, i + 2}, kAllEdges, i + 2});
+        else
+            sink.triangle({{i, i + 1, i + 2}, kAllEdges, i + 2});
+    }
+}
+
+template <class Sink>
+void emitPolygon(int count, const uint8_t* edgeFlags, const PrimitivePiece& piece, Sink& sink) {
+    for (int i = 0; i + 2 < count; ++i) {
+        // Corners (i+1, i+2, 0): edge i+1 -> i+2 is always a polygon edge; i+2 -> 0 only for the last
+        // triangle, 0 -> i+1 only for the first (of the whole polygon: a later piece starts with vertex 0
+        // and the last vertex drawn, which no edge joins).
+        uint8_t edges = flagBit(edgeFlags, i + 1, 0);
+        if (i + 3 == count && piece.last) edges |= flagBit(edgeFlags, i + 2, 1);
+        if (i == 0 && piece.first) edges |= flagBit(edgeFlags, 0, 2);
+        sink.triangle({{i + 1, i + 2, 0}, edges, 0});
+    }
 }
 
 template <class Sink> void emitQuad(int a, int b, int c, int d, uint8_t edges, Sink& sink) {
     // `edges`: bit 0 a-b, bit 1 b-c, bit 2 c-d, bit 3 d-a. The diagonal b-d is never a boundary.
-    uint8_t first = static_cast<uint8_t>((edges & 1) | ((edges >> 3) & 1) << 2);    // a-b, (b-d), d-a
+    uint8_t first = static_cast<uint8_t>((edges & 1) | ((edges >> 3) & 1) << 2);         // a-b, (b-d), d-a
     uint8_t second = static_cast<uint8_t>(((edges >> 1) & 1) | ((edges >> 2) & 1) << 1); // b-c, c-d, (d-b)
     sink.triangle({{a, b, d}, first, d});
     sink.triangle({{b, c, d}, second, d});
@@ -36,33 +62,32 @@ template <class Sink> void emitQuad(int a, int b, int c, int d, uint8_t edges, S
 } // namespace assembly_detail
 
 template <class Sink>
-void assemblePrimitives(PrimitiveType type, int count, const uint8_t* edgeFlags, Sink& sink) {
+void assemblePrimitives(PrimitiveType type, int count, const uint8_t* edgeFlags, const PrimitivePiece& piece,
+                        Sink& sink) {
     using namespace assembly_detail;
     switch (type) {
     case PrimitiveType::Points:
-        for (int i = 0; i < count; ++i) sink.point(i);
+        for (int i = 0; i < count; ++i)
+            sink.point(i);
         return;
     case PrimitiveType::Lines:
     case PrimitiveType::LineLoop:
     case PrimitiveType::LineStrip:
-        emitLines(type, count, sink);
+        emitLines(type, count, piece, sink);
         return;
     case PrimitiveType::Triangles:
         for (int i = 0; i + 2 < count; i += 3) {
-            uint8_t edges = flagBit(edgeFlags, i, 0) | flagBit(edgeFlags, i + 1, 1) | flagBit(edgeFlags, i + 2, 2);
+            uint8_t edges =
+                flagBit(edgeFlags, i, 0) | flagBit(edgeFlags, i + 1, 1) | flagBit(edgeFlags, i + 2, 2);
             sink.triangle({{i, i + 1, i + 2}, edges, i + 2});
         }
         return;
     case PrimitiveType::TriangleStrip:
-        for (int i = 0; i + 2 < count; ++i) {
-            if (i & 1)
-                sink.triangle({{i + 1, i, i + 2}, kAllEdges, i + 2});
-            else
-                sink.triangle({{i, i + 1, i + 2}, kAllEdges, i + 2});
-        }
+        emitTriangleStrip(count, piece.oddFirstTriangle, sink);
         return;
     case PrimitiveType::TriangleFan:
-        for (int i = 0; i + 2 < count; ++i) sink.triangle({{0, i + 1, i + 2}, kAllEdges, i + 2});
+        for (int i = 0; i + 2 < count; ++i)
+            sink.triangle({{0, i + 1, i + 2}, kAllEdges, i + 2});
         return;
     case PrimitiveType::Quads:
         for (int i = 0; i + 3 < count; i += 4) {
@@ -74,17 +99,11 @@ void assemblePrimitives(PrimitiveType type, int count, const uint8_t* edgeFlags,
     case PrimitiveType::QuadStrip:
         // Quad strip edges are all boundaries except the shared rungs (GL 1.5 section 2.6.1 draws
         // the rungs in line mode too, as Mesa does).
-        for (int i = 0; i + 3 < count; i += 2) emitQuad(i + 2, i, i + 1, i + 3, 0b1111, sink);
+        for (int i = 0; i + 3 < count; i += 2)
+            emitQuad(i + 2, i, i + 1, i + 3, 0b1111, sink);
         return;
     case PrimitiveType::Polygon:
-        for (int i = 0; i + 2 < count; ++i) {
-            // Corners (i+1, i+2, 0): edge i+1 -> i+2 is always a polygon edge; i+2 -> 0 only for the last
-            // triangle, 0 -> i+1 only for the first.
-            uint8_t edges = flagBit(edgeFlags, i + 1, 0);
-            if (i + 3 == count) edges |= flagBit(edgeFlags, i + 2, 1);
-            if (i == 0) edges |= flagBit(edgeFlags, 0, 2);
-            sink.triangle({{i + 1, i + 2, 0}, edges, 0});
-        }
+        emitPolygon(count, edgeFlags, piece, sink);
         return;
     }
 }

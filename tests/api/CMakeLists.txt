@@ -106,3 +106,9 @@ gtest_discover_tests(polygon_stipple_test)
 add_executable(secondary_color_test secondary_color_test.cpp)
 target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(secondary_color_test)
+
+# A glBegin/glEnd longer than a block, drawn a block at a time, against one batch of the same vertices,
+# and the peak memory of a 5M-point glBegin/glEnd.
+add_executable(streamed_begin_end_test streamed_begin_end_test.cpp)
+target_link_libraries(streamed_begin_end_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(streamed_begin_end_test PROPERTIES LABELS api)

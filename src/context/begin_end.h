@@ -1,0 +1,28 @@
+#pragma once
+// The primitive being specified a vertex at a time: glBegin/glEnd (called, or played from a display
+// list) and the evaluator meshes. Its vertices go into ctx.batch, whose complete primitives are drawn
+// whenever it holds a block (geometry/primitive_stream.h), so a primitive of any length takes bounded
+// memory and draws the pixels one batch of all its vertices would.
+
+#include "context/context.h"
+
+namespace swgl::context {
+
+// Starts a primitive of `mode` (GL_POINTS .. GL_POLYGON, checked): an empty batch, its first piece.
+void beginPrimitive(Context& ctx, GLenum mode);
+
+// Draws the complete primitives ctx.batch holds and keeps the vertices the primitive continues from.
+void drawCompletePrimitives(Context& ctx);
+
+// The batch the primitive's next vertex goes into, first drawn down to what the primitive continues from
+// when it holds a block: one comparison a vertex. Drawing before the vertex, not after the block's last,
+// leaves every primitive's last piece at least one vertex of its own (a polygon's closing edge).
+inline geometry::VertexBatch& batchForNextVertex(Context& ctx) {
+    if (ctx.batch.size() >= ctx.streamBlockVertices) drawCompletePrimitives(ctx);
+    return ctx.batch;
+}
+
+// Draws what is left of the primitive, its last piece, and empties the batch.
+void endPrimitive(Context& ctx);
+
+} // namespace swgl::context
