@@ -1,6 +1,7 @@
 // Evaluation of the maps (GL 1.5 section 5.1): Bernstein polynomials summed over the control points,
 // in float, term by term. glEvalCoord becomes one batch vertex; glEvalMesh becomes primitives drawn at
 // once, in the primitive types and order Mesa draws them (GL_FILL as one triangle strip per grid row).
+#include "context/begin_end.h"
 #include "context/context.h"
 #include "context/evaluators.h"
 
@@ -139,8 +140,8 @@ GeneratedVertex fromCurrent(const Context& ctx) {
 
 void appendVertex(Context& ctx, const Vec4& position, const GeneratedVertex& vertex) {
     // No map generates secondary colours or fog coordinates: evaluated vertices take the current ones.
-    ctx.batch.append(position, vertex.color, ctx.current.secondaryColor, ctx.current.fogCoord, vertex.normal,
-                     vertex.texCoord, ctx.current.edgeFlag);
+    batchForNextVertex(ctx).append(position, vertex.color, ctx.current.secondaryColor, ctx.current.fogCoord,
+                                   vertex.normal, vertex.texCoord, ctx.current.edgeFlag);
 }
 
 float gridCoordinate(int i, int segments, float from, float to) {
@@ -201,46 +202,55 @@ void evalPoint2(Context& ctx, int i, int j) {
     evalCoord2(ctx, gridU2(ctx.eval, i), gridV2(ctx.eval, j));
 }
 
+namespace {
+
+// One primitive of a mesh, its vertices evaluated by `generate()` into a batch drawn a block at a time,
+// as glBegin/glEnd's are.
+template <class Generate> void drawMeshPrimitive(Context& ctx, GLenum mode, Generate&& generate) {
+    beginPrimitive(ctx, mode);
+    generate();
+    endPrimitive(ctx);
+}
+
+} // namespace
+
 void evalMesh1(Context& ctx, GLenum mode, int i1, int i2) {
     if (vertexMap(ctx.eval.map1Enabled) < 0) return; // no vertex map: no effect
-    ctx.batch.clear();
-    for (int i = i1; i <= i2; ++i)
-        evalPoint1(ctx, i);
-    flushBatch(ctx, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
+    drawMeshPrimitive(ctx, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP, [&] {
+        for (int i = i1; i <= i2; ++i)
+            evalPoint1(ctx, i);
+    });
 }
 
 void evalMesh2(Context& ctx, GLenum mode, int i1, int i2, int j1, int j2) {
     if (vertexMap(ctx.eval.map2Enabled) < 0) return;
     if (mode == GL_POINT) {
-        ctx.batch.clear();
-        for (int j = j1; j <= j2; ++j)
-            for (int i = i1; i <= i2; ++i)
-                evalPoint2(ctx, i, j);
-        flushBatch(ctx, GL_POINTS);
+        drawMeshPrimitive(ctx, GL_POINTS, [&] {
+            for (int j = j1; j <= j2; ++j)
+                for (int i = i1; i <= i2; ++i)
+                    evalPoint2(ctx, i, j);
+        });
     } else if (mode == GL_LINE) {
         // Every grid row as a line strip along u, then every column along v.
-        for (int j = j1; j <= j2; ++j) {
-            ctx.batch.clear();
-            for (int i = i1; i <= i2; ++i)
-                evalPoint2(ctx, i, j);
-            flushBatch(ctx, GL_LINE_STRIP);
-        }
-        for (int i = i1; i <= i2; ++i) {
-            ctx.batch.clear();
-            for (int j = j1; j <= j2; ++j)
-                evalPoint2(ctx, i, j);
-            flushBatch(ctx, GL_LINE_STRIP);
-        }
+        for (int j = j1; j <= j2; ++j)
+            drawMeshPrimitive(ctx, GL_LINE_STRIP, [&] {
+                for (int i = i1; i <= i2; ++i)
+                    evalPoint2(ctx, i, j);
+            });
+        for (int i = i1; i <= i2; ++i)
+            drawMeshPrimitive(ctx, GL_LINE_STRIP, [&] {
+                for (int j = j1; j <= j2; ++j)
+                    evalPoint2(ctx, i, j);
+            });
     } else {
         // The spec's quad strips, drawn as Mesa draws them: triangle strips of (i, j), (i, j + 1).
-        for (int j = j1; j < j2; ++j) {
-            ctx.batch.clear();
-            for (int i = i1; i <= i2; ++i) {
-                evalPoint2(ctx, i, j);
-                evalPoint2(ctx, i, j + 1);
-            }
-            flushBatch(ctx, GL_TRIANGLE_STRIP);
-        }
+        for (int j = j1; j < j2; ++j)
+            drawMeshPrimitive(ctx, GL_TRIANGLE_STRIP, [&] {
+                for (int i = i1; i <= i2; ++i) {
+                    evalPoint2(ctx, i, j);
+                    evalPoint2(ctx, i, j + 1);
+                }
+            });
     }
 }
 

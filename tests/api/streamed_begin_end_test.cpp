@@ -3,9 +3,9 @@
 // take every value each primitive type has, and strips split after an odd and an even triangle count)
 // and check that every primitive type, under the states a split could break (flat shading's provoking
 // vertex, polygon mode GL_LINE with stipple and GL_POINT with edge flags, culled strips, two-sided
-// lighting), draws the bytes glDrawArrays draws with the same vertices in one batch. Display lists
-// and glMaterial between the vertices are checked against a context whose block holds the whole
-// primitive. The last test measures the peak memory of a 5M-point glBegin/glEnd.
+// lighting), draws the bytes glDrawArrays draws with the same vertices in one batch. Display lists,
+// glMaterial between the vertices and evaluator meshes are checked against a context whose block holds
+// the whole primitive. The last test measures the peak memory of a 5M-point glBegin/glEnd.
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -255,6 +255,34 @@ TEST(StreamedBeginEnd, MaterialChangesBetweenVerticesSurviveTheSplit) {
                 }
                 glEnd();
             });
+}
+
+// Evaluator meshes generate into the same streamed batch: curves and surfaces longer than a block.
+TEST(StreamedBeginEnd, EvaluatorMeshesSplitDrawTheBytesOfOneBatch) {
+    const GLfloat curve[] = {-0.9f, -0.8f, 0, 0.2f, 1.9f, 0.5f, 0.5f, -2.0f, -0.5f, 0.9f, 0.7f, 0};
+    const GLfloat surface[] = {-0.8f, -0.8f, 0,    0, -0.9f, 0.3f, 0.8f, -0.7f, 0,    -0.9f, 0,    0.3f, 0, 0,
+                               0.9f,  0.9f,  0.1f, 0, -0.7f, 0.8f, 0,    0,     0.9f, 0.3f,  0.8f, 0.7f, 0};
+    const auto maps = [&] {
+        glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, curve);
+        glEnable(GL_MAP1_VERTEX_3);
+        glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 3, 0, 1, 9, 3, surface);
+        glEnable(GL_MAP2_VERTEX_3);
+        stippleLines();
+    };
+    for (int block = 4; block <= 7; ++block) {
+        expectSplitDrawsAsWhole(block, maps, [] {
+            glMapGrid1f(97, 0, 1);
+            glEvalMesh1(GL_LINE, 0, 97);
+            glEvalMesh1(GL_POINT, 0, 97);
+        });
+        expectSplitDrawsAsWhole(block, maps, [] {
+            glMapGrid2f(23, 0, 1, 9, 0, 1);
+            glColor3f(0.2f, 0.8f, 0.4f);
+            glEvalMesh2(GL_FILL, 0, 23, 0, 9);
+            glColor3f(0.9f, 0.1f, 0.4f);
+            glEvalMesh2(GL_LINE, 0, 23, 0, 9);
+        });
+    }
 }
 
 // Peak resident memory, in KiB, the kernel recorded for this process.
