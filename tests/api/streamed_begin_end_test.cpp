@@ -5,7 +5,8 @@
 // vertex, polygon mode GL_LINE with stipple and GL_POINT with edge flags, culled strips, two-sided
 // lighting), draws the bytes glDrawArrays draws with the same vertices in one batch. Display lists,
 // glMaterial between the vertices and evaluator meshes are checked against a context whose block holds
-// the whole primitive. The last test measures the peak memory of a 5M-point glBegin/glEnd.
+// the whole primitive. The last tests measure the peak memory of a 5M-point glBegin/glEnd and of a
+// 2M-segment glEvalMesh1.
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -295,8 +296,9 @@ long peakResidentKiB() {
 }
 
 // In a child process, so that nothing this process did before counts: how far the peak resident
-// memory rises while one glBegin(GL_POINTS) of `points` vertices is drawn, in KiB.
-long peakGrowthOfOnePointsPrimitiveKiB(int points) {
+// memory rises while `draw()` runs (after a small glBegin/glEnd has set up threads, queue and batch), in
+// KiB.
+template <class Draw> long peakGrowthKiB(Draw draw) {
     int result[2];
     if (pipe(result) != 0) return -1;
     const pid_t child = fork();
@@ -304,17 +306,12 @@ long peakGrowthOfOnePointsPrimitiveKiB(int points) {
         long growth = -1;
         {
             StreamingContext context(0);
-            drawImmediate(GL_POINTS, randomVertices(10000, 1)); // threads, queue and batch set up
+            drawImmediate(GL_POINTS, randomVertices(10000, 1));
             glFinish();
             // Resets VmHWM to the present size where the kernel allows; otherwise it is the peak so far.
             std::ofstream("/proc/self/clear_refs") << "5";
             const long before = peakResidentKiB();
-            glBegin(GL_POINTS);
-            for (int i = 0; i < points; ++i) {
-                glColor3f(float(i % 7) / 7, float(i % 11) / 11, 0.5f);
-                glVertex2f(float(i % 1999) / 1000 - 1, float(i % 1997) / 1000 - 1);
-            }
-            glEnd();
+            draw();
             glFinish();
             growth = peakResidentKiB() - before;
         }
@@ -330,7 +327,26 @@ long peakGrowthOfOnePointsPrimitiveKiB(int points) {
 }
 
 TEST(StreamedBeginEnd, FiveMillionPointsInOneBeginEndStayWithinSixtyFourMegabytes) {
-    const long growthKiB = peakGrowthOfOnePointsPrimitiveKiB(5'000'000);
+    const long growthKiB = peakGrowthKiB([] {
+        glBegin(GL_POINTS);
+        for (int i = 0; i < 5'000'000; ++i) {
+            glColor3f(float(i % 7) / 7, float(i % 11) / 11, 0.5f);
+            glVertex2f(float(i % 1999) / 1000 - 1, float(i % 1997) / 1000 - 1);
+        }
+        glEnd();
+    });
+    ASSERT_GE(growthKiB, 0);
+    EXPECT_LT(growthKiB, 64 * 1024) << "peak resident memory rose by " << growthKiB / 1024 << " MiB";
+}
+
+TEST(StreamedBeginEnd, AnEvaluatorCurveOfTwoMillionSegmentsStaysWithinSixtyFourMegabytes) {
+    const long growthKiB = peakGrowthKiB([] {
+        const GLfloat curve[] = {-0.9f, -0.8f, 0, 0.2f, 1.9f, 0, 0.5f, -2.0f, 0, 0.9f, 0.7f, 0};
+        glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, curve);
+        glEnable(GL_MAP1_VERTEX_3);
+        glMapGrid1f(2'000'000, 0, 1);
+        glEvalMesh1(GL_LINE, 0, 2'000'000);
+    });
     ASSERT_GE(growthKiB, 0);
     EXPECT_LT(growthKiB, 64 * 1024) << "peak resident memory rose by " << growthKiB / 1024 << " MiB";
 }
