@@ -80,6 +80,18 @@ add_test(NAME conformance.render.swgl
 set_tests_properties(conformance.render.swgl PROPERTIES
   FIXTURES_SETUP conformance_swgl ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
 
+# Every glBegin/glEnd and evaluator mesh drawn in pieces of 5 vertices (SWGL_STREAM_BLOCK,
+# src/geometry/primitive_stream.h) must give every scene the bytes of the default render.
+add_test(NAME conformance.render.swgl_split
+  COMMAND conformance_runner --out ${CONFORMANCE_IMAGES}/swgl_split --expect-lib-dir ${SWGL_LIB_DIR})
+set_tests_properties(conformance.render.swgl_split PROPERTIES
+  FIXTURES_SETUP conformance_swgl_split ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR};SWGL_STREAM_BLOCK=5")
+add_test(NAME conformance.split_begin_end_same_bytes
+  COMMAND ${CMAKE_COMMAND} -DEXPECTED=${CONFORMANCE_IMAGES}/swgl -DACTUAL=${CONFORMANCE_IMAGES}/swgl_split
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/same_files.cmake)
+set_tests_properties(conformance.split_begin_end_same_bytes PROPERTIES
+  FIXTURES_REQUIRED "conformance_swgl;conformance_swgl_split" LABELS conformance)
+
 # One comparison of every scene writes the report and the verdicts; the per-scene tests
 # (conformance.<scene>, generated from the catalogue) each read their own verdict.
 set(CONFORMANCE_ALL_FIXTURES "conformance_llvmpipe;conformance_softpipe;conformance_swgl")

@@ -1,0 +1,20 @@
+# cmake -DEXPECTED=DIR -DACTUAL=DIR -P same_files.cmake: fails unless every file of EXPECTED has a
+# byte-identical copy in ACTUAL.
+file(GLOB expected_files RELATIVE ${EXPECTED} ${EXPECTED}/*)
+if(NOT expected_files)
+  message(FATAL_ERROR "no files in ${EXPECTED}")
+endif()
+set(differing "")
+foreach(name IN LISTS expected_files)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${EXPECTED}/${name} ${ACTUAL}/${name}
+    RESULT_VARIABLE result)
+  if(NOT result EQUAL 0)
+    list(APPEND differing ${name})
+  endif()
+endforeach()
+list(LENGTH expected_files total)
+if(differing)
+  list(LENGTH differing count)
+  message(FATAL_ERROR "${count} of ${total} files differ: ${differing}")
+endif()
+message(STATUS "${total} files identical")
