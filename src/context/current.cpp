@@ -4,12 +4,13 @@
 
 namespace swgl::context {
 
-namespace {
+namespace current_detail {
 thread_local Context* tCurrentContext = nullptr;
 }
 
-Context* currentContext() { return tCurrentContext; }
-void setCurrentContext(Context* ctx) { tCurrentContext = ctx; }
+void setCurrentContext(Context* ctx) {
+    current_detail::tCurrentContext = ctx;
+}
 
 void recordError(unsigned int glErrorCode) {
     if (Context* ctx = currentContext()) setError(*ctx, glErrorCode);

@@ -6,7 +6,17 @@ namespace swgl::context {
 
 struct Context;
 
-Context* currentContext();
+namespace current_detail {
+// Read by every GL call, so inline and in the initial-exec TLS model: one %fs-relative load, where the
+// general-dynamic model a shared library gets by default calls __tls_get_addr on every call (1.3 % of
+// begin_spheres' profile, besides the call to an out-of-line currentContext). The one pointer fits the
+// static TLS space glibc keeps for libraries loaded with dlopen, as other GL libraries' dispatch does.
+extern thread_local Context* tCurrentContext __attribute__((tls_model("initial-exec")));
+} // namespace current_detail
+
+inline Context* currentContext() {
+    return current_detail::tCurrentContext;
+}
 void setCurrentContext(Context* ctx);
 
 // Records a GL error on the current context; does nothing without one. For code that has no Context
