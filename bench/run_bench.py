@@ -33,6 +33,8 @@ FULL_CASES = [
     ("outlined", 50_000, None, True),
     ("gears", 0, None, True), ("tiny", 200_000, None, False), ("immediate", 100_000, None, True),
     ("elements", 100_000, "elements", True), ("elements", 1_000_000, "elements", False),
+    ("begin_points", 1_000_000, None, False), ("begin_line_strip", 1_000_000, None, False),
+    ("eval_mesh1", 2_000_000, None, False), ("begin_spheres", 200_000, None, False),
 ]
 QUICK_CASES = [
     ("lit_spheres", 10_000, "triangles", True), ("lit_spheres", 50_000, "triangles", False),
@@ -44,6 +46,8 @@ QUICK_CASES = [
     ("gears", 0, None, True),
     ("tiny", 50_000, None, False), ("immediate", 20_000, None, True),
     ("elements", 100_000, "elements", False), ("elements", 400_000, "elements", False),
+    ("begin_points", 1_000_000, None, False), ("begin_line_strip", 200_000, None, False),
+    ("eval_mesh1", 500_000, None, False), ("begin_spheres", 50_000, None, False),
 ]
 # lit_spheres at 200k with one feature switched off (bench/scenes/scenes_lit.cpp): what each one costs.
 FEATURES = ["none", "specular", "spot", "attenuation", "lights 2 and 3", "lighting", "depth test",

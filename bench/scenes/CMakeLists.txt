@@ -5,7 +5,7 @@ find_file(SWGL_BENCH_MESA_OSMESA libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu 
   NO_DEFAULT_PATH)
 
 add_executable(swgl_bench main.cpp catalogue.cpp image_file.cpp lights.cpp mesh.cpp scenes_lit.cpp
-  scenes_other.cpp)
+  scenes_other.cpp scenes_streamed.cpp)
 target_link_libraries(swgl_bench PRIVATE ${SWGL_BENCH_MESA_OSMESA})
 # Building the benchmark builds the library it measures.
 if(TARGET swgl_libOSMesa)

@@ -14,6 +14,10 @@ Scene* makeGears(long);
 Scene* makeTiny(long count);
 Scene* makeImmediate(long count);
 Scene* makeElements(long triangles);
+Scene* makeBeginEndPoints(long count);
+Scene* makeBeginEndLineStrip(long count);
+Scene* makeEvalMeshCurve(long segments);
+Scene* makeBeginEndSpheres(long triangles);
 
 const std::vector<SceneKind>& sceneKinds() {
     static const std::vector<SceneKind> kinds = {
@@ -29,6 +33,10 @@ const std::vector<SceneKind>& sceneKinds() {
         {"tiny", "triangles", 200'000, false, makeTiny},
         {"immediate", "triangles", 100'000, false, makeImmediate},
         {"elements", "triangles", 1'000'000, false, makeElements},
+        {"begin_points", "points in one glBegin/glEnd", 1'000'000, false, makeBeginEndPoints},
+        {"begin_line_strip", "vertices in one glBegin/glEnd", 1'000'000, false, makeBeginEndLineStrip},
+        {"eval_mesh1", "segments of one glEvalMesh1", 2'000'000, false, makeEvalMeshCurve},
+        {"begin_spheres", "triangles", 200'000, false, makeBeginEndSpheres},
     };
     return kinds;
 }
