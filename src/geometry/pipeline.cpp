@@ -296,19 +296,24 @@ class PrimitiveSink {
         piece.outlineTriangles = outlineTriangles_;
     }
 
+    // A point or line end inside the view volume is drawn from the window position the vertex stage
+    // computed once (the same toWindowInto of the same vertex), not converted again for every line.
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        triangles_.addPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
+        triangles_.addPoint(batch_.windowVertices[index]);
     }
 
     void line(const AssembledLine& line) {
         uint32_t codeA = batch_.clipCodes[line.end[0]], codeB = batch_.clipCodes[line.end[1]];
         if (codeA & codeB) return;
-        ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
         // gallium restarts the stipple at every line of GL_LINES, and only at glBegin for strips and
         // loops (a loop's closing segment continues the pattern).
         if (type_ == PrimitiveType::Lines) stippleCounter_ = 0;
-        if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
+        const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
+        if ((codeA | codeB) == 0)
+            return drawWindowLine(window[line.end[0]], window[line.end[1]], provokingVertex(line.provoking));
+        ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
+        if (!clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
         drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount),
                        toWindow(b, state_.viewport, state_.clipVaryingCount),
                        provokingVertex(line.provoking));
