@@ -190,6 +190,38 @@ TEST(StreamedBeginEnd, EveryPrimitiveTypeSplitAtEveryResidueDrawsTheBytesOfOneBa
     }
 }
 
+// glArrayElement between glBegin and glEnd feeds the same streamed batch as glVertex.
+TEST(StreamedBeginEnd, ArrayElementsSplitDrawTheBytesOfOneBatch) {
+    for (int block = 4; block <= 7; ++block) {
+        StreamingContext context(block);
+        glEnable(GL_DEPTH_TEST);
+        glShadeModel(GL_FLAT);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        stippleLines();
+        for (GLenum mode : kPrimitiveTypes) {
+            const std::vector<Vertex> vertices = randomVertices(6 * block + 2, 77 + mode);
+            clearBuffers();
+            drawArrays(mode, vertices);
+            const std::vector<uint8_t> whole = readImage();
+            clearBuffers();
+            constexpr GLsizei stride = sizeof(Vertex);
+            glVertexPointer(3, GL_FLOAT, stride, vertices[0].position);
+            glColorPointer(4, GL_FLOAT, stride, vertices[0].color);
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_COLOR_ARRAY);
+            glBegin(mode);
+            for (size_t i = 0; i < vertices.size(); ++i) {
+                glEdgeFlag(vertices[i].edgeFlag);
+                glArrayElement(GLint(i));
+            }
+            glEnd();
+            glDisableClientState(GL_VERTEX_ARRAY);
+            glDisableClientState(GL_COLOR_ARRAY);
+            EXPECT_EQ(differingPixels(readImage(), whole), 0) << "mode " << mode << ", block " << block;
+        }
+    }
+}
+
 // The default block: a primitive of 20000 vertices is drawn in five pieces.
 TEST(StreamedBeginEnd, LongPrimitivesInTheDefaultBlockDrawTheBytesOfOneBatch) {
     StreamingContext context(0);
