@@ -249,7 +249,9 @@ bool readsMappedBuffer(const ClientArrayState& arrays, bool indexed) {
 
 // The shared frame of every draw. `error` is the result of the command's parameter checks: while
 // compiling it is recorded and raised when the list runs, as Mesa does. `indexed`: it reads indices.
-template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const Fill& fill) {
+// `fill` makes the draw's whole batch (recorded into a list); `drawAtOnce(ctx)` draws it now.
+template <class Fill, class DrawAtOnce>
+void drawWith(GLenum mode, GLenum error, bool indexed, const Fill& fill, const DrawAtOnce& drawAtOnce) {
     Context* ctx = currentContext();
     if (!ctx) return;
     if (error == GL_NO_ERROR && readsMappedBuffer(ctx->arrays, indexed)) error = GL_INVALID_OPERATION;
@@ -260,12 +262,16 @@ template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const F
         }
         if (rejectInsideBeginEnd(*ctx)) return;
         if (error != GL_NO_ERROR) return setError(*ctx, error);
-        drawNow(*ctx, mode, fill);
+        drawAtOnce(*ctx);
     } catch (const std::bad_alloc&) {
         // A count too large to hold: GL's answer is GL_OUT_OF_MEMORY, not an exception through C.
         ctx->batch.clear();
         setError(*ctx, GL_OUT_OF_MEMORY);
     }
+}
+
+template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const Fill& fill) {
+    drawWith(mode, error, indexed, fill, [&](Context& ctx) { drawNow(ctx, mode, fill); });
 }
 
 GLenum drawArraysError(GLenum mode, GLsizei count) {
@@ -283,13 +289,16 @@ GLenum drawElementsError(GLenum mode, GLsizei count, GLenum type) {
 // Lists of separate primitives (points, lines, triangles, quads) are drawn in pieces of whole
 // primitives: the same fragments in the same order as one batch, while a draw's memory stays bounded
 // by the piece (a million-triangle glDrawElements would otherwise hold every vertex, transformed, at
-// once). Strips, fans, loops and polygons are drawn whole.
+// once). glDrawArrays streams strips, fans, loops and polygons as glBegin/glEnd does
+// (drawArrayRangeStreamed, context/begin_end.h); glDrawElements draws them whole.
 constexpr size_t kPieceElements = 3 * 4096; // a multiple of 1, 2, 3 and 4 vertices
 
+bool isSeparatePrimitives(GLenum mode) {
+    return mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
+}
+
 template <class DrawPiece> void drawInPieces(GLenum mode, size_t count, const DrawPiece& drawPiece) {
-    const bool separatePrimitives =
-        mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
-    if (!separatePrimitives || count <= kPieceElements) return drawPiece(0, count);
+    if (!isSeparatePrimitives(mode) || count <= kPieceElements) return drawPiece(0, count);
     for (size_t start = 0; start < count; start += kPieceElements)
         drawPiece(start, std::min(kPieceElements, count - start));
 }
@@ -298,6 +307,14 @@ void drawArrays(GLenum mode, GLint first, GLsizei count) {
     const GLenum error = drawArraysError(mode, count);
     // A negative first names no elements; Mesa raises no error for it either.
     if (error != GL_NO_ERROR || first < 0) return draw(mode, error, false, [](auto&...) {});
+    if (!isSeparatePrimitives(mode)) {
+        const auto fill = [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+            fetchRange(fetcher, current, static_cast<size_t>(first), static_cast<size_t>(count), batch);
+        };
+        return drawWith(mode, GL_NO_ERROR, false, fill, [=](Context& ctx) {
+            drawArrayRangeStreamed(ctx, mode, static_cast<size_t>(first), static_cast<size_t>(count));
+        });
+    }
     drawInPieces(mode, static_cast<size_t>(count), [=](size_t start, size_t pieceCount) {
         draw(mode, GL_NO_ERROR, false,
              [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {

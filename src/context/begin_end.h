@@ -1,10 +1,12 @@
 #pragma once
 // The primitive being specified a vertex at a time: glBegin/glEnd (called, or played from a display
-// list) and the evaluator meshes. Its vertices go into ctx.batch, whose complete primitives are drawn
-// whenever it holds a block (geometry/primitive_stream.h), so a primitive of any length takes bounded
-// memory and draws the pixels one batch of all its vertices would.
+// list), the evaluator meshes, and glDrawArrays' strips, loops, fans and polygons. Its vertices go into
+// ctx.batch, whose complete primitives are drawn whenever it holds a block (geometry/primitive_stream.h), so
+// a primitive of any length takes bounded memory and draws the pixels one batch of all its vertices would.
 
 #include "context/context.h"
+
+#include <cstddef>
 
 namespace swgl::context {
 
@@ -24,5 +26,9 @@ inline geometry::VertexBatch& batchForNextVertex(Context& ctx) {
 
 // Draws what is left of the primitive, its last piece, and empties the batch.
 void endPrimitive(Context& ctx);
+
+// glDrawArrays of a strip, loop, fan or polygon: elements first .. first + count - 1 of the enabled
+// arrays, streamed through the batch a block at a time as glBegin/glEnd's vertices are.
+void drawArrayRangeStreamed(Context& ctx, GLenum mode, size_t first, size_t count);
 
 } // namespace swgl::context

@@ -3,10 +3,11 @@
 // take every value each primitive type has, and strips split after an odd and an even triangle count)
 // and check that every primitive type, under the states a split could break (flat shading's provoking
 // vertex, polygon mode GL_LINE with stipple and GL_POINT with edge flags, culled strips, two-sided
-// lighting), draws the bytes glDrawArrays draws with the same vertices in one batch. Display lists,
+// lighting), draws the bytes glDrawArrays draws with the same vertices in one batch; glDrawArrays of a
+// strip, loop, fan or polygon streams the same way and is checked alike. Display lists,
 // glMaterial between the vertices and evaluator meshes are checked against a context whose block holds
-// the whole primitive. The last tests measure the peak memory of a 5M-point glBegin/glEnd and of a
-// 2M-segment glEvalMesh1.
+// the whole primitive. The last tests measure the peak memory of a 5M-point glBegin/glEnd, a 2M-vertex
+// glDrawArrays(GL_LINE_STRIP) and a 2M-segment glEvalMesh1.
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -168,41 +170,71 @@ std::vector<int> countsFor(int blockVertices) {
     return {5 * blockVertices, 5 * blockVertices + 1, 5 * blockVertices + 2, 5 * blockVertices + 3};
 }
 
+// A block longer than every primitive these tests draw: the one-batch reference.
+constexpr int kWholeBlock = 1 << 30;
+
+// A context of `blockVertices` with the depth test and `setup`'s state.
+std::unique_ptr<StreamingContext> preparedContext(int blockVertices, const StateSetup& setup) {
+    auto context = std::make_unique<StreamingContext>(blockVertices);
+    glEnable(GL_DEPTH_TEST);
+    setup.apply();
+    return context;
+}
+
+std::vector<uint8_t> imageOf(StreamingContext& context, void (*draw)(GLenum, const std::vector<Vertex>&),
+                             GLenum mode, const std::vector<Vertex>& vertices) {
+    context.makeCurrent();
+    clearBuffers();
+    draw(mode, vertices);
+    return readImage();
+}
+
+// glBegin/glEnd and glDrawArrays (strips, loops, fans and polygons stream too) split into blocks,
+// against glDrawArrays in one batch.
 TEST(StreamedBeginEnd, EveryPrimitiveTypeSplitAtEveryResidueDrawsTheBytesOfOneBatch) {
     for (int block = 4; block <= 13; ++block) {
         for (const StateSetup& setup : kSetups) {
-            StreamingContext context(block);
-            glEnable(GL_DEPTH_TEST);
-            setup.apply();
+            const auto whole = preparedContext(kWholeBlock, setup), split = preparedContext(block, setup);
             for (GLenum mode : kPrimitiveTypes)
                 for (int count : countsFor(block)) {
                     const std::vector<Vertex> vertices = randomVertices(count, 1000 * block + count);
-                    clearBuffers();
-                    drawImmediate(mode, vertices);
-                    const std::vector<uint8_t> streamed = readImage();
-                    clearBuffers();
-                    drawArrays(mode, vertices);
-                    EXPECT_EQ(differingPixels(streamed, readImage()), 0)
-                        << setup.name << ", mode " << mode << ", block " << block << ", " << count
-                        << " vertices";
+                    const std::vector<uint8_t> reference = imageOf(*whole, drawArrays, mode, vertices);
+                    const auto where = [&](const char* path) {
+                        return std::string(setup.name) + ", mode " + std::to_string(mode) + ", block " +
+                               std::to_string(block) + ", " + std::to_string(count) + " vertices, " + path;
+                    };
+                    EXPECT_EQ(differingPixels(imageOf(*split, drawImmediate, mode, vertices), reference), 0)
+                        << where("glBegin/glEnd");
+                    EXPECT_EQ(differingPixels(imageOf(*split, drawArrays, mode, vertices), reference), 0)
+                        << where("glDrawArrays");
                 }
         }
     }
 }
 
+// The default block: a primitive of 20000 vertices is drawn in five pieces.
+TEST(StreamedBeginEnd, LongPrimitivesInTheDefaultBlockDrawTheBytesOfOneBatch) {
+    const StateSetup stippled{"stippled", stippleLines};
+    const auto whole = preparedContext(kWholeBlock, stippled), split = preparedContext(0, stippled);
+    for (GLenum mode : {GL_LINE_STRIP, GL_TRIANGLE_STRIP, GL_POLYGON, GL_QUADS}) {
+        const std::vector<Vertex> vertices = randomVertices(20001, 7);
+        const std::vector<uint8_t> reference = imageOf(*whole, drawArrays, mode, vertices);
+        EXPECT_EQ(differingPixels(imageOf(*split, drawImmediate, mode, vertices), reference), 0)
+            << "mode " << mode;
+        EXPECT_EQ(differingPixels(imageOf(*split, drawArrays, mode, vertices), reference), 0)
+            << "mode " << mode;
+    }
+}
+
 // glArrayElement between glBegin and glEnd feeds the same streamed batch as glVertex.
 TEST(StreamedBeginEnd, ArrayElementsSplitDrawTheBytesOfOneBatch) {
+    const StateSetup& outlined = kSetups[2];
     for (int block = 4; block <= 7; ++block) {
-        StreamingContext context(block);
-        glEnable(GL_DEPTH_TEST);
-        glShadeModel(GL_FLAT);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        stippleLines();
+        const auto whole = preparedContext(kWholeBlock, outlined), split = preparedContext(block, outlined);
         for (GLenum mode : kPrimitiveTypes) {
             const std::vector<Vertex> vertices = randomVertices(6 * block + 2, 77 + mode);
-            clearBuffers();
-            drawArrays(mode, vertices);
-            const std::vector<uint8_t> whole = readImage();
+            const std::vector<uint8_t> reference = imageOf(*whole, drawArrays, mode, vertices);
+            split->makeCurrent();
             clearBuffers();
             constexpr GLsizei stride = sizeof(Vertex);
             glVertexPointer(3, GL_FLOAT, stride, vertices[0].position);
@@ -217,24 +249,8 @@ TEST(StreamedBeginEnd, ArrayElementsSplitDrawTheBytesOfOneBatch) {
             glEnd();
             glDisableClientState(GL_VERTEX_ARRAY);
             glDisableClientState(GL_COLOR_ARRAY);
-            EXPECT_EQ(differingPixels(readImage(), whole), 0) << "mode " << mode << ", block " << block;
+            EXPECT_EQ(differingPixels(readImage(), reference), 0) << "mode " << mode << ", block " << block;
         }
-    }
-}
-
-// The default block: a primitive of 20000 vertices is drawn in five pieces.
-TEST(StreamedBeginEnd, LongPrimitivesInTheDefaultBlockDrawTheBytesOfOneBatch) {
-    StreamingContext context(0);
-    glEnable(GL_DEPTH_TEST);
-    stippleLines();
-    for (GLenum mode : {GL_LINE_STRIP, GL_TRIANGLE_STRIP, GL_POLYGON, GL_QUADS}) {
-        const std::vector<Vertex> vertices = randomVertices(20001, 7);
-        clearBuffers();
-        drawImmediate(mode, vertices);
-        const std::vector<uint8_t> streamed = readImage();
-        clearBuffers();
-        drawArrays(mode, vertices);
-        EXPECT_EQ(differingPixels(streamed, readImage()), 0) << "mode " << mode;
     }
 }
 
@@ -366,6 +382,20 @@ TEST(StreamedBeginEnd, FiveMillionPointsInOneBeginEndStayWithinSixtyFourMegabyte
             glVertex2f(float(i % 1999) / 1000 - 1, float(i % 1997) / 1000 - 1);
         }
         glEnd();
+    });
+    ASSERT_GE(growthKiB, 0);
+    EXPECT_LT(growthKiB, 64 * 1024) << "peak resident memory rose by " << growthKiB / 1024 << " MiB";
+}
+
+TEST(StreamedBeginEnd, AGlDrawArraysLineStripOfTwoMillionVerticesStaysWithinSixtyFourMegabytes) {
+    // Made before the measurement starts: the program's own 16 MB do not count.
+    std::vector<GLfloat> positions(2 * 2'000'000);
+    for (size_t i = 0; i < positions.size(); ++i)
+        positions[i] = float(i % 1999) / 1000 - 1;
+    const long growthKiB = peakGrowthKiB([&] {
+        glVertexPointer(2, GL_FLOAT, 0, positions.data());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glDrawArrays(GL_LINE_STRIP, 0, 2'000'000);
     });
     ASSERT_GE(growthKiB, 0);
     EXPECT_LT(growthKiB, 64 * 1024) << "peak resident memory rose by " << growthKiB / 1024 << " MiB";
