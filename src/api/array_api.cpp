@@ -204,8 +204,41 @@ template <class T> void fillWith(std::vector<T>& values, const T& value) {
     std::fill(values.begin(), values.end(), value);
 }
 
+// Appends values[first .. first + count - 1] to `to`, or `current` that many times where the array
+// was disabled at compile time.
+template <class T>
+void appendRecorded(std::vector<T>& to, const std::vector<T>& values, size_t first, size_t count,
+                    bool sourced, const T& current) {
+    if (sourced)
+        to.insert(to.end(), values.begin() + first, values.begin() + first + count);
+    else
+        to.insert(to.end(), count, current);
+}
+
+void appendRecordedRange(Context& ctx, const RecordedDraw& draw, size_t first, size_t count) {
+    const geometry::VertexBatch& recorded = draw.batch;
+    const ArraySourcedAttributes& sourced = draw.sourced;
+    const CurrentState& current = ctx.current;
+    geometry::VertexBatch& batch = ctx.batch;
+    appendRecorded(batch.objectPos, recorded.objectPos, first, count, true, Vec4{});
+    appendRecorded(batch.color, recorded.color, first, count, sourced.color, current.color);
+    appendRecorded(batch.secondaryColor, recorded.secondaryColor, first, count, sourced.secondaryColor,
+                   current.secondaryColor);
+    appendRecorded(batch.fogCoord, recorded.fogCoord, first, count, sourced.fogCoord, current.fogCoord);
+    appendRecorded(batch.normal, recorded.normal, first, count, sourced.normal, current.normal);
+    appendRecorded(batch.texCoord, recorded.texCoord, first, count, sourced.texCoord, current.texCoord);
+    appendRecorded(batch.edgeFlag, recorded.edgeFlag, first, count, sourced.edgeFlag,
+                   uint8_t(current.edgeFlag ? 1 : 0));
+}
+
 void playRecordedDraw(Context& ctx, const RecordedDraw& draw) {
     if (rejectInsideBeginEnd(ctx)) return;
+    // Vertices in order stream a block at a time, so that playing a list holds a block, not a second
+    // copy of the draw; an indexed draw keeps its indices and is drawn whole.
+    if (draw.batch.indices.empty())
+        return streamPrimitive(ctx, draw.mode, size_t(draw.batch.size()), [&](size_t first, size_t count) {
+            appendRecordedRange(ctx, draw, first, count);
+        });
     ctx.batch = draw.batch;
     // Attributes whose array was disabled at compile time take the values current when the list runs.
     if (!draw.sourced.color) fillWith(ctx.batch.color, ctx.current.color);

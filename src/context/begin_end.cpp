@@ -2,8 +2,6 @@
 
 #include "context/array_fetch.h"
 
-#include <algorithm>
-
 namespace swgl::context {
 
 void beginPrimitive(Context& ctx, GLenum mode) {
@@ -27,15 +25,9 @@ void endPrimitive(Context& ctx) {
 void drawArrayRangeStreamed(Context& ctx, GLenum mode, size_t first, size_t count) {
     const ArrayFetcher fetcher(ctx.arrays);
     if (!fetcher.hasVertices()) return;
-    beginPrimitive(ctx, mode);
-    for (size_t done = 0; done < count;) {
-        // As batchForNextVertex: the batch is drawn when full and more vertices follow.
-        if (ctx.batch.size() >= ctx.streamBlockVertices) drawCompletePrimitives(ctx);
-        const size_t take = std::min(size_t(ctx.streamBlockVertices - ctx.batch.size()), count - done);
-        fetchRange(fetcher, ctx.current, first + done, take, ctx.batch);
-        done += take;
-    }
-    endPrimitive(ctx);
+    streamPrimitive(ctx, mode, count, [&](size_t from, size_t n) {
+        fetchRange(fetcher, ctx.current, first + from, n, ctx.batch);
+    });
 }
 
 } // namespace swgl::context

@@ -6,6 +6,7 @@
 
 #include "context/context.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace swgl::context {
@@ -26,6 +27,21 @@ inline geometry::VertexBatch& batchForNextVertex(Context& ctx) {
 
 // Draws what is left of the primitive, its last piece, and empties the batch.
 void endPrimitive(Context& ctx);
+
+// Streams `count` vertices of one `mode` primitive through the batch: appendRange(first, n) appends the
+// primitive's vertices first .. first + n - 1 to ctx.batch, which is drawn whenever it holds a block and
+// more vertices follow (as batchForNextVertex does).
+template <class AppendRange>
+void streamPrimitive(Context& ctx, GLenum mode, size_t count, const AppendRange& appendRange) {
+    beginPrimitive(ctx, mode);
+    for (size_t done = 0; done < count;) {
+        if (ctx.batch.size() >= ctx.streamBlockVertices) drawCompletePrimitives(ctx);
+        const size_t take = std::min(size_t(ctx.streamBlockVertices - ctx.batch.size()), count - done);
+        appendRange(done, take);
+        done += take;
+    }
+    endPrimitive(ctx);
+}
 
 // glDrawArrays of a strip, loop, fan or polygon: elements first .. first + count - 1 of the enabled
 // arrays, streamed through the batch a block at a time as glBegin/glEnd's vertices are.

@@ -254,34 +254,48 @@ TEST(StreamedBeginEnd, ArrayElementsSplitDrawTheBytesOfOneBatch) {
     }
 }
 
-// Draws `draw()` in a context of small blocks and in one whose block holds the whole primitive.
-template <class Setup, class Draw> void expectSplitDrawsAsWhole(int block, Setup setup, Draw draw) {
+// Draws `drawSplit()` in a context of small blocks and `drawWhole()` in one whose block holds the whole
+// primitive, expecting the same image.
+template <class Setup, class DrawSplit, class DrawWhole>
+void expectSameImages(int block, Setup setup, DrawSplit drawSplit, DrawWhole drawWhole) {
     std::vector<uint8_t> images[2];
     for (int k = 0; k < 2; ++k) {
-        StreamingContext context(k == 0 ? block : 0);
+        StreamingContext context(k == 0 ? block : kWholeBlock);
         glEnable(GL_DEPTH_TEST);
         setup();
         clearBuffers();
-        draw();
+        k == 0 ? drawSplit() : drawWhole();
         images[k] = readImage();
     }
     EXPECT_EQ(differingPixels(images[0], images[1]), 0) << "block " << block;
 }
 
+template <class Setup, class Draw> void expectSplitDrawsAsWhole(int block, Setup setup, Draw draw) {
+    expectSameImages(block, setup, draw, draw);
+}
+
+// A list of a glBegin/glEnd and a glDrawArrays (its vertices read at compile time), split, against the
+// same calls made directly in one batch each.
 TEST(StreamedBeginEnd, DisplayListsPlayThroughTheSplitWithTheBytesOfOneBatch) {
     for (int block = 4; block <= 7; ++block)
-        for (GLenum mode : kPrimitiveTypes)
-            expectSplitDrawsAsWhole(
-                block, [] { glShadeModel(GL_FLAT); },
-                [&] {
-                    const std::vector<Vertex> vertices = randomVertices(6 * block + 1, mode);
-                    const GLuint list = glGenLists(1);
-                    glNewList(list, GL_COMPILE);
-                    drawImmediate(mode, vertices);
-                    glEndList();
-                    glCallList(list);
-                    glDeleteLists(list, 1);
-                });
+        for (GLenum mode : kPrimitiveTypes) {
+            const std::vector<Vertex> immediate = randomVertices(6 * block + 1, mode),
+                                      arrays = randomVertices(5 * block + 2, mode + 100);
+            const auto drawBoth = [&] {
+                drawImmediate(mode, immediate);
+                drawArrays(mode, arrays);
+            };
+            const auto drawFromList = [&] {
+                const GLuint list = glGenLists(1);
+                glNewList(list, GL_COMPILE);
+                drawBoth();
+                glEndList();
+                glCallList(list);
+                glDeleteLists(list, 1);
+            };
+            expectSameImages(
+                block, [] { glShadeModel(GL_FLAT); }, drawFromList, drawBoth);
+        }
 }
 
 // glMaterial between the vertices: each vertex keeps the material current when it was given, on
