@@ -5,7 +5,7 @@
 namespace swgl::context {
 
 namespace current_detail {
-thread_local Context* tCurrentContext = nullptr;
+constinit thread_local Context* tCurrentContext = nullptr;
 }
 
 void setCurrentContext(Context* ctx) {

@@ -11,7 +11,8 @@ namespace current_detail {
 // general-dynamic model a shared library gets by default calls __tls_get_addr on every call (1.3 % of
 // begin_spheres' profile, besides the call to an out-of-line currentContext). The one pointer fits the
 // static TLS space glibc keeps for libraries loaded with dlopen, as other GL libraries' dispatch does.
-extern thread_local Context* tCurrentContext __attribute__((tls_model("initial-exec")));
+// constinit: no dynamic initialiser, so no per-access call of a TLS wrapper either.
+extern constinit thread_local Context* tCurrentContext __attribute__((tls_model("initial-exec")));
 } // namespace current_detail
 
 inline Context* currentContext() {

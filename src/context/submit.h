@@ -11,11 +11,17 @@
 
 namespace swgl::context {
 
+// Out of line and cold: building the std::function a list holds stays off the path of a command run
+// now (its registers and stack made every entry point's prologue longer).
+template <class CommandFn> [[gnu::noinline, gnu::cold]] void record(Context& ctx, const CommandFn& command) {
+    ctx.lists.record(Command(command));
+}
+
 template <class CommandFn> void submit(CommandFn&& command) {
     Context* ctx = currentContext();
     if (!ctx) return;
-    if (ctx->lists.compiling()) {
-        ctx->lists.record(Command(command));
+    if (ctx->lists.compiling()) [[unlikely]] {
+        record(*ctx, command);
         if (!ctx->lists.executesWhileCompiling()) return;
     }
     command(*ctx);

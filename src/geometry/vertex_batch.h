@@ -57,9 +57,13 @@ struct VertexBatch {
 
     // How many vertices the primitives take, counting repeats.
     int elementCount() const { return indices.empty() ? size() : static_cast<int>(indices.size()); }
-    void append(const Vec4& position, const Vec4& vertexColor, const Vec4& vertexSecondaryColor,
-                float vertexFogCoord, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
-                bool vertexEdgeFlag) {
+    // Always inlined into the entry point that appends, so that its arguments stay in registers: built
+    // on the stack for an out-of-line call, a 16-byte load of a vector just stored as scalars stalled
+    // (store forwarding fails), most of append's time.
+    [[gnu::always_inline]] void append(const Vec4& position, const Vec4& vertexColor,
+                                       const Vec4& vertexSecondaryColor, float vertexFogCoord,
+                                       const Vec3& vertexNormal, const Vec4& vertexTexCoord,
+                                       bool vertexEdgeFlag) {
         objectPos.push_back(position);
         color.push_back(vertexColor);
         secondaryColor.push_back(vertexSecondaryColor);
