@@ -15,6 +15,7 @@
 // the enabled arrays); glArrayElement sets them, being defined as glColor, glNormal, ... then glVertex.
 
 #include "context/array_fetch.h"
+#include "context/begin_end.h"
 #include "context/interleaved_formats.h"
 #include "context/submit.h"
 
@@ -175,8 +176,8 @@ void applyArrayElement(Context& ctx, const ArrayElementValues& values) {
     if (values.normal) current.normal = *values.normal;
     // As glVertex: outside glBegin/glEnd a vertex has no effect and raises no error.
     if (values.position && ctx.insideBeginEnd)
-        ctx.batch.append(*values.position, current.color, current.secondaryColor, current.fogCoord,
-                         current.normal, current.texCoord, current.edgeFlag);
+        batchForNextVertex(ctx).append(*values.position, current.color, current.secondaryColor,
+                                       current.fogCoord, current.normal, current.texCoord, current.edgeFlag);
 }
 
 void arrayElement(GLint index) {
@@ -206,8 +207,41 @@ template <class T> void fillWith(std::vector<T>& values, const T& value) {
     std::fill(values.begin(), values.end(), value);
 }
 
+// Appends values[first .. first + count - 1] to `to`, or `current` that many times where the array
+// was disabled at compile time.
+template <class T>
+void appendRecorded(std::vector<T>& to, const std::vector<T>& values, size_t first, size_t count,
+                    bool sourced, const T& current) {
+    if (sourced)
+        to.insert(to.end(), values.begin() + first, values.begin() + first + count);
+    else
+        to.insert(to.end(), count, current);
+}
+
+void appendRecordedRange(Context& ctx, const RecordedDraw& draw, size_t first, size_t count) {
+    const geometry::VertexBatch& recorded = draw.batch;
+    const ArraySourcedAttributes& sourced = draw.sourced;
+    const CurrentState& current = ctx.current;
+    geometry::VertexBatch& batch = ctx.batch;
+    appendRecorded(batch.objectPos, recorded.objectPos, first, count, true, Vec4{});
+    appendRecorded(batch.color, recorded.color, first, count, sourced.color, current.color);
+    appendRecorded(batch.secondaryColor, recorded.secondaryColor, first, count, sourced.secondaryColor,
+                   current.secondaryColor);
+    appendRecorded(batch.fogCoord, recorded.fogCoord, first, count, sourced.fogCoord, current.fogCoord);
+    appendRecorded(batch.normal, recorded.normal, first, count, sourced.normal, current.normal);
+    appendRecorded(batch.texCoord, recorded.texCoord, first, count, sourced.texCoord, current.texCoord);
+    appendRecorded(batch.edgeFlag, recorded.edgeFlag, first, count, sourced.edgeFlag,
+                   uint8_t(current.edgeFlag ? 1 : 0));
+}
+
 void playRecordedDraw(Context& ctx, const RecordedDraw& draw) {
     if (rejectInsideBeginEnd(ctx)) return;
+    // Vertices in order stream a block at a time, so that playing a list holds a block, not a second
+    // copy of the draw; an indexed draw keeps its indices and is drawn whole.
+    if (draw.batch.indices.empty())
+        return streamPrimitive(ctx, draw.mode, size_t(draw.batch.size()), [&](size_t first, size_t count) {
+            appendRecordedRange(ctx, draw, first, count);
+        });
     ctx.batch = draw.batch;
     // Attributes whose array was disabled at compile time take the values current when the list runs.
     if (!draw.sourced.color) fillWith(ctx.batch.color, ctx.current.color);
@@ -251,7 +285,9 @@ bool readsMappedBuffer(const ClientArrayState& arrays, bool indexed) {
 
 // The shared frame of every draw. `error` is the result of the command's parameter checks: while
 // compiling it is recorded and raised when the list runs, as Mesa does. `indexed`: it reads indices.
-template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const Fill& fill) {
+// `fill` makes the draw's whole batch (recorded into a list); `drawAtOnce(ctx)` draws it now.
+template <class Fill, class DrawAtOnce>
+void drawWith(GLenum mode, GLenum error, bool indexed, const Fill& fill, const DrawAtOnce& drawAtOnce) {
     Context* ctx = currentContext();
     if (!ctx) return;
     if (error == GL_NO_ERROR && readsMappedBuffer(ctx->arrays, indexed)) error = GL_INVALID_OPERATION;
@@ -262,12 +298,16 @@ template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const F
         }
         if (rejectInsideBeginEnd(*ctx)) return;
         if (error != GL_NO_ERROR) return setError(*ctx, error);
-        drawNow(*ctx, mode, fill);
+        drawAtOnce(*ctx);
     } catch (const std::bad_alloc&) {
         // A count too large to hold: GL's answer is GL_OUT_OF_MEMORY, not an exception through C.
         ctx->batch.clear();
         setError(*ctx, GL_OUT_OF_MEMORY);
     }
+}
+
+template <class Fill> void draw(GLenum mode, GLenum error, bool indexed, const Fill& fill) {
+    drawWith(mode, error, indexed, fill, [&](Context& ctx) { drawNow(ctx, mode, fill); });
 }
 
 GLenum drawArraysError(GLenum mode, GLsizei count) {
@@ -285,13 +325,16 @@ GLenum drawElementsError(GLenum mode, GLsizei count, GLenum type) {
 // Lists of separate primitives (points, lines, triangles, quads) are drawn in pieces of whole
 // primitives: the same fragments in the same order as one batch, while a draw's memory stays bounded
 // by the piece (a million-triangle glDrawElements would otherwise hold every vertex, transformed, at
-// once). Strips, fans, loops and polygons are drawn whole.
+// once). glDrawArrays streams strips, fans, loops and polygons as glBegin/glEnd does
+// (drawArrayRangeStreamed, context/begin_end.h); glDrawElements draws them whole.
 constexpr size_t kPieceElements = 3 * 4096; // a multiple of 1, 2, 3 and 4 vertices
 
+bool isSeparatePrimitives(GLenum mode) {
+    return mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
+}
+
 template <class DrawPiece> void drawInPieces(GLenum mode, size_t count, const DrawPiece& drawPiece) {
-    const bool separatePrimitives =
-        mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
-    if (!separatePrimitives || count <= kPieceElements) return drawPiece(0, count);
+    if (!isSeparatePrimitives(mode) || count <= kPieceElements) return drawPiece(0, count);
     for (size_t start = 0; start < count; start += kPieceElements)
         drawPiece(start, std::min(kPieceElements, count - start));
 }
@@ -300,6 +343,14 @@ void drawArrays(GLenum mode, GLint first, GLsizei count) {
     const GLenum error = drawArraysError(mode, count);
     // A negative first names no elements; Mesa raises no error for it either.
     if (error != GL_NO_ERROR || first < 0) return draw(mode, error, false, [](auto&...) {});
+    if (!isSeparatePrimitives(mode)) {
+        const auto fill = [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {
+            fetchRange(fetcher, current, static_cast<size_t>(first), static_cast<size_t>(count), batch);
+        };
+        return drawWith(mode, GL_NO_ERROR, false, fill, [=](Context& ctx) {
+            drawArrayRangeStreamed(ctx, mode, static_cast<size_t>(first), static_cast<size_t>(count));
+        });
+    }
     drawInPieces(mode, static_cast<size_t>(count), [=](size_t start, size_t pieceCount) {
         draw(mode, GL_NO_ERROR, false,
              [=](const ArrayFetcher& fetcher, const CurrentState& current, auto& batch) {

@@ -260,14 +260,14 @@ bool pixelsAreRendered(Context& ctx, GLenum feedbackToken) {
     return false;
 }
 
-void recordBatchForRenderMode(Context& ctx, GLenum mode) {
+void recordBatchForRenderMode(Context& ctx, GLenum mode, geometry::PrimitivePiece& piece) {
     const auto type = static_cast<geometry::PrimitiveType>(mode);
     if (ctx.renderMode.mode == GL_SELECT) {
         SelectionRecorder recorder(ctx.renderMode.selection);
-        geometry::recordBatch(type, ctx.batch, ctx.pipeline, ctx.scratch, recorder);
+        geometry::recordBatch(type, ctx.batch, ctx.pipeline, ctx.scratch, recorder, piece);
     } else {
         FeedbackRecorder recorder(ctx.renderMode.feedback);
-        geometry::recordBatch(type, ctx.batch, ctx.pipeline, ctx.scratch, recorder);
+        geometry::recordBatch(type, ctx.batch, ctx.pipeline, ctx.scratch, recorder, piece);
     }
 }
 

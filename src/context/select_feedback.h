@@ -4,6 +4,8 @@
 // The geometry stage hands each draw's primitives, clipped and in window coordinates, to a recorder
 // made here (geometry::recordBatch); pixel rectangles and raster positions report here directly.
 
+#include "geometry/pipeline.h"
+
 #include <GL/gl.h>
 
 #include <vector>
@@ -64,7 +66,8 @@ void recordRasterPosHit(Context& ctx);
 // position, when valid; in GL_SELECT nothing. Returns true in GL_RENDER, where they draw.
 bool pixelsAreRendered(Context& ctx, GLenum feedbackToken);
 
-// ctx.batch's primitives as `mode` into the selection hits or the feedback buffer (validated state).
-void recordBatchForRenderMode(Context& ctx, GLenum mode);
+// ctx.batch's primitives, `piece` of a `mode` primitive, into the selection hits or the feedback
+// buffer (validated state); leaves in `piece` where the next piece starts, as drawBatchPiece does.
+void recordBatchForRenderMode(Context& ctx, GLenum mode, geometry::PrimitivePiece& piece);
 
 } // namespace swgl::context

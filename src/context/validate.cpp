@@ -255,20 +255,29 @@ raster::TriangleQueue& queueForDrawSurface(Context& ctx) {
     return ctx.scratch.triangles;
 }
 
-void flushBatch(Context& ctx, GLenum mode) {
+void drawBatchPiece(Context& ctx, GLenum mode, geometry::PrimitivePiece& piece) {
+    if (ctx.batch.size() == 0) return;
     // GL_SELECT and GL_FEEDBACK: the primitives go to the hits or the buffer, never to a pixel.
-    if (ctx.batch.size() > 0 && ctx.renderMode.mode != GL_RENDER) {
+    if (ctx.renderMode.mode != GL_RENDER) {
         validate(ctx);
-        recordBatchForRenderMode(ctx, mode);
-    } else if (ctx.batch.size() > 0 && ctx.drawSurface) {
-        validate(ctx);
-        drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
-            // After the pass has set up its buffers (which finishes what was pending).
-            queueForDrawSurface(ctx);
-            geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline,
-                                ctx.scratch);
-        });
+        return recordBatchForRenderMode(ctx, mode, piece);
     }
+    if (!ctx.drawSurface) return;
+    validate(ctx);
+    const geometry::PrimitivePiece start = piece;
+    drawIntoColorBuffers(ctx, ctx.pipeline.raster, [&] {
+        // After the pass has set up its buffers (which finishes what was pending). Every buffer's pass
+        // starts from the same stipple position.
+        queueForDrawSurface(ctx);
+        piece = start;
+        geometry::drawBatch(static_cast<geometry::PrimitiveType>(mode), ctx.batch, ctx.pipeline, ctx.scratch,
+                            piece);
+    });
+}
+
+void flushBatch(Context& ctx, GLenum mode) {
+    geometry::PrimitivePiece whole;
+    drawBatchPiece(ctx, mode, whole);
     ctx.batch.clear();
 }
 

@@ -280,10 +280,11 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
 class PrimitiveSink {
   public:
     PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed,
-                  PrimitiveRecorder* recorder)
+                  const PrimitivePiece& piece, PrimitiveRecorder* recorder)
         : batch_(scratch.transformed), state_(state), type_(type),
-          sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles),
-          recorder_(recorder) {
+          sharedCorners_(indexed || type != PrimitiveType::Triangles), stippleCounter_(piece.stippleCounter),
+          outlineTriangles_(piece.outlineTriangles), assembledTriangles_(piece.assembledTriangles),
+          triangles_(scratch.triangles), recorder_(recorder) {
         if (recorder_) return;
         const bool perPixelLighting = state.raster.shading.lighting != nullptr;
         triangles_.setTarget(state.raster, state.framebuffer,
@@ -292,19 +293,31 @@ class PrimitiveSink {
         triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
     }
 
+    // Where the next piece of the primitive starts its stipple and outline count.
+    void handOn(PrimitivePiece& piece) const {
+        piece.stippleCounter = stippleCounter_;
+        piece.outlineTriangles = outlineTriangles_;
+        piece.assembledTriangles = assembledTriangles_;
+    }
+
+    // A point or line end inside the view volume is drawn from the window position the vertex stage
+    // computed once (the same toWindowInto of the same vertex), not converted again for every line.
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        emitPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
+        emitPoint(batch_.windowVertices[index]);
     }
 
     void line(const AssembledLine& line) {
         uint32_t codeA = batch_.clipCodes[line.end[0]], codeB = batch_.clipCodes[line.end[1]];
         if (codeA & codeB) return;
-        ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
         // gallium restarts the stipple at every line of GL_LINES, and only at glBegin for strips and
         // loops (a loop's closing segment continues the pattern).
         if (type_ == PrimitiveType::Lines) stippleCounter_ = 0;
-        if ((codeA | codeB) && !clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
+        const std::vector<raster::RasterVertex>& window = batch_.windowVertices;
+        if ((codeA | codeB) == 0)
+            return drawWindowLine(window[line.end[0]], window[line.end[1]], provokingVertex(line.provoking));
+        ClipVertex a = batch_.vertices[line.end[0]], b = batch_.vertices[line.end[1]];
+        if (!clipLine(a, b, state_.clipPlanes, state_.clipVaryingCount)) return;
         drawWindowLine(toWindow(a, state_.viewport, state_.clipVaryingCount),
                        toWindow(b, state_.viewport, state_.clipVaryingCount),
                        provokingVertex(line.provoking));
@@ -614,31 +627,38 @@ template <class Sink> class IndexedSink {
 namespace {
 
 void processBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
-                  DrawScratch& scratch, PrimitiveRecorder* recorder) {
+                  DrawScratch& scratch, PrimitivePiece& piece, PrimitiveRecorder* recorder) {
     transformBatch(batch, state, scratch);
-    PrimitiveSink sink(scratch, state, type, !batch.indices.empty(), recorder);
+    PrimitiveSink sink(scratch, state, type, !batch.indices.empty(), piece, recorder);
     if (batch.indices.empty()) {
-        assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), sink);
+        assemblePrimitives(type, batch.size(), batch.edgeFlag.data(), piece, sink);
     } else {
         std::vector<uint8_t>& edgeFlags = scratch.elementEdgeFlags;
         edgeFlags.resize(batch.indices.size());
         for (size_t i = 0; i < batch.indices.size(); ++i)
             edgeFlags[i] = batch.edgeFlag[batch.indices[i]];
         IndexedSink<PrimitiveSink> indexed(sink, batch.indices);
-        assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), indexed);
+        assemblePrimitives(type, batch.elementCount(), edgeFlags.data(), piece, indexed);
     }
+    sink.handOn(piece);
 }
 
 } // namespace
 
 void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
                DrawScratch& scratch) {
-    processBatch(type, batch, state, scratch, nullptr);
+    PrimitivePiece whole;
+    processBatch(type, batch, state, scratch, whole, nullptr);
+}
+
+void drawBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state, DrawScratch& scratch,
+               PrimitivePiece& piece) {
+    processBatch(type, batch, state, scratch, piece, nullptr);
 }
 
 void recordBatch(PrimitiveType type, const VertexBatch& batch, const PipelineState& state,
-                 DrawScratch& scratch, PrimitiveRecorder& recorder) {
-    processBatch(type, batch, state, scratch, &recorder);
+                 DrawScratch& scratch, PrimitiveRecorder& recorder, PrimitivePiece& piece) {
+    processBatch(type, batch, state, scratch, piece, &recorder);
 }
 
 } // namespace swgl::geometry

@@ -137,3 +137,9 @@ if(SWGL_GLU_LIBRARY)
   add_dependencies(pick_test swgl_libOpenGL)
   gtest_discover_tests(pick_test PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SWGL_LIB_DIR}")
 endif()
+
+# A glBegin/glEnd longer than a block, drawn a block at a time, against one batch of the same vertices,
+# and the peak memory of a 5M-point glBegin/glEnd.
+add_executable(streamed_begin_end_test streamed_begin_end_test.cpp)
+target_link_libraries(streamed_begin_end_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(streamed_begin_end_test PROPERTIES LABELS api)
