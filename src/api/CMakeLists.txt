@@ -18,6 +18,7 @@ set(SWGL_API_SUPPORT_SOURCES
 
 # Hand-written entry points, one file per GL area.
 set(SWGL_API_ENTRY_POINT_SOURCES
+  accum_api.cpp
   array_api.cpp
   attrib_api.cpp
   buffer_api.cpp

@@ -1,5 +1,6 @@
 // Per-fragment and polygon state setters and glClear (GL 1.5 sections 2.12, 3.3-3.5, 4.1-4.2).
 
+#include "context/accum_buffer.h"
 #include "context/draw_buffers.h"
 #include "context/submit.h"
 #include "raster/fixed_point.h"
@@ -15,13 +16,20 @@ using namespace swgl::context;
 
 namespace {
 
-bool isCompareFunc(GLenum func) { return func >= GL_NEVER && func <= GL_ALWAYS; }
-bool isFace(GLenum face) { return face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK; }
-bool isPolygonMode(GLenum mode) { return mode == GL_POINT || mode == GL_LINE || mode == GL_FILL; }
+bool isCompareFunc(GLenum func) {
+    return func >= GL_NEVER && func <= GL_ALWAYS;
+}
+bool isFace(GLenum face) {
+    return face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK;
+}
+bool isPolygonMode(GLenum mode) {
+    return mode == GL_POINT || mode == GL_LINE || mode == GL_FILL;
+}
 
 // Clear values given as floats are clamped to [0, 1] (GL 1.5 section 4.2.3); NaN becomes 0.
-float clamp01(double value) { return std::isnan(value) ? 0.0f : static_cast<float>(std::clamp(value, 0.0, 1.0)); }
-
+float clamp01(double value) {
+    return std::isnan(value) ? 0.0f : static_cast<float>(std::clamp(value, 0.0, 1.0));
+}
 
 // Whether a colour clear sets every pixel of a colour buffer (no scissor cut, no channel masked).
 bool clearReplacesAll(const raster::RasterState& state, const raster::FramebufferView& view) {
@@ -59,6 +67,7 @@ void clearBuffers(Context& ctx, GLbitfield mask) {
     const raster::FramebufferView& view = ctx.pipeline.framebuffer;
     const raster::RasterState& state = ctx.pipeline.raster;
     if (mask & GL_COLOR_BUFFER_BIT) clearColorBuffers(ctx);
+    if (mask & GL_ACCUM_BUFFER_BIT) clearAccumBuffer(ctx);
     raster::ClearRequest request;
     request.depth = (mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask;
     request.depth24 = static_cast<uint32_t>(std::lround(ctx.depth.clearValue * 0xFFFFFF));
@@ -194,7 +203,8 @@ void glShadeModel(GLenum mode) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         // GL_PHONG_WIN (GL_WIN_phong_shading) lights every fragment from the interpolated normal.
-        if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN) return setError(ctx, GL_INVALID_ENUM);
+        if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN)
+            return setError(ctx, GL_INVALID_ENUM);
         ctx.lighting.shadeModel = mode;
         ctx.dirty |= kDirtyRaster | kDirtyLighting;
     });
@@ -252,22 +262,37 @@ void glGetClipPlane(GLenum plane, GLdouble* equation) {
         if (index >= static_cast<unsigned>(kMaxClipPlanes)) return setError(ctx, GL_INVALID_ENUM);
         if (!equation) return;
         const Vec4& eyePlane = ctx.transform.eyeClipPlanes[index];
-        for (int i = 0; i < 4; ++i) equation[i] = eyePlane[i];
+        for (int i = 0; i < 4; ++i)
+            equation[i] = eyePlane[i];
     });
 }
 
 void glHint(GLenum target, GLenum mode) {
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
-        if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return setError(ctx, GL_INVALID_ENUM);
+        if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE)
+            return setError(ctx, GL_INVALID_ENUM);
         switch (target) {
-        case GL_PERSPECTIVE_CORRECTION_HINT: ctx.hints.perspectiveCorrection = mode; break;
-        case GL_POINT_SMOOTH_HINT: ctx.hints.pointSmooth = mode; break;
-        case GL_LINE_SMOOTH_HINT: ctx.hints.lineSmooth = mode; break;
-        case GL_POLYGON_SMOOTH_HINT: ctx.hints.polygonSmooth = mode; break;
-        case GL_FOG_HINT: ctx.hints.fog = mode; break;
-        case GL_PHONG_HINT_WIN: ctx.hints.phong = mode; break;
-        default: return setError(ctx, GL_INVALID_ENUM);
+        case GL_PERSPECTIVE_CORRECTION_HINT:
+            ctx.hints.perspectiveCorrection = mode;
+            break;
+        case GL_POINT_SMOOTH_HINT:
+            ctx.hints.pointSmooth = mode;
+            break;
+        case GL_LINE_SMOOTH_HINT:
+            ctx.hints.lineSmooth = mode;
+            break;
+        case GL_POLYGON_SMOOTH_HINT:
+            ctx.hints.polygonSmooth = mode;
+            break;
+        case GL_FOG_HINT:
+            ctx.hints.fog = mode;
+            break;
+        case GL_PHONG_HINT_WIN:
+            ctx.hints.phong = mode;
+            break;
+        default:
+            return setError(ctx, GL_INVALID_ENUM);
         }
         // Three hints choose accuracy modes (validate.cpp).
         ctx.dirty |= kDirtyRaster | kDirtyLighting | kDirtyFog;

@@ -1,4 +1,5 @@
 add_library(swgl_context STATIC
+  accum_buffer.cpp
   array_fetch.cpp
   attrib_stack.cpp
   buffer_objects.cpp

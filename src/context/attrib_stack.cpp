@@ -117,8 +117,7 @@ void restoreTextures(Context& c, const ServerAttribs& s) {
     }
 }
 
-// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT) are accepted
-// and restore nothing.
+// What each attribute bit restores.
 struct GroupRestore {
     GLbitfield bit;
     void (*restore)(Context&, const ServerAttribs&);
@@ -146,6 +145,7 @@ const GroupRestore kGroupRestores[] = {
     {GL_LIST_BIT, [](Context& c, const ServerAttribs& s) { c.lists.listBase = s.listBase; }},
     {GL_TEXTURE_BIT, restoreTextures},
     {GL_SCISSOR_BIT, [](Context& c, const ServerAttribs& s) { c.scissor = s.scissor; }},
+    {GL_ACCUM_BUFFER_BIT, [](Context& c, const ServerAttribs& s) { c.accum = s.accum; }},
     // The map enables, GL_AUTO_NORMAL and the grids; not the maps (table 6.28).
     {GL_EVAL_BIT, [](Context& c, const ServerAttribs& s) { c.eval = s.eval; }},
     // Last, so that it wins over nothing: every group above saved the same flag values.

@@ -45,6 +45,14 @@ class Framebuffer {
     int height() const { return height_; }
     int depthBits() const { return depthBits_; }
     int stencilBits() const { return stencilBits_; }
+    // The accumulation buffer (GL 1.5 section 4.2.4), when the surface was asked for one: Mesa 22 gives
+    // 16 bits a channel whatever accumulation size was asked for (OSMesa accumBits 1, 8, 16, 32, 64 all
+    // report GL_ACCUM_RED_BITS 16, measured), signed normalized, four channels a pixel, rows bottom-up.
+    // Nothing queued draws into it: only glAccum and glClear, which run on the caller's thread.
+    static constexpr int kAccumBits = 16;
+    int accumBits() const { return accum_.empty() ? 0 : kAccumBits; }
+    void addAccumBuffer() { accum_.assign(static_cast<size_t>(width_) * height_ * 4, 0); }
+    int16_t* accum() { return accum_.empty() ? nullptr : accum_.data(); }
     // Alpha bits the surface keeps: 0 for RGB formats, whose alpha reads back as 1.0 (Mesa 22 reports
     // GL_ALPHA_BITS 0 for OSMESA_RGB and glReadPixels gives alpha 255 there, measured).
     int alphaBits() const { return alphaBits_; }
@@ -114,6 +122,7 @@ class Framebuffer {
     std::vector<uint8_t> front_;                       // empty unless the front is separate
     std::vector<uint32_t> depth_;
     std::vector<uint8_t> stencil_;
+    std::vector<int16_t> accum_; // empty without an accumulation buffer
 };
 
 } // namespace swgl::context

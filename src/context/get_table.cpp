@@ -194,6 +194,11 @@ const GetRow kRows[] = {
          for (int i = 0; i < 4; ++i)
              v[i] = c.colorBuffer.clearColor[i];
      }},
+    {GL_ACCUM_CLEAR_VALUE, kN, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.accum.clearValue[i];
+     }},
     {GL_STENCIL_WRITEMASK, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.writeMask; }},
     {GL_STENCIL_CLEAR_VALUE, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.clearValue; }},
     {GL_STENCIL_FUNC, kE, 1, [](Context& c, double* v) { v[0] = c.stencil.func; }},
@@ -301,10 +306,10 @@ const GetRow kRows[] = {
     {GL_DEPTH_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::depthBits); }},
     {GL_STENCIL_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::stencilBits); }},
     {GL_INDEX_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_RED_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_GREEN_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_BLUE_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_ALPHA_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
+    {GL_ACCUM_RED_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_GREEN_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_BLUE_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_ALPHA_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
     // --- attribute stacks (table 6.33; helper "attrib", attrib_stack.h) ---
     {GL_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.depth(); }},
     {GL_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.clientDepth(); }},

@@ -80,6 +80,12 @@ struct StencilState {
     GLenum fail = GL_KEEP, depthFail = GL_KEEP, depthPass = GL_KEEP;
 };
 
+// glClearAccum's value (table 6.21), glPushAttrib's GL_ACCUM_BUFFER_BIT; clamped to [-1, 1] when set,
+// as Mesa 22 reports it (measured: glClearAccum(2, -3, ...) reads back 1, -1).
+struct AccumState {
+    Vec4 clearValue{0, 0, 0, 0};
+};
+
 struct ScissorState {
     bool test = false;
     int x = 0, y = 0, width = 0, height = 0;
@@ -231,6 +237,7 @@ struct AttribGroups {
     ColorBufferState colorBuffer;
     StencilState stencil;
     ScissorState scissor;
+    AccumState accum;
     PolygonState polygon;
     PolygonStippleState polygonStipple;
     LightingState lighting;

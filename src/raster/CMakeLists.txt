@@ -1,4 +1,5 @@
 add_library(swgl_raster STATIC
+  accum.cpp
   blend.cpp
   clear.cpp
   fragment_ops.cpp

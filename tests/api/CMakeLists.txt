@@ -106,3 +106,8 @@ gtest_discover_tests(polygon_stipple_test)
 add_executable(secondary_color_test secondary_color_test.cpp)
 target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(secondary_color_test)
+
+# The accumulation buffer (GL 1.5 section 4.2.4) against Mesa 22's measured values.
+add_executable(accum_api_test accum_test.cpp)
+target_link_libraries(accum_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(accum_api_test)

@@ -18,9 +18,9 @@ class GlContextTest : public ::testing::Test {
     void SetUp() override { makeContext(OSMESA_RGBA, 24, 8); }
     void TearDown() override { releaseContext(); }
 
-    void makeContext(GLenum format, int depthBits, int stencilBits) {
+    void makeContext(GLenum format, int depthBits, int stencilBits, int accumBits = 0) {
         releaseContext();
-        context_ = OSMesaCreateContextExt(format, depthBits, stencilBits, 0, nullptr);
+        context_ = OSMesaCreateContextExt(format, depthBits, stencilBits, accumBits, nullptr);
         ASSERT_NE(context_, nullptr);
         ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kWidth, kHeight));
         ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));

@@ -38,7 +38,8 @@ set(CONFORMANCE_SCENE_SOURCES
   scenes_offset.cpp
   scenes_pixels.cpp
   scenes_evaluators.cpp
-  scenes_secondary.cpp)
+  scenes_secondary.cpp
+  scenes_accum.cpp)
 add_executable(conformance_runner runner_main.cpp catalogue.cpp ${CONFORMANCE_SCENE_SOURCES})
 target_link_libraries(conformance_runner PRIVATE conformance_images ${SWGL_MESA_OSMESA})
 

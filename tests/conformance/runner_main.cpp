@@ -95,7 +95,7 @@ bool rendererMatches(const std::string& expected) {
 // Runs in a child process: a fresh context per scene, so no state leaks from one scene to the next.
 int renderScene(const Scene& scene, const Options& options) {
     const Canvas canvas;
-    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, scene.accumBits, nullptr);
     if (!context) {
         std::fprintf(stderr, "%s: OSMesaCreateContextExt failed\n", scene.name.data());
         return 2;

@@ -16,6 +16,9 @@ struct Canvas {
 struct Scene {
     std::string_view name; // file stem of the image and suffix of the CTest test name
     void (*draw)(const Canvas& canvas);
+    // OSMesaCreateContextExt's accumBits for the scene's context: 0 (no accumulation buffer) but for
+    // the scenes that use one, so every other scene keeps the context it was measured with.
+    int accumBits = 0;
 };
 
 // One list per feature group, each defined in its own scenes_<group>.cpp file.
@@ -38,5 +41,6 @@ std::span<const Scene> pixelScenes();
 std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
 std::span<const Scene> evaluatorScenes();
 std::span<const Scene> secondaryScenes(); // GL 1.4 secondary colour and fog coordinate
+std::span<const Scene> accumScenes();     // the accumulation buffer (glAccum, glClearAccum)
 
 } // namespace conformance

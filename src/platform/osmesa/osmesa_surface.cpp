@@ -60,8 +60,11 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
     if (!isSupportedFormat(format, type)) return false;
     // A buffer of another size gets a fresh (cleared) framebuffer; the same size keeps its contents.
     context::bindDrawSurface(gl, nullptr); // finishes drawing into the framebuffer it may replace
-    if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight)
+    if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight) {
         framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
+        // Any accumBits above 0 gives Mesa 22's one accumulation format, 16 bits a channel (measured).
+        if (accumBits > 0) framebuffer->addAccumBuffer();
+    }
     const bool hasAlpha = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
     framebuffer->setAlphaBits(hasAlpha ? 8 : 0);
     framebuffer->setBackIsFront(true); // Mesa's OSMesa takes GL_BACK for its one buffer (measured)
