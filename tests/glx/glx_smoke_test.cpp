@@ -241,6 +241,69 @@ TEST_F(GlxSmoke, PbufferRendersOffscreen) {
     XFree(configs);
 }
 
+// As Mesa's llvmpipe offers them on Xvfb (glxinfo): configs with an accumulation buffer have 16 bits a
+// channel and GLX_SLOW_CONFIG, so only a request for one gets one; a pbuffer of such a config draws
+// through glAccum. Passes on Mesa's libGL too (run without LD_LIBRARY_PATH).
+TEST_F(GlxSmoke, AccumConfigsAreSlowSixteenBitsAndAccumulate) {
+    const int plain[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_DEPTH_SIZE, 24, None};
+    const int accum[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_ACCUM_RED_SIZE, 1, None};
+    int plainCount = 0, accumCount = 0, value = -1;
+    GLXFBConfig* plainConfigs = glXChooseFBConfig(display, DefaultScreen(display), plain, &plainCount);
+    GLXFBConfig* accumConfigs = glXChooseFBConfig(display, DefaultScreen(display), accum, &accumCount);
+    ASSERT_GT(plainCount, 0);
+    ASSERT_GT(accumCount, 0);
+    glXGetFBConfigAttrib(display, plainConfigs[0], GLX_ACCUM_RED_SIZE, &value);
+    EXPECT_EQ(value, 0);
+    for (int attribute :
+         {GLX_ACCUM_RED_SIZE, GLX_ACCUM_GREEN_SIZE, GLX_ACCUM_BLUE_SIZE, GLX_ACCUM_ALPHA_SIZE}) {
+        glXGetFBConfigAttrib(display, accumConfigs[0], attribute, &value);
+        EXPECT_EQ(value, 16);
+    }
+    glXGetFBConfigAttrib(display, accumConfigs[0], GLX_CONFIG_CAVEAT, &value);
+    EXPECT_EQ(value, GLX_SLOW_CONFIG);
+    const int pbufferAttributes[] = {GLX_PBUFFER_WIDTH, 8, GLX_PBUFFER_HEIGHT, 8, None};
+    GLXPbuffer pbuffer = glXCreatePbuffer(display, accumConfigs[0], pbufferAttributes);
+    GLXContext context = glXCreateNewContext(display, accumConfigs[0], GLX_RGBA_TYPE, nullptr, True);
+    ASSERT_TRUE(glXMakeContextCurrent(display, pbuffer, pbuffer, context));
+    GLint accumBits = -1;
+    glGetIntegerv(GL_ACCUM_RED_BITS, &accumBits);
+    EXPECT_EQ(accumBits, 16);
+    glClearColor(0.6f, 0.2f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_LOAD, 1.0f);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_RETURN, 1.0f);
+    unsigned char pixel[4] = {};
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(pixel[0], 153); // the colour loaded, the buffer cleared to black, the colour returned
+    EXPECT_EQ(pixel[1], 51);
+    EXPECT_EQ(pixel[2], 255);
+    glXMakeContextCurrent(display, None, None, nullptr);
+    glXDestroyContext(display, context);
+    glXDestroyPbuffer(display, pbuffer);
+    XFree(plainConfigs);
+    XFree(accumConfigs);
+}
+
+// glXChooseVisual with GLX_ACCUM_RED_SIZE gives a visual whose config has the accumulation buffer.
+TEST_F(GlxSmoke, ChooseVisualAsksForAnAccumulationBuffer) {
+    int attributes[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 16, GLX_ACCUM_RED_SIZE, 8, None};
+    XVisualInfo* visual = glXChooseVisual(display, DefaultScreen(display), attributes);
+    ASSERT_NE(visual, nullptr);
+    int value = -1;
+    EXPECT_EQ(glXGetConfig(display, visual, GLX_ACCUM_RED_SIZE, &value), 0);
+    EXPECT_EQ(value, 16);
+    int plainAttributes[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 16, None};
+    XVisualInfo* plainVisual = glXChooseVisual(display, DefaultScreen(display), plainAttributes);
+    ASSERT_NE(plainVisual, nullptr);
+    EXPECT_EQ(glXGetConfig(display, plainVisual, GLX_ACCUM_RED_SIZE, &value), 0);
+    EXPECT_EQ(value, 0);
+    XFree(visual);
+    XFree(plainVisual);
+}
+
 TEST_F(GlxSmoke, CreateContextAttribsGivesOnlyCompatibilityUpTo15) {
     GLXFBConfig config = chooseConfig(true);
     using CreateContextAttribs = GLXContext (*)(Display*, GLXFBConfig, GLXContext, Bool, const int*);

@@ -31,6 +31,7 @@ void DrawableRecord::reallocate(int width, int height) {
     framebuffer_ =
         std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
     framebuffer_->setAlphaBits(config->alphaBits);
+    if (config->accumBits > 0) framebuffer_->addAccumBuffer();
     framebuffer_->setDoubleBuffered(config->doubleBuffer);
     framebuffer_->setSeparateFront(separateFront_);
     for (context::Context* gl : boundContexts_) {

@@ -17,6 +17,12 @@ constexpr int kDrawableTypes = GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT
 // How glXChooseFBConfig compares a requested value with a config's (GLX 1.4 table 3.4).
 enum class Match { Minimum, Exact, Mask, Ignore };
 
+// Mesa's llvmpipe marks every config with an accumulation buffer GLX_SLOW_CONFIG (glxinfo on Xvfb),
+// so that, caveats sorting first (GLX 1.4 table 3.5), a request without one never gets one.
+int configCaveat(const Config& config) {
+    return config.accumBits > 0 ? GLX_SLOW_CONFIG : GLX_NONE;
+}
+
 struct AttributeRule {
     int attribute;
     int (*value)(const Config&);
@@ -38,16 +44,16 @@ const AttributeRule kAttributes[] = {
     {GLX_ALPHA_SIZE, [](const Config& c) { return c.alphaBits; }, Match::Minimum, 0},
     {GLX_DEPTH_SIZE, [](const Config& c) { return c.depthBits; }, Match::Minimum, 0},
     {GLX_STENCIL_SIZE, [](const Config& c) { return c.stencilBits; }, Match::Minimum, 0},
-    {GLX_ACCUM_RED_SIZE, [](const Config&) { return 0; }, Match::Minimum, 0},
-    {GLX_ACCUM_GREEN_SIZE, [](const Config&) { return 0; }, Match::Minimum, 0},
-    {GLX_ACCUM_BLUE_SIZE, [](const Config&) { return 0; }, Match::Minimum, 0},
-    {GLX_ACCUM_ALPHA_SIZE, [](const Config&) { return 0; }, Match::Minimum, 0},
+    {GLX_ACCUM_RED_SIZE, [](const Config& c) { return c.accumBits; }, Match::Minimum, 0},
+    {GLX_ACCUM_GREEN_SIZE, [](const Config& c) { return c.accumBits; }, Match::Minimum, 0},
+    {GLX_ACCUM_BLUE_SIZE, [](const Config& c) { return c.accumBits; }, Match::Minimum, 0},
+    {GLX_ACCUM_ALPHA_SIZE, [](const Config& c) { return c.accumBits; }, Match::Minimum, 0},
     {GLX_RENDER_TYPE, [](const Config&) { return static_cast<int>(GLX_RGBA_BIT); }, Match::Mask,
      GLX_RGBA_BIT},
     {GLX_DRAWABLE_TYPE, [](const Config&) { return kDrawableTypes; }, Match::Mask, GLX_WINDOW_BIT},
     {GLX_X_RENDERABLE, [](const Config&) { return 1; }, Match::Exact, kDontCare},
     {GLX_X_VISUAL_TYPE, [](const Config&) { return GLX_TRUE_COLOR; }, Match::Exact, kDontCare},
-    {GLX_CONFIG_CAVEAT, [](const Config&) { return GLX_NONE; }, Match::Exact, kDontCare},
+    {GLX_CONFIG_CAVEAT, [](const Config& c) { return configCaveat(c); }, Match::Exact, kDontCare},
     {GLX_TRANSPARENT_TYPE, [](const Config&) { return GLX_NONE; }, Match::Exact, GLX_NONE},
     {GLX_TRANSPARENT_INDEX_VALUE, [](const Config&) { return 0; }, Match::Exact, kDontCare},
     {GLX_TRANSPARENT_RED_VALUE, [](const Config&) { return 0; }, Match::Exact, kDontCare},
@@ -124,9 +130,11 @@ int requestedColorBits(const Config& config, const Request& request) {
     return bits;
 }
 
-// GLX 1.4 table 3.5: more requested colour bits, smaller buffer, single before double buffered, more
-// depth bits, fewer stencil bits; the config id last so that the order is total.
+// GLX 1.4 table 3.5: no caveat before GLX_SLOW_CONFIG, more requested colour bits, smaller buffer,
+// single before double buffered, more depth bits, fewer stencil bits, more accumulation bits; the
+// config id last so that the order is total.
 bool sortsBefore(const Config& a, const Config& b, const Request& request, bool preferNoDepth) {
+    if (configCaveat(a) != configCaveat(b)) return configCaveat(a) == GLX_NONE;
     const int colorA = requestedColorBits(a, request), colorB = requestedColorBits(b, request);
     if (colorA != colorB) return colorA > colorB;
     const int bufferA = a.redBits + a.greenBits + a.blueBits + a.alphaBits;
@@ -136,6 +144,7 @@ bool sortsBefore(const Config& a, const Config& b, const Request& request, bool 
     if (a.depthBits != b.depthBits)
         return preferNoDepth ? a.depthBits < b.depthBits : a.depthBits > b.depthBits;
     if (a.stencilBits != b.stencilBits) return a.stencilBits < b.stencilBits;
+    if (a.accumBits != b.accumBits) return a.accumBits > b.accumBits;
     return a.id < b.id;
 }
 
@@ -167,13 +176,20 @@ constexpr Variant kVariants[] = {
     {true, 8, 0, 0},  {false, 8, 0, 0},  {true, 0, 0, 0},  {false, 0, 0, 0},
 };
 
-void addConfigsOfDepth(ConfigList& configs, std::span<const XVisualInfo> visuals, int screen, int depth) {
+// Mesa 22 keeps every accumulation buffer at 16 bits a channel (llvmpipe's configs on Xvfb report
+// 16/16/16/16 and nothing else).
+constexpr int kAccumBits = 16;
+
+// The variants with `accumBits` for the screen's visuals of `depth`; `firstVisual` is how many of
+// those visuals earlier calls gave out, so the accumulation configs get visuals of their own.
+void addConfigsOfDepth(ConfigList& configs, std::span<const XVisualInfo> visuals, int screen, int depth,
+                       int accumBits, size_t firstVisual) {
     std::vector<const XVisualInfo*> candidates;
     for (const XVisualInfo& info : visuals)
         if (isUsableVisual(info) && info.depth == depth) candidates.push_back(&info);
     if (candidates.empty()) return;
     for (size_t i = 0; i < std::size(kVariants); ++i) {
-        const XVisualInfo& info = *candidates[i % candidates.size()];
+        const XVisualInfo& info = *candidates[(firstVisual + i) % candidates.size()];
         auto config = std::make_unique<Config>();
         config->id = screen * 0x100 + static_cast<int>(configs.size()) + 1;
         config->screen = screen;
@@ -184,6 +200,7 @@ void addConfigsOfDepth(ConfigList& configs, std::span<const XVisualInfo> visuals
         config->alphaBits = kVariants[i].alphaBits;
         config->depthBits = kVariants[i].depthBits;
         config->stencilBits = kVariants[i].stencilBits;
+        config->accumBits = accumBits;
         configs.push_back(std::move(config));
     }
 }
@@ -202,8 +219,12 @@ ConfigList buildScreenConfigs(Display* display, int screen) {
     const VisualID defaultVisual = XVisualIDFromVisual(DefaultVisual(display, screen));
     std::stable_partition(ordered.begin(), ordered.end(),
                           [&](const XVisualInfo& info) { return info.visualid == defaultVisual; });
-    addConfigsOfDepth(configs, ordered, screen, 24);
-    addConfigsOfDepth(configs, ordered, screen, 32);
+    // The configs without an accumulation buffer keep the ids and visuals they had before there were
+    // any with one.
+    addConfigsOfDepth(configs, ordered, screen, 24, 0, 0);
+    addConfigsOfDepth(configs, ordered, screen, 32, 0, 0);
+    addConfigsOfDepth(configs, ordered, screen, 24, kAccumBits, std::size(kVariants));
+    addConfigsOfDepth(configs, ordered, screen, 32, kAccumBits, std::size(kVariants));
     XFree(visuals);
     return configs;
 }

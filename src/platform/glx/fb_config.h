@@ -17,6 +17,7 @@ struct __GLXFBConfigRec {
     int visualDepth = 24;
     int redBits = 8, greenBits = 8, blueBits = 8, alphaBits = 8;
     int depthBits = 24, stencilBits = 8;
+    int accumBits = 0; // each of GLX_ACCUM_{RED,GREEN,BLUE,ALPHA}_SIZE: 0 or 16
     bool doubleBuffer = true;
 };
 
@@ -26,8 +27,9 @@ using Config = __GLXFBConfigRec;
 using ConfigList = std::vector<std::unique_ptr<Config>>;
 
 // The configs of one screen: for every TrueColor 24/32-bit visual format, single/double buffered x
-// alpha 8/0 x depth-stencil 24/8 or none. Identical visuals are handed out one per config, so that a
-// visual names its config (as a server with GLX does); where there are too few, configs share one.
+// alpha 8/0 x depth-stencil 24/8 or none, then each of those again with a 16-bit accumulation buffer
+// (GLX_SLOW_CONFIG, as Mesa's llvmpipe offers them). Identical visuals are handed out one per config, so that
+// a visual names its config (as a server with GLX does); where there are too few, configs share one.
 ConfigList buildScreenConfigs(Display* display, int screen);
 
 // glXGetFBConfigAttrib's work: false for an attribute configs do not have (GLX_BAD_ATTRIBUTE).
