@@ -34,6 +34,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   pixel_api.cpp
   pixel_map_api.cpp
   pixel_rect_api.cpp
+  point_parameter_api.cpp
   polygon_stipple_api.cpp
   query_api.cpp
   raster_pos_api.cpp

@@ -12,12 +12,12 @@ namespace {
 constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
-// Only what is built: buffer objects, glWindowPos, vertex arrays, secondary colours and fog
-// coordinates under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector
+// Only what is built: buffer objects, point parameters, glWindowPos, vertex arrays, secondary colours
+// and fog coordinates under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector
 // specular option. Ends with a space like Mesa's: some programs print it and rely on the separator.
-constexpr const char* kExtensions = "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_fog_coord "
-                                    "GL_EXT_secondary_color GL_EXT_vertex_array GL_WIN_phong_shading "
-                                    "GL_SWGL_reflection_specular ";
+constexpr const char* kExtensions = "GL_ARB_point_parameters GL_ARB_vertex_buffer_object GL_ARB_window_pos "
+                                    "GL_EXT_fog_coord GL_EXT_point_parameters GL_EXT_secondary_color "
+                                    "GL_EXT_vertex_array GL_WIN_phong_shading GL_SWGL_reflection_specular ";
 
 void flushToPlatform(Context& ctx) {
     finishQueuedDrawing(ctx);
@@ -46,11 +46,21 @@ const GLubyte* glGetString(GLenum name) {
             if (rejectInsideBeginEnd(ctx)) return nullptr;
             const char* text = nullptr;
             switch (name) {
-            case GL_VENDOR: text = kVendor; break;
-            case GL_RENDERER: text = kRenderer; break;
-            case GL_VERSION: text = kVersion; break;
-            case GL_EXTENSIONS: text = kExtensions; break;
-            default: setError(ctx, GL_INVALID_ENUM); return nullptr;
+            case GL_VENDOR:
+                text = kVendor;
+                break;
+            case GL_RENDERER:
+                text = kRenderer;
+                break;
+            case GL_VERSION:
+                text = kVersion;
+                break;
+            case GL_EXTENSIONS:
+                text = kExtensions;
+                break;
+            default:
+                setError(ctx, GL_INVALID_ENUM);
+                return nullptr;
             }
             return reinterpret_cast<const GLubyte*>(text);
         },

@@ -13,6 +13,7 @@ add_library(swgl_context STATIC
   evaluate.cpp
   evaluators.cpp
   framebuffer.cpp
+  point_parameters.cpp
   get_table.cpp
   texture_objects.cpp
   texture_unpack.cpp

@@ -2,6 +2,7 @@
 
 #include "context/capabilities.h"
 #include "context/context.h"
+#include "context/point_parameters.h"
 #include "context/texture_binding.h"
 
 #include <GL/glext.h>
@@ -95,6 +96,7 @@ void restoreEnables(Context& ctx, const bool* enables) {
 void restorePoint(PointLineState& to, const PointLineState& from) {
     to.pointSize = from.pointSize;
     to.pointSmooth = from.pointSmooth;
+    copyPointParameters(to, from); // the GL 1.4 parameters' table rows
 }
 
 void restoreLine(PointLineState& to, const PointLineState& from) {

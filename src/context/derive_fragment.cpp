@@ -12,7 +12,6 @@ namespace swgl::context {
 namespace {
 
 // llvmpipe's GL_ALIASED_POINT_SIZE_RANGE and GL_ALIASED_LINE_WIDTH_RANGE, both 1..255 in Mesa 22.
-constexpr float kMinPointSize = 1.0f, kMaxPointSize = 255.0f;
 constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 255.0f;
 
 raster::CompareFunc toCompareFunc(GLenum func) {
@@ -123,7 +122,6 @@ void deriveStencil(const Context& ctx, raster::StencilState& stencil) {
 } // namespace
 
 void deriveFragmentState(const Context& ctx, raster::RasterState& raster) {
-    raster.pointSize = std::clamp(ctx.pointLine.pointSize, kMinPointSize, kMaxPointSize);
     raster.lineWidth = std::clamp(ctx.pointLine.lineWidth, kMinLineWidth, kMaxLineWidth);
     raster.lineStipple = ctx.pointLine.lineStipple;
     raster.lineStippleFactor = ctx.pointLine.lineStippleFactor;

@@ -2,6 +2,7 @@
 
 #include "context/capabilities.h"
 #include "context/context.h"
+#include "context/point_parameters.h"
 
 #include <GL/glext.h>
 
@@ -48,6 +49,14 @@ void readStoreModes(const PixelStoreModes& modes, int field, double* out) {
     const int values[] = {modes.swapBytes,  modes.lsbFirst,  modes.rowLength,   modes.skipRows,
                           modes.skipPixels, modes.alignment, modes.imageHeight, modes.skipImages};
     *out = values[field];
+}
+
+// A GL 1.4 point parameter, read through its row of point_parameters.cpp's table.
+template <GLenum Pname> void pointParameter(Context& ctx, double* v) {
+    const PointParameter& parameter = *findPointParameter(Pname);
+    const float* values = parameter.values(ctx.pointLine);
+    for (int i = 0; i < parameter.count; ++i)
+        v[i] = values[i];
 }
 
 int surfaceBits(const Context& ctx, int (Framebuffer::*bits)() const) {
@@ -167,6 +176,10 @@ const GetRow kRows[] = {
     // --- coloring and rasterization (tables 6.11-6.12) ---
     {GL_SHADE_MODEL, kE, 1, [](Context& c, double* v) { v[0] = c.lighting.shadeModel; }},
     {GL_POINT_SIZE, kF, 1, [](Context& c, double* v) { v[0] = c.pointLine.pointSize; }},
+    {GL_POINT_SIZE_MIN, kF, 1, pointParameter<GL_POINT_SIZE_MIN>},
+    {GL_POINT_SIZE_MAX, kF, 1, pointParameter<GL_POINT_SIZE_MAX>},
+    {GL_POINT_FADE_THRESHOLD_SIZE, kF, 1, pointParameter<GL_POINT_FADE_THRESHOLD_SIZE>},
+    {GL_POINT_DISTANCE_ATTENUATION, kF, 3, pointParameter<GL_POINT_DISTANCE_ATTENUATION>},
     {GL_LINE_WIDTH, kF, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineWidth; }},
     {GL_LINE_STIPPLE_PATTERN, kI, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineStipplePattern; }},
     {GL_LINE_STIPPLE_REPEAT, kI, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineStippleFactor; }},

@@ -161,6 +161,11 @@ struct TextureState {
 
 struct PointLineState {
     float pointSize = 1.0f;
+    // GL 1.4 point parameters (point_parameters.h has their table). Defaults as Mesa 22 reports them:
+    // GL_POINT_SIZE_MAX is its largest point, 255 (measured).
+    float pointSizeMin = 0.0f, pointSizeMax = 255.0f;
+    float pointFadeThreshold = 1.0f;
+    float pointDistanceAttenuation[3] = {1.0f, 0.0f, 0.0f}; // constant, linear, quadratic
     float lineWidth = 1.0f;
     bool pointSmooth = false, lineSmooth = false, lineStipple = false;
     int lineStippleFactor = 1;

@@ -3,6 +3,7 @@
 #include "context/derive_fragment.h"
 #include "context/derive_texture.h"
 #include "context/draw_buffers.h"
+#include "context/point_parameters.h"
 #include <GL/glext.h>
 
 #include <algorithm>
@@ -220,7 +221,10 @@ void validate(Context& ctx) {
         viewport.fusedMultiplyAdd = geometry::cpuHasFma();
     }
     if (ctx.dirty & (kDirtyClipPlanes | kDirtyTransform)) deriveUserClipPlanes(ctx, pipeline.clipPlanes);
-    if (ctx.dirty & (kDirtyRaster | kDirtyFramebuffer)) deriveRasterState(ctx, pipeline.raster);
+    if (ctx.dirty & (kDirtyRaster | kDirtyFramebuffer)) {
+        deriveRasterState(ctx, pipeline.raster);
+        derivePointSizing(ctx, pipeline); // writes raster.pointSize
+    }
     if (ctx.dirty & kDirtyPolygon) {
         pipeline.cullMode = toCullMode(ctx.polygon);
         pipeline.frontFaceCCW = ctx.polygon.frontFace == GL_CCW;

@@ -183,6 +183,7 @@ void finishVertex(const VertexBatch& batch, const PipelineState& state, const Vi
 
 bool needsEyePosition(const PipelineState& state) {
     return state.lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
+           state.pointSizing.attenuated ||
            (state.clipPlanes.enabledUserPlanes != 0 &&
             state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
 }
@@ -275,22 +276,52 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
                           [&](int begin, int end) { transformVertices(batch, state, begin, end, out); });
 }
 
+// A point's size from its eye-space z, in the order of Mesa's fixed-function vertex program (GL 1.5
+// section 3.3 leaves the distance's definition to the implementation; Mesa takes |z_eye|): the
+// polynomial by two multiply-adds, one over its square root, times the size, then max with the
+// minimum and min with the maximum. glPointSize's value enters unclamped (size 20, max 9, min 3 at
+// a factor of 0.2445 draws 5 pixels in Mesa 22, measured).
+float attenuatedPointSize(const PointSizing& sizing, float eyeZ) {
+    const float distance = std::fabs(eyeZ);
+    const float* abc = sizing.attenuation;
+    const float factor = (distance * abc[2] + abc[1]) * distance + abc[0];
+    const float size = (1.0f / std::sqrt(factor)) * sizing.size;
+    return std::min(std::max(size, sizing.minSize), sizing.maxSize);
+}
+
 // Receives assembled primitives and carries each through clipping, facing and rasterization.
 class PrimitiveSink {
   public:
     PrimitiveSink(DrawScratch& scratch, const PipelineState& state, PrimitiveType type, bool indexed)
         : batch_(scratch.transformed), state_(state), type_(type),
           sharedCorners_(indexed || type != PrimitiveType::Triangles), triangles_(scratch.triangles) {
-        const bool perPixelLighting = state.raster.shading.lighting != nullptr;
-        triangles_.setTarget(state.raster, state.framebuffer,
-                             perPixelLighting ? &state.perPixelLighting : nullptr,
-                             sizeof(state.perPixelLighting));
+        setQueueTarget(state.raster);
         triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
     }
 
+    // The queue keeps a pointer to its target's state: an attenuated point's must not outlive the sink.
+    ~PrimitiveSink() {
+        if (pointTargetSet_) setQueueTarget(state_.raster);
+    }
+    PrimitiveSink(const PrimitiveSink&) = delete;
+    PrimitiveSink& operator=(const PrimitiveSink&) = delete;
+
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        triangles_.addPoint(toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount));
+        const raster::RasterVertex window =
+            toWindow(batch_.vertices[index], state_.viewport, state_.clipVaryingCount);
+        if (state_.pointSizing.attenuated) return addAttenuatedPoint(window, batch_.vertices[index].eyePos.z);
+        triangles_.addPoint(window);
+    }
+
+    // A point sized by its distance goes to a target of its own size (the queue lets consecutive
+    // points of one size share it).
+    void addAttenuatedPoint(const raster::RasterVertex& window, float eyeZ) {
+        pointState_ = state_.raster;
+        pointState_.pointSize = attenuatedPointSize(state_.pointSizing, eyeZ);
+        pointTargetSet_ = true;
+        setQueueTarget(pointState_);
+        triangles_.addPoint(window);
     }
 
     void line(const AssembledLine& line) {
@@ -333,6 +364,15 @@ class PrimitiveSink {
     }
 
   private:
+    // What the queue draws the next primitives with: `raster` and the pipeline's framebuffer and
+    // per-pixel lighting.
+    void setQueueTarget(const raster::RasterState& raster) {
+        const bool perPixelLighting = state_.raster.shading.lighting != nullptr;
+        triangles_.setTarget(raster, state_.framebuffer,
+                             perPixelLighting ? &state_.perPixelLighting : nullptr,
+                             sizeof(state_.perPixelLighting));
+    }
+
     // A filled triangle inside the view volume with no per-face colour choice can be drawn from the
     // per-vertex window coordinates directly; anything else takes the general path below.
     bool sharesWindowVertices() const {
@@ -523,6 +563,8 @@ class PrimitiveSink {
     int stippleCounter_ = 0;   // line stipple position, carried along strips and loops
     int outlineTriangles_ = 0; // GL_LINE polygons drawn, for the stipple restarts of quads
     raster::TriangleQueue& triangles_;
+    raster::RasterState pointState_; // the target of the last attenuated point (addAttenuatedPoint)
+    bool pointTargetSet_ = false;
 };
 
 // Turns element numbers (positions in an index list) into vertex numbers for the sink.

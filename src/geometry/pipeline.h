@@ -62,6 +62,15 @@ struct VertexLighting {
     float rescaleFactor = 1.0f;
 };
 
+// GL 1.4 point sizes per vertex (GL 1.5 section 3.3), as Mesa's fixed-function vertex program
+// computes them: size / sqrt(a + b d + c d^2) with d = |z_eye|, then max with minSize, min with
+// maxSize. Only where the attenuation is not (1, 0, 0); else raster.pointSize holds the one size.
+struct PointSizing {
+    bool attenuated = false;
+    float attenuation[3] = {1, 0, 0};
+    float size = 1, minSize = 1, maxSize = 255;
+};
+
 struct PipelineState {
     Mat4 modelview;
     Mat4 modelviewProjection; // projection * modelview, computed once per validate
@@ -82,9 +91,10 @@ struct PipelineState {
     lighting::PerPixelLighting perPixelLighting; // read by raster through raster.shading.lighting
     bool fog = false;                            // compute kFogDistanceVarying
     bool fogFromCoordinate = false;              // ... from the batch's fog coordinates, not z_eye
-    bool fogPerVertex = false;                   // GL_FASTEST fog, with raster.shading.fog's parameters
-    bool unlitSecondaryColor = false;            // unlit GL_COLOR_SUM: the batch's secondary colours
-    TexGenStage texGen;                          // texture coordinate generation, before the matrix
+    PointSizing pointSizing;
+    bool fogPerVertex = false;        // GL_FASTEST fog, with raster.shading.fog's parameters
+    bool unlitSecondaryColor = false; // unlit GL_COLOR_SUM: the batch's secondary colours
+    TexGenStage texGen;               // texture coordinate generation, before the matrix
     bool textureMatrixIsIdentity = true;
     Mat4 textureMatrix = Mat4::identity();
     int clipVaryingCount = kRasterVaryingCount; // varyings carried through clipping

@@ -111,3 +111,8 @@ gtest_discover_tests(secondary_color_test)
 add_executable(accum_api_test accum_test.cpp)
 target_link_libraries(accum_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(accum_api_test)
+
+# GL 1.4 point parameters (GL 1.5 section 3.3) against Mesa 22's measured values.
+add_executable(point_parameter_api_test point_parameter_test.cpp)
+target_link_libraries(point_parameter_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(point_parameter_api_test)

@@ -39,7 +39,8 @@ set(CONFORMANCE_SCENE_SOURCES
   scenes_pixels.cpp
   scenes_evaluators.cpp
   scenes_secondary.cpp
-  scenes_accum.cpp)
+  scenes_accum.cpp
+  scenes_point_parameters.cpp)
 add_executable(conformance_runner runner_main.cpp catalogue.cpp ${CONFORMANCE_SCENE_SOURCES})
 target_link_libraries(conformance_runner PRIVATE conformance_images ${SWGL_MESA_OSMESA})
 

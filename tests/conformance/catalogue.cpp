@@ -9,10 +9,12 @@ namespace {
 std::vector<Scene> gatherScenes() {
     // A new feature group is registered by adding its list here (and its file to CMakeLists.txt).
     const std::span<const Scene> groups[] = {
-        primitiveScenes(),   clippingScenes(),     depthScenes(),     polygonScenes(),   coverageScenes(),
-        framebufferScenes(), transformScenes(),    arrayScenes(),     readbackScenes(),  robustnessScenes(),
-        lightingScenes(),    lightingSpotScenes(), materialScenes(),  fogScenes(),       textureScenes(),
-        pixelScenes(),       offsetScenes(),       evaluatorScenes(), secondaryScenes(), accumScenes(),
+        primitiveScenes(),      clippingScenes(),    depthScenes(),     polygonScenes(),
+        coverageScenes(),       framebufferScenes(), transformScenes(), arrayScenes(),
+        readbackScenes(),       robustnessScenes(),  lightingScenes(),  lightingSpotScenes(),
+        materialScenes(),       fogScenes(),         textureScenes(),   pixelScenes(),
+        offsetScenes(),         evaluatorScenes(),   secondaryScenes(), accumScenes(),
+        pointParameterScenes(),
     };
     std::vector<Scene> scenes;
     for (const auto& group : groups)

@@ -40,7 +40,8 @@ std::span<const Scene> fogScenes();
 std::span<const Scene> pixelScenes();
 std::span<const Scene> offsetScenes(); // polygon offset, line stipple, push/pop attrib
 std::span<const Scene> evaluatorScenes();
-std::span<const Scene> secondaryScenes(); // GL 1.4 secondary colour and fog coordinate
-std::span<const Scene> accumScenes();     // the accumulation buffer (glAccum, glClearAccum)
+std::span<const Scene> secondaryScenes();      // GL 1.4 secondary colour and fog coordinate
+std::span<const Scene> pointParameterScenes(); // GL 1.4 glPointParameter
+std::span<const Scene> accumScenes();          // the accumulation buffer (glAccum, glClearAccum)
 
 } // namespace conformance
