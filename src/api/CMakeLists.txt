@@ -18,6 +18,7 @@ set(SWGL_API_SUPPORT_SOURCES
 
 # Hand-written entry points, one file per GL area.
 set(SWGL_API_ENTRY_POINT_SOURCES
+  accum_api.cpp
   array_api.cpp
   attrib_api.cpp
   buffer_api.cpp
@@ -33,6 +34,7 @@ set(SWGL_API_ENTRY_POINT_SOURCES
   pixel_api.cpp
   pixel_map_api.cpp
   pixel_rect_api.cpp
+  point_parameter_api.cpp
   polygon_stipple_api.cpp
   query_api.cpp
   select_feedback_api.cpp

@@ -15,29 +15,19 @@ constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
 // Only what is built and tested, one row an extension (in Mesa's order: ARB, EXT, then vendors), so
-// that a feature adds its line: transposed matrices, the GL_ADD and GL_COMBINE texture environments (with
-// the GL 1.3 dot products; not EXT_texture_env_dot3, whose functions ignore the scales), buffer objects,
-// glWindowPos, GL 1.4's blending and multi-draws, vertex arrays, secondary colours and fog coordinates
-// under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector specular option.
+// that a feature adds its line: point parameters, transposed matrices, the GL_ADD and GL_COMBINE texture
+// environments (with the GL 1.3 dot products; not EXT_texture_env_dot3, whose functions ignore the scales),
+// buffer objects, glWindowPos, GL 1.4's blending and multi-draws, vertex arrays, secondary colours and fog
+// coordinates under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector specular
+// option.
 constexpr const char* kExtensionNames[] = {
-    "GL_ARB_texture_env_add",
-    "GL_ARB_texture_env_combine",
-    "GL_ARB_texture_env_dot3",
-    "GL_ARB_transpose_matrix",
-    "GL_ARB_vertex_buffer_object",
-    "GL_ARB_window_pos",
-    "GL_EXT_blend_color",
-    "GL_EXT_blend_func_separate",
-    "GL_EXT_blend_minmax",
-    "GL_EXT_blend_subtract",
-    "GL_EXT_fog_coord",
-    "GL_EXT_multi_draw_arrays",
-    "GL_EXT_secondary_color",
-    "GL_EXT_texture_env_add",
-    "GL_EXT_texture_env_combine",
-    "GL_EXT_vertex_array",
-    "GL_WIN_phong_shading",
-    "GL_SWGL_reflection_specular",
+    "GL_ARB_point_parameters",  "GL_ARB_texture_env_add",      "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_dot3",  "GL_ARB_transpose_matrix",     "GL_ARB_vertex_buffer_object",
+    "GL_ARB_window_pos",        "GL_EXT_blend_color",          "GL_EXT_blend_func_separate",
+    "GL_EXT_blend_minmax",      "GL_EXT_blend_subtract",       "GL_EXT_fog_coord",
+    "GL_EXT_multi_draw_arrays", "GL_EXT_point_parameters",     "GL_EXT_secondary_color",
+    "GL_EXT_texture_env_add",   "GL_EXT_texture_env_combine",  "GL_EXT_vertex_array",
+    "GL_WIN_phong_shading",     "GL_SWGL_reflection_specular",
 };
 
 // The names joined, each followed by a space like Mesa's string: some programs print it and rely on

@@ -1,5 +1,6 @@
 // Per-fragment and polygon state setters and glClear (GL 1.5 sections 2.12, 3.3-3.5, 4.1-4.2).
 
+#include "context/accum_buffer.h"
 #include "context/draw_buffers.h"
 #include "context/submit.h"
 #include "raster/fixed_point.h"
@@ -66,6 +67,7 @@ void clearBuffers(Context& ctx, GLbitfield mask) {
     const raster::FramebufferView& view = ctx.pipeline.framebuffer;
     const raster::RasterState& state = ctx.pipeline.raster;
     if (mask & GL_COLOR_BUFFER_BIT) clearColorBuffers(ctx);
+    if (mask & GL_ACCUM_BUFFER_BIT) clearAccumBuffer(ctx);
     raster::ClearRequest request;
     request.depth = (mask & GL_DEPTH_BUFFER_BIT) && view.depth && ctx.depth.writeMask;
     request.depth24 = static_cast<uint32_t>(std::lround(ctx.depth.clearValue * 0xFFFFFF));

@@ -1,4 +1,5 @@
 add_library(swgl_context STATIC
+  accum_buffer.cpp
   array_fetch.cpp
   attrib_stack.cpp
   begin_end.cpp
@@ -13,6 +14,7 @@ add_library(swgl_context STATIC
   evaluate.cpp
   evaluators.cpp
   framebuffer.cpp
+  point_parameters.cpp
   get_table.cpp
   select_feedback.cpp
   texture_objects.cpp

@@ -2,6 +2,7 @@
 
 #include "context/capabilities.h"
 #include "context/context.h"
+#include "context/point_parameters.h"
 #include "context/texture_binding.h"
 
 #include <GL/glext.h>
@@ -95,6 +96,7 @@ void restoreEnables(Context& ctx, const bool* enables) {
 void restorePoint(PointLineState& to, const PointLineState& from) {
     to.pointSize = from.pointSize;
     to.pointSmooth = from.pointSmooth;
+    copyPointParameters(to, from); // the GL 1.4 parameters' table rows
 }
 
 void restoreLine(PointLineState& to, const PointLineState& from) {
@@ -117,8 +119,7 @@ void restoreTextures(Context& c, const ServerAttribs& s) {
     }
 }
 
-// What each attribute bit restores. Bits with no state in swgl yet (GL_ACCUM_BUFFER_BIT) are accepted
-// and restore nothing.
+// What each attribute bit restores.
 struct GroupRestore {
     GLbitfield bit;
     void (*restore)(Context&, const ServerAttribs&);
@@ -146,6 +147,7 @@ const GroupRestore kGroupRestores[] = {
     {GL_LIST_BIT, [](Context& c, const ServerAttribs& s) { c.lists.listBase = s.listBase; }},
     {GL_TEXTURE_BIT, restoreTextures},
     {GL_SCISSOR_BIT, [](Context& c, const ServerAttribs& s) { c.scissor = s.scissor; }},
+    {GL_ACCUM_BUFFER_BIT, [](Context& c, const ServerAttribs& s) { c.accum = s.accum; }},
     // The map enables, GL_AUTO_NORMAL and the grids; not the maps (table 6.28).
     {GL_EVAL_BIT, [](Context& c, const ServerAttribs& s) { c.eval = s.eval; }},
     // Last, so that it wins over nothing: every group above saved the same flag values.

@@ -2,6 +2,7 @@
 
 #include "context/capabilities.h"
 #include "context/context.h"
+#include "context/point_parameters.h"
 
 #include <GL/glext.h>
 
@@ -55,6 +56,14 @@ void readStoreModes(const PixelStoreModes& modes, int field, double* out) {
     const int values[] = {modes.swapBytes,  modes.lsbFirst,  modes.rowLength,   modes.skipRows,
                           modes.skipPixels, modes.alignment, modes.imageHeight, modes.skipImages};
     *out = values[field];
+}
+
+// A GL 1.4 point parameter, read through its row of point_parameters.cpp's table.
+template <GLenum Pname> void pointParameter(Context& ctx, double* v) {
+    const PointParameter& parameter = *findPointParameter(Pname);
+    const float* values = parameter.values(ctx.pointLine);
+    for (int i = 0; i < parameter.count; ++i)
+        v[i] = values[i];
 }
 
 int surfaceBits(const Context& ctx, int (Framebuffer::*bits)() const) {
@@ -177,6 +186,10 @@ const GetRow kRows[] = {
     // --- coloring and rasterization (tables 6.11-6.12) ---
     {GL_SHADE_MODEL, kE, 1, [](Context& c, double* v) { v[0] = c.lighting.shadeModel; }},
     {GL_POINT_SIZE, kF, 1, [](Context& c, double* v) { v[0] = c.pointLine.pointSize; }},
+    {GL_POINT_SIZE_MIN, kF, 1, pointParameter<GL_POINT_SIZE_MIN>},
+    {GL_POINT_SIZE_MAX, kF, 1, pointParameter<GL_POINT_SIZE_MAX>},
+    {GL_POINT_FADE_THRESHOLD_SIZE, kF, 1, pointParameter<GL_POINT_FADE_THRESHOLD_SIZE>},
+    {GL_POINT_DISTANCE_ATTENUATION, kF, 3, pointParameter<GL_POINT_DISTANCE_ATTENUATION>},
     {GL_LINE_WIDTH, kF, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineWidth; }},
     {GL_LINE_STIPPLE_PATTERN, kI, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineStipplePattern; }},
     {GL_LINE_STIPPLE_REPEAT, kI, 1, [](Context& c, double* v) { v[0] = c.pointLine.lineStippleFactor; }},
@@ -203,6 +216,11 @@ const GetRow kRows[] = {
      [](Context& c, double* v) {
          for (int i = 0; i < 4; ++i)
              v[i] = c.colorBuffer.clearColor[i];
+     }},
+    {GL_ACCUM_CLEAR_VALUE, kN, 4,
+     [](Context& c, double* v) {
+         for (int i = 0; i < 4; ++i)
+             v[i] = c.accum.clearValue[i];
      }},
     {GL_STENCIL_WRITEMASK, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.writeMask; }},
     {GL_STENCIL_CLEAR_VALUE, kI, 1, [](Context& c, double* v) { v[0] = c.stencil.clearValue; }},
@@ -318,10 +336,10 @@ const GetRow kRows[] = {
     {GL_DEPTH_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::depthBits); }},
     {GL_STENCIL_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::stencilBits); }},
     {GL_INDEX_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_RED_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_GREEN_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_BLUE_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
-    {GL_ACCUM_ALPHA_BITS, kI, 1, [](Context&, double* v) { v[0] = 0; }},
+    {GL_ACCUM_RED_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_GREEN_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_BLUE_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
+    {GL_ACCUM_ALPHA_BITS, kI, 1, [](Context& c, double* v) { v[0] = surfaceBits(c, &Framebuffer::accumBits); }},
     // --- attribute stacks (table 6.33; helper "attrib", attrib_stack.h) ---
     {GL_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.depth(); }},
     {GL_CLIENT_ATTRIB_STACK_DEPTH, kI, 1, [](Context& c, double* v) { v[0] = c.attribStack.clientDepth(); }},

@@ -80,6 +80,12 @@ struct StencilState {
     GLenum fail = GL_KEEP, depthFail = GL_KEEP, depthPass = GL_KEEP;
 };
 
+// glClearAccum's value (table 6.21), glPushAttrib's GL_ACCUM_BUFFER_BIT; clamped to [-1, 1] when set,
+// as Mesa 22 reports it (measured: glClearAccum(2, -3, ...) reads back 1, -1).
+struct AccumState {
+    Vec4 clearValue{0, 0, 0, 0};
+};
+
 struct ScissorState {
     bool test = false;
     int x = 0, y = 0, width = 0, height = 0;
@@ -167,6 +173,11 @@ struct TextureState {
 
 struct PointLineState {
     float pointSize = 1.0f;
+    // GL 1.4 point parameters (point_parameters.h has their table). Defaults as Mesa 22 reports them:
+    // GL_POINT_SIZE_MAX is its largest point, 255 (measured).
+    float pointSizeMin = 0.0f, pointSizeMax = 255.0f;
+    float pointFadeThreshold = 1.0f;
+    float pointDistanceAttenuation[3] = {1.0f, 0.0f, 0.0f}; // constant, linear, quadratic
     float lineWidth = 1.0f;
     bool pointSmooth = false, lineSmooth = false, lineStipple = false;
     int lineStippleFactor = 1;
@@ -243,6 +254,7 @@ struct AttribGroups {
     ColorBufferState colorBuffer;
     StencilState stencil;
     ScissorState scissor;
+    AccumState accum;
     PolygonState polygon;
     PolygonStippleState polygonStipple;
     LightingState lighting;

@@ -183,6 +183,7 @@ void finishVertex(const VertexBatch& batch, const PipelineState& state, const Vi
 
 bool needsEyePosition(const PipelineState& state) {
     return state.lighting.enabled || state.fog || state.fogPerVertex || state.texGen.needsEyePos ||
+           state.pointSizing.attenuated ||
            (state.clipPlanes.enabledUserPlanes != 0 &&
             state.clipPlanes.userPlaneSpace == UserPlaneSpace::Eye);
 }
@@ -275,6 +276,19 @@ void transformBatch(const VertexBatch& batch, const PipelineState& state, DrawSc
                           [&](int begin, int end) { transformVertices(batch, state, begin, end, out); });
 }
 
+// A point's size from its eye-space z, in the order of Mesa's fixed-function vertex program (GL 1.5
+// section 3.3 leaves the distance's definition to the implementation; Mesa takes |z_eye|): the
+// polynomial by two multiply-adds, one over its square root, times the size, then max with the
+// minimum and min with the maximum. glPointSize's value enters unclamped (size 20, max 9, min 3 at
+// a factor of 0.2445 draws 5 pixels in Mesa 22, measured).
+float attenuatedPointSize(const PointSizing& sizing, float eyeZ) {
+    const float distance = std::fabs(eyeZ);
+    const float* abc = sizing.attenuation;
+    const float factor = (distance * abc[2] + abc[1]) * distance + abc[0];
+    const float size = (1.0f / std::sqrt(factor)) * sizing.size;
+    return std::min(std::max(size, sizing.minSize), sizing.maxSize);
+}
+
 // Receives assembled primitives and carries each through clipping, facing and rasterization, or with a
 // recorder (selection, feedback) through the same steps to the recorder instead of the rasterizer.
 class PrimitiveSink {
@@ -286,12 +300,16 @@ class PrimitiveSink {
           outlineTriangles_(piece.outlineTriangles), assembledTriangles_(piece.assembledTriangles),
           triangles_(scratch.triangles), recorder_(recorder) {
         if (recorder_) return;
-        const bool perPixelLighting = state.raster.shading.lighting != nullptr;
-        triangles_.setTarget(state.raster, state.framebuffer,
-                             perPixelLighting ? &state.perPixelLighting : nullptr,
-                             sizeof(state.perPixelLighting));
+        setQueueTarget(state.raster);
         triangles_.setSharedVertices(batch_.windowVertices.data(), batch_.windowVertices.size());
     }
+
+    // The queue keeps a pointer to its target's state: an attenuated point's must not outlive the sink.
+    ~PrimitiveSink() {
+        if (pointTargetSet_) setQueueTarget(state_.raster);
+    }
+    PrimitiveSink(const PrimitiveSink&) = delete;
+    PrimitiveSink& operator=(const PrimitiveSink&) = delete;
 
     // Where the next piece of the primitive starts its stipple and outline count.
     void handOn(PrimitivePiece& piece) const {
@@ -301,10 +319,24 @@ class PrimitiveSink {
     }
 
     // A point or line end inside the view volume is drawn from the window position the vertex stage
-    // computed once (the same toWindowInto of the same vertex), not converted again for every line.
+    // computed once (the same toWindowInto of the same vertex), not converted again for every line. A
+    // recorded point keeps no size.
     void point(int index) {
         if (batch_.clipCodes[index] != 0) return; // GL draws a point only when its vertex is inside
-        emitPoint(batch_.windowVertices[index]);
+        const raster::RasterVertex& window = batch_.windowVertices[index];
+        if (state_.pointSizing.attenuated && !recorder_)
+            return addAttenuatedPoint(window, batch_.vertices[index].eyePos.z);
+        emitPoint(window);
+    }
+
+    // A point sized by its distance goes to a target of its own size (the queue lets consecutive
+    // points of one size share it).
+    void addAttenuatedPoint(const raster::RasterVertex& window, float eyeZ) {
+        pointState_ = state_.raster;
+        pointState_.pointSize = attenuatedPointSize(state_.pointSizing, eyeZ);
+        pointTargetSet_ = true;
+        setQueueTarget(pointState_);
+        triangles_.addPoint(window);
     }
 
     void line(const AssembledLine& line) {
@@ -351,6 +383,15 @@ class PrimitiveSink {
     }
 
   private:
+    // What the queue draws the next primitives with: `raster` and the pipeline's framebuffer and
+    // per-pixel lighting.
+    void setQueueTarget(const raster::RasterState& raster) {
+        const bool perPixelLighting = state_.raster.shading.lighting != nullptr;
+        triangles_.setTarget(raster, state_.framebuffer,
+                             perPixelLighting ? &state_.perPixelLighting : nullptr,
+                             sizeof(state_.perPixelLighting));
+    }
+
     // A filled triangle inside the view volume with no per-face colour choice can be drawn from the
     // per-vertex window coordinates directly; anything else takes the general path below.
     bool sharesWindowVertices() const {
@@ -595,7 +636,9 @@ class PrimitiveSink {
     int outlineTriangles_ = 0;   // GL_LINE polygons drawn, for the stipple restarts of quads
     int assembledTriangles_ = 0; // triangles assembled, for the recorded outlines' restarts
     raster::TriangleQueue& triangles_;
-    PrimitiveRecorder* recorder_; // null: rasterize
+    PrimitiveRecorder* recorder_;    // null: rasterize
+    raster::RasterState pointState_; // the target of the last attenuated point (addAttenuatedPoint)
+    bool pointTargetSet_ = false;
 };
 
 // Turns element numbers (positions in an index list) into vertex numbers for the sink.

@@ -143,3 +143,13 @@ endif()
 add_executable(streamed_begin_end_test streamed_begin_end_test.cpp)
 target_link_libraries(streamed_begin_end_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(streamed_begin_end_test PROPERTIES LABELS api)
+
+# The accumulation buffer (GL 1.5 section 4.2.4) against Mesa 22's measured values.
+add_executable(accum_api_test accum_test.cpp)
+target_link_libraries(accum_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(accum_api_test)
+
+# GL 1.4 point parameters (GL 1.5 section 3.3) against Mesa 22's measured values.
+add_executable(point_parameter_api_test point_parameter_test.cpp)
+target_link_libraries(point_parameter_api_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(point_parameter_api_test)
