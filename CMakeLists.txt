@@ -19,6 +19,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# Sanitizers over everything built here (libraries, tests, tools): SWGL_SANITIZE=address,undefined or
+# thread, as -fsanitize takes them. A report stops the program (-fno-sanitize-recover), so it fails its
+# test; tools/sanitize.sh runs the unit and API tests this way.
+set(SWGL_SANITIZE "" CACHE STRING "Sanitizers for every target, as -fsanitize= takes them (empty: none)")
+if(SWGL_SANITIZE)
+  add_compile_options(-fsanitize=${SWGL_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SWGL_SANITIZE})
+endif()
+
 # Every library lands in one folder, so one LD_LIBRARY_PATH entry swaps all of them.
 set(SWGL_LIB_DIR ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${SWGL_LIB_DIR})
@@ -44,7 +53,12 @@ target_link_libraries(swgl PRIVATE
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,swgl_api,swgl_platform>"
   swgl_context swgl_geometry swgl_lighting swgl_raster swgl_math)
 target_link_options(swgl PRIVATE
-  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/exports.map -Wl,--no-undefined -Wl,-Bsymbolic)
+  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/exports.map -Wl,-Bsymbolic)
+# clang links a sanitizer's runtime into the executable only, so a sanitized shared library leaves its
+# hooks undefined until the program supplies them; gcc links the shared runtime into both.
+if(NOT (SWGL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  target_link_options(swgl PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(swgl PROPERTIES LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/exports.map)
 
 # The sonames programs look for. Each is an empty library whose only job is to pull in libswgl.so.0;

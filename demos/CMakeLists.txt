@@ -17,6 +17,9 @@ target_link_libraries(render_demos PRIVATE swgl_demo_scenes)
 add_executable(check_png check_png.cpp)
 target_link_libraries(check_png PRIVATE PkgConfig::OIIO)
 
+# Label `demos` (the GLFW ones start programs on X, which a sanitizer build leaves out).
+set_property(DIRECTORY PROPERTY LABELS demos)
+
 # The number of images render_demos writes: 3 small scenes, 3 shading models, 7 variations,
 # 16 material presets, 2 gears views.
 add_test(NAME demos.render_demos

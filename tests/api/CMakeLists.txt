@@ -1,5 +1,8 @@
 # tests that go through the exported C API of the built libraries
 
+# Every test below carries the label `api` (ctest -L api; tools/sanitize.sh runs unit and api).
+set_property(DIRECTORY PROPERTY LABELS api)
+
 # Export coverage: dlopen()s the built sonames, so it must run after they are linked.
 add_executable(api_exports_test api_exports_test.cpp)
 target_include_directories(api_exports_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

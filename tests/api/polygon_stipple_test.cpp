@@ -105,8 +105,10 @@ TEST_F(PolygonStippleTest, UnpackLsbFirstReversesTheBitsOfEachByte) {
 }
 
 TEST_F(PolygonStippleTest, UnpackSkipsPixelsAndRowsWithinARowLength) {
-    GLubyte source[240];
-    for (int i = 0; i < 240; ++i)
+    // 32 rows of 6 bytes padded to 8 (GL_UNPACK_ALIGNMENT 4) after 2 skipped rows: the last row's
+    // 5 bytes (skip 5 bits + 32) end at byte 2 * 8 + 31 * 8 + 5 = 269.
+    GLubyte source[272];
+    for (int i = 0; i < 272; ++i)
         source[i] = GLubyte(i * 29 + 3);
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 5);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 48);

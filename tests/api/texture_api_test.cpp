@@ -130,7 +130,8 @@ TEST_F(TextureApi, ParameterAndEnvironmentRoundTrips) {
     EXPECT_EQ(values[2], 0.0f);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_LINEAR);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
-    const uint8_t texels[2 * 2 * 3] = {};
+    // Two RGB rows at the default GL_UNPACK_ALIGNMENT of 4: the first padded to 8 bytes, 14 read.
+    const uint8_t texels[8 + 2 * 3] = {};
     glTexImage2D(GL_TEXTURE_2D, 1, 3, 2, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &value);
     EXPECT_EQ(value, 2);
@@ -254,7 +255,8 @@ TEST_F(TextureApi, OneDimensionalTextures) {
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION)); // a 1D texture now
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &value);
     EXPECT_EQ(value, 0);
-    const uint8_t texels[2 * 3] = {255, 0, 0, 0, 0, 255}; // red, blue
+    // Red, blue (and a third texel for the 3-wide image, which is read though refused).
+    const uint8_t texels[3 * 3] = {255, 0, 0, 0, 0, 255, 0, 0, 0};
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);
     glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 3, 0, GL_RGB, GL_UNSIGNED_BYTE, texels);

@@ -1,6 +1,9 @@
 # Conformance scenes rendered through the OSMesa API and compared pixel by pixel with Mesa's OSMesa
 # (llvmpipe and softpipe) in the same run. See README.md.
 
+# Every test here carries the label `conformance` (the per-scene tests name it themselves as well).
+set_property(DIRECTORY PROPERTY LABELS conformance)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SWGL_CONF_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 

@@ -4,6 +4,7 @@
 // on a source-pixel boundary, where llvmpipe's float texture coordinate decides either way.
 #include "scene_helpers.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,15 @@ std::vector<std::uint8_t> gradientImage(int width, int height, int channels) {
             for (int c = 0; c < channels; ++c)
                 image[y * rowBytes + std::size_t(x) * channels + c] = std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
     return image;
+}
+
+// A glyph as GL reads it at the default GL_UNPACK_ALIGNMENT of 4: each one-byte row padded to 4 bytes
+// (8 rows read 7 * 4 + 1 = 29 bytes), the same bits as kGlyph* at an alignment of 1.
+std::array<std::uint8_t, 32> glyphRowsPaddedTo4(const std::uint8_t (&glyph)[8]) {
+    std::array<std::uint8_t, 32> padded{};
+    for (int row = 0; row < 8; ++row)
+        padded[row * 4] = glyph[row];
+    return padded;
 }
 
 void bitmapText(const Canvas& canvas) {
@@ -120,7 +130,7 @@ void rasterPosClipped(const Canvas& canvas) {
     const auto rgba = gradientImage(12, 12, 4);
     glRasterPos2i(-3, 20); // outside: invalid, nothing drawn
     glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glBitmap(8, 8, 0, 0, 0, 0, kGlyphA);
+    glBitmap(8, 8, 0, 0, 0, 0, glyphRowsPaddedTo4(kGlyphA).data());
     glRasterPos2i(10, 10);
     glBitmap(0, 0, 0, 0, -20, 0, nullptr); // valid, moved off-screen: images clip at the window edge
     glDrawPixels(12, 12, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

@@ -1,5 +1,7 @@
 # EGL on a private Xvfb per test: an EGL program of ours linked against the system's libEGL.so.1 and
 # libGL.so.1, and unmodified xscreensaver-gl hacks, all run on our libraries through LD_LIBRARY_PATH.
+# Label `egl`: they start uninstrumented programs, so a sanitizer build leaves them out.
+set_property(DIRECTORY PROPERTY LABELS egl)
 if(NOT TARGET swgl_xvfb_helper)
   message(STATUS "Xvfb not found: EGL tests skipped")
   return()

@@ -1,5 +1,7 @@
 # GLX on a private Xvfb per test: mesa-utils programs (glxinfo, glxgears), a GLX program and a GLFW
 # program of ours, all on the built libGL.so.1 through LD_LIBRARY_PATH, as a user would run them.
+# Label `glx`: they start uninstrumented programs, so a sanitizer build leaves them out.
+set_property(DIRECTORY PROPERTY LABELS glx)
 find_package(X11 REQUIRED)
 # LEGACY: the test program must need libGL.so.1 (which LD_LIBRARY_PATH swaps for ours), not glvnd's
 # libOpenGL.so.0 + libGLX.so.0, which would bind its glX* calls to the system's GLX.

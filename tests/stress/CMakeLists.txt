@@ -1,4 +1,5 @@
 # Stress tests across modules.
+set_property(DIRECTORY PROPERTY LABELS stress)
 
 # One thread or several must give the same pixels (src/raster/parallel_raster.h).
 add_test(NAME stress.threads_identical
