@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <new>
 
 using namespace swgl::context;
 
@@ -88,13 +87,11 @@ void bufferData(Context& ctx, GLenum target, GLsizeiptr size, const void* data, 
     if (!buffer) return;
     if (size < 0) return setError(ctx, GL_INVALID_VALUE);
     if (!isUsage(usage)) return setError(ctx, GL_INVALID_ENUM);
-    try {
-        std::vector<unsigned char> contents(static_cast<size_t>(size));
-        if (data && size > 0) std::memcpy(contents.data(), data, contents.size());
-        buffer->data = std::move(contents);
-    } catch (const std::bad_alloc&) {
-        return setError(ctx, GL_OUT_OF_MEMORY);
-    }
+    // Filled apart and then moved in: a refused allocation (GL_OUT_OF_MEMORY from the command's guard,
+    // out_of_memory.h) leaves the old contents.
+    std::vector<unsigned char> contents(static_cast<size_t>(size));
+    if (data && size > 0) std::memcpy(contents.data(), data, contents.size());
+    buffer->data = std::move(contents);
     buffer->usage = usage;
     buffer->access = GL_READ_WRITE;
     buffer->mapped = false;

@@ -52,10 +52,11 @@ template <class T> void map1(GLenum target, float u1, float u2, GLint stride, GL
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         if (checked.error) return setError(ctx, checked.error);
+        std::vector<float> points = packed; // copied before the map changes (out_of_memory.h)
         EvalMap1& map = ctx.evalMaps.map1[checked.targetIndex];
         map.order = order;
         map.u1 = u1, map.u2 = u2;
-        map.points = packed;
+        map.points = std::move(points);
     });
 }
 
@@ -74,10 +75,11 @@ void map2(GLenum target, float u1, float u2, GLint uStride, GLint uOrder, float 
     submit([=](Context& ctx) {
         if (rejectInsideBeginEnd(ctx)) return;
         if (checked.error) return setError(ctx, checked.error);
+        std::vector<float> points = packed;
         EvalMap2& map = ctx.evalMaps.map2[checked.targetIndex];
         map.uOrder = uOrder, map.vOrder = vOrder;
         map.u1 = u1, map.u2 = u2, map.v1 = v1, map.v2 = v2;
-        map.points = packed;
+        map.points = std::move(points);
     });
 }
 
@@ -161,18 +163,20 @@ void evalCoordinate2(float u, float v) {
 extern "C" {
 
 void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
-    map1(target, u1, u2, stride, order, points);
+    atCallTime([&] { map1(target, u1, u2, stride, order, points); });
 }
 void glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble* points) {
-    map1(target, float(u1), float(u2), stride, order, points);
+    atCallTime([&] { map1(target, float(u1), float(u2), stride, order, points); });
 }
 void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
              GLint vstride, GLint vorder, const GLfloat* points) {
-    map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
+    atCallTime([&] { map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points); });
 }
 void glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2,
              GLint vstride, GLint vorder, const GLdouble* points) {
-    map2(target, float(u1), float(u2), ustride, uorder, float(v1), float(v2), vstride, vorder, points);
+    atCallTime([&] {
+        map2(target, float(u1), float(u2), ustride, uorder, float(v1), float(v2), vstride, vorder, points);
+    });
 }
 
 void glGetMapfv(GLenum target, GLenum query, GLfloat* v) {

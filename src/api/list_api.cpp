@@ -19,7 +19,10 @@ void callList(Context& ctx, GLuint name) {
     std::shared_ptr<const DisplayList> list = ctx.lists.find(name);
     if (!list) return;
     ++ctx.lists.callDepth;
-    for (const Command& command : list->commands) command(ctx);
+    // Each through the guard: one that runs out of memory raises the error, the rest still run, and
+    // the depth comes back down.
+    for (const Command& command : list->commands)
+        runCommand(ctx, command);
     --ctx.lists.callDepth;
 }
 
@@ -86,15 +89,18 @@ void glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
     GLuint probe;
     if (!listNameAt(type, "\0\0\0\0", 0, &probe)) return recordError(GL_INVALID_ENUM);
     if (n == 0 || !lists) return;
-    // The names are read now, when the command is issued, so a recorded call does not keep the pointer.
-    std::vector<uint8_t> names(static_cast<const uint8_t*>(lists),
-                               static_cast<const uint8_t*>(lists) + listNameSize(type) * static_cast<size_t>(n));
-    submit([=, names = std::move(names)](Context& ctx) {
-        for (GLsizei i = 0; i < n; ++i) {
-            GLuint offset = 0;
-            listNameAt(type, names.data(), i, &offset);
-            callList(ctx, ctx.lists.listBase + offset);
-        }
+    atCallTime([&] {
+        // The names are read now, when the command is issued, so a recorded call does not keep the
+        // pointer.
+        const auto* first = static_cast<const uint8_t*>(lists);
+        std::vector<uint8_t> names(first, first + listNameSize(type) * static_cast<size_t>(n));
+        submit([=, names = std::move(names)](Context& ctx) {
+            for (GLsizei i = 0; i < n; ++i) {
+                GLuint offset = 0;
+                listNameAt(type, names.data(), i, &offset);
+                callList(ctx, ctx.lists.listBase + offset);
+            }
+        });
     });
 }
 

@@ -300,10 +300,12 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     if (GLenum error = api::validateDrawFormat(format, type); error != GL_NO_ERROR) return raise(error);
     Context* current = currentContext();
     if (!current) return;
-    auto image = std::make_shared<const UnpackedImage>(
-        api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
-    submit([image](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) drawImage(ctx, *image);
+    atCallTime([&] { // the image is unpacked now (section 5.4): a huge one may be refused here
+        auto image = std::make_shared<const UnpackedImage>(
+            api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
+        submit([image](Context& ctx) {
+            if (!rejectInsideBeginEnd(ctx)) drawImage(ctx, *image);
+        });
     });
 }
 
@@ -312,10 +314,13 @@ void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLflo
     if (width < 0 || height < 0) return raise(GL_INVALID_VALUE);
     Context* current = currentContext();
     if (!current) return;
-    auto coverage = std::make_shared<const std::vector<uint8_t>>(
-        api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
-    submit([=](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) drawBitmap(ctx, width, height, xorig, yorig, xmove, ymove, *coverage);
+    atCallTime([&] {
+        auto coverage = std::make_shared<const std::vector<uint8_t>>(
+            api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
+        submit([=](Context& ctx) {
+            if (!rejectInsideBeginEnd(ctx))
+                drawBitmap(ctx, width, height, xorig, yorig, xmove, ymove, *coverage);
+        });
     });
 }
 

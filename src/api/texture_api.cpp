@@ -178,6 +178,18 @@ void proxyTexImage(Context& ctx, GLenum accepted, GLint level, GLint internalFor
     image.baseFormat = *base;
 }
 
+// A level's new image, built apart from the texture: when its allocation is refused the level keeps
+// the image it had (out_of_memory.h).
+TextureImage newImage(GLsizei width, GLsizei height, GLenum internalFormat, raster::TextureBaseFormat base) {
+    TextureImage image;
+    image.width = width;
+    image.height = height;
+    image.internalFormat = internalFormat;
+    image.baseFormat = base;
+    image.texels.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, 0);
+    return image;
+}
+
 // glTexImage2D, and glTexImage1D as an image one row high (`accepted`: the target the command takes).
 void texImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLint internalFormat, GLsizei width,
               GLsizei height, GLint border, GLenum format, GLenum type, const Texels& rgba) {
@@ -185,13 +197,9 @@ void texImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLint i
     const raster::TextureBaseFormat* base = findBaseFormat(static_cast<GLenum>(internalFormat));
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border) || !checkSourceFormat(ctx, format, type)) return;
-    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
-    image.width = width;
-    image.height = height;
-    image.internalFormat = static_cast<GLenum>(internalFormat);
-    image.baseFormat = *base;
-    image.texels.assign(static_cast<size_t>(width) * height * 4, 0);
-    if (rgba) storeTexels(image, 0, 0, width, height, transferredTexels(ctx, *rgba).data());
+    TextureImage defined = newImage(width, height, static_cast<GLenum>(internalFormat), *base);
+    if (rgba) storeTexels(defined, 0, 0, width, height, transferredTexels(ctx, *rgba).data());
+    boundTextureToChange(ctx, target).levels[level] = std::move(defined);
     ctx.dirty |= kDirtyTexture;
 }
 
@@ -233,15 +241,11 @@ void copyTexImage(Context& ctx, GLenum accepted, GLenum target, GLint level, GLe
     const raster::TextureBaseFormat* base = findBaseFormat(internalFormat);
     if (!base) return setError(ctx, GL_INVALID_VALUE);
     if (!checkImageSize(ctx, level, width, height, border)) return;
-    TextureImage& image = boundTextureToChange(ctx, target).levels[level];
-    image.width = width;
-    image.height = height;
-    image.internalFormat = internalFormat;
-    image.baseFormat = *base;
-    image.texels.assign(size_t(width) * size_t(height) * 4, 0);
+    TextureImage defined = newImage(width, height, internalFormat, *base);
     const SourceImage source = readFramebuffer(ctx, x, y, width, height);
     if (width > 0 && height > 0)
-        storeTexels(image, 0, 0, width, height, transferredTexels(ctx, source).data());
+        storeTexels(defined, 0, 0, width, height, transferredTexels(ctx, source).data());
+    boundTextureToChange(ctx, target).levels[level] = std::move(defined);
     ctx.dirty |= kDirtyTexture;
 }
 
@@ -319,10 +323,12 @@ void glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei widt
         });
         return;
     }
-    const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
-    submit([=](Context& ctx) {
-        texImage(ctx, GL_TEXTURE_2D, target, level, internalFormat, width, height, border, format, type,
-                 rgba);
+    atCallTime([&] {
+        const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
+        submit([=](Context& ctx) {
+            texImage(ctx, GL_TEXTURE_2D, target, level, internalFormat, width, height, border, format, type,
+                     rgba);
+        });
     });
 }
 
@@ -335,25 +341,32 @@ void glTexImage1D(GLenum target, GLint level, GLint internalFormat, GLsizei widt
         });
         return;
     }
-    const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
-    submit([=](Context& ctx) {
-        texImage(ctx, GL_TEXTURE_1D, target, level, internalFormat, width, 1, border, format, type, rgba);
+    atCallTime([&] {
+        const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
+        submit([=](Context& ctx) {
+            texImage(ctx, GL_TEXTURE_1D, target, level, internalFormat, width, 1, border, format, type, rgba);
+        });
     });
 }
 
 void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height,
                      GLenum format, GLenum type, const void* pixels) {
-    const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
-    submit([=](Context& ctx) {
-        texSubImage(ctx, GL_TEXTURE_2D, target, level, xoffset, yoffset, width, height, format, type, rgba);
+    atCallTime([&] {
+        const Texels rgba = unpackAtCallTime(width, height, format, type, pixels);
+        submit([=](Context& ctx) {
+            texSubImage(ctx, GL_TEXTURE_2D, target, level, xoffset, yoffset, width, height, format, type,
+                        rgba);
+        });
     });
 }
 
 void glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type,
                      const void* pixels) {
-    const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
-    submit([=](Context& ctx) {
-        texSubImage(ctx, GL_TEXTURE_1D, target, level, xoffset, 0, width, 1, format, type, rgba);
+    atCallTime([&] {
+        const Texels rgba = unpackAtCallTime(width, 1, format, type, pixels);
+        submit([=](Context& ctx) {
+            texSubImage(ctx, GL_TEXTURE_1D, target, level, xoffset, 0, width, 1, format, type, rgba);
+        });
     });
 }
 

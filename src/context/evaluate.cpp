@@ -201,9 +201,16 @@ void evalPoint2(Context& ctx, int i, int j) {
     evalCoord2(ctx, gridU2(ctx.eval, i), gridV2(ctx.eval, j));
 }
 
+// Room for a mesh's `rows` x `columns` points taken at once: a mesh too large for memory is refused
+// (std::bad_alloc, GL_OUT_OF_MEMORY from the command's guard) before any point is evaluated.
+void reservePoints(Context& ctx, int columns, int rows) {
+    ctx.batch.clear();
+    if (columns > 0 && rows > 0) ctx.batch.reserve(size_t(columns) * size_t(rows));
+}
+
 void evalMesh1(Context& ctx, GLenum mode, int i1, int i2) {
     if (vertexMap(ctx.eval.map1Enabled) < 0) return; // no vertex map: no effect
-    ctx.batch.clear();
+    reservePoints(ctx, i2 - i1 + 1, 1);
     for (int i = i1; i <= i2; ++i)
         evalPoint1(ctx, i);
     flushBatch(ctx, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
@@ -212,7 +219,7 @@ void evalMesh1(Context& ctx, GLenum mode, int i1, int i2) {
 void evalMesh2(Context& ctx, GLenum mode, int i1, int i2, int j1, int j2) {
     if (vertexMap(ctx.eval.map2Enabled) < 0) return;
     if (mode == GL_POINT) {
-        ctx.batch.clear();
+        reservePoints(ctx, i2 - i1 + 1, j2 - j1 + 1);
         for (int j = j1; j <= j2; ++j)
             for (int i = i1; i <= i2; ++i)
                 evalPoint2(ctx, i, j);

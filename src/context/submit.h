@@ -6,32 +6,50 @@
 
 #include "context/context.h"
 #include "context/current.h"
+#include "context/out_of_memory.h"
 
 #include <utility>
 
 namespace swgl::context {
 
+// Runs one command (an entry point's or a display list's) on `ctx`: an allocation it is refused stops
+// it with GL_OUT_OF_MEMORY (out_of_memory.h), and the commands after it run as usual.
+template <class CommandFn> void runCommand(Context& ctx, const CommandFn& command) {
+    if (!completesWithinMemory([&] { command(ctx); })) setError(ctx, GL_OUT_OF_MEMORY);
+}
+
 template <class CommandFn> void submit(CommandFn&& command) {
     Context* ctx = currentContext();
     if (!ctx) return;
     if (ctx->lists.compiling()) {
-        ctx->lists.record(Command(command));
+        // A list that cannot grow keeps the commands it has (GL_OUT_OF_MEMORY, as Mesa raises it).
+        if (!completesWithinMemory([&] { ctx->lists.record(Command(command)); }))
+            return setError(*ctx, GL_OUT_OF_MEMORY);
         if (!ctx->lists.executesWhileCompiling()) return;
     }
-    command(*ctx);
+    runCommand(*ctx, command);
 }
 
 // Commands GL never compiles (GL 1.5 section 5.4: queries, client state, glGenLists, glFlush, ...)
-// run at once, even while a list is being compiled. Returns `fallback` without a current context.
+// run at once, even while a list is being compiled. Returns `fallback` without a current context, or
+// when the command ran out of memory.
 template <class CommandFn, class Result = std::invoke_result_t<CommandFn, Context&>>
 Result runNow(CommandFn&& command, Result fallback = Result()) {
     Context* ctx = currentContext();
     if (!ctx) return fallback;
-    return command(*ctx);
+    Result result = fallback;
+    if (!completesWithinMemory([&] { result = command(*ctx); })) setError(*ctx, GL_OUT_OF_MEMORY);
+    return result;
 }
 
 template <class CommandFn> void runNowVoid(CommandFn&& command) {
-    if (Context* ctx = currentContext()) command(*ctx);
+    if (Context* ctx = currentContext()) runCommand(*ctx, command);
+}
+
+// Work an entry point does at call time, before it submits its command (an image unpacked when the
+// command is issued, section 5.4): the same guard, the error on the current context.
+template <class Body> void atCallTime(Body&& body) {
+    if (!completesWithinMemory(body)) recordError(GL_OUT_OF_MEMORY);
 }
 
 // Most commands are illegal between glBegin and glEnd: GL_INVALID_OPERATION, nothing else happens.

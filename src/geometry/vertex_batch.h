@@ -43,9 +43,12 @@ struct VertexBatch {
         edgeFlag.clear();
         materialChanges.clear();
         indices.clear();
+        refused = false;
     }
-    // Room for `count` vertices in every attribute (appended ones are then written in place).
+    // Room for `count` vertices in every attribute (appended ones are then written in place). All are
+    // reserved before any grows, so a refused allocation leaves them one length (out_of_memory.h).
     void resize(size_t count) {
+        reserve(count);
         objectPos.resize(count);
         color.resize(count);
         secondaryColor.resize(count);
@@ -55,11 +58,34 @@ struct VertexBatch {
         edgeFlag.resize(count);
     }
 
+    // Every attribute's room at least `count`. objectPos, whose room append() checks, grows last: when
+    // a reserve is refused part way, its room is still short and the next append() tries again.
+    void reserve(size_t count) {
+        reserveEach(count, color, secondaryColor, fogCoord, normal, texCoord, edgeFlag, objectPos);
+    }
+    template <class... Attributes> static void reserveEach(size_t count, Attributes&... attributes) {
+        ((attributes.capacity() < count ? attributes.reserve(count) : void()), ...);
+    }
+
+    // Room for the next vertex. When memory is refused the std::bad_alloc goes on to the command's
+    // guard (GL_OUT_OF_MEMORY) and `refused` stays set: the vertices after it, up to the next clear(),
+    // are dropped without asking again (a glBegin/glEnd of millions of them would otherwise throw once
+    // a vertex), and false says so.
+    bool grow() {
+        if (refused) return false;
+        refused = true;
+        reserve(objectPos.size() * 2 + 16);
+        refused = false;
+        return true;
+    }
+    bool refused = false;
+
     // How many vertices the primitives take, counting repeats.
     int elementCount() const { return indices.empty() ? size() : static_cast<int>(indices.size()); }
     void append(const Vec4& position, const Vec4& vertexColor, const Vec4& vertexSecondaryColor,
                 float vertexFogCoord, const Vec3& vertexNormal, const Vec4& vertexTexCoord,
                 bool vertexEdgeFlag) {
+        if (objectPos.size() == objectPos.capacity() && !grow()) return;
         objectPos.push_back(position);
         color.push_back(vertexColor);
         secondaryColor.push_back(vertexSecondaryColor);

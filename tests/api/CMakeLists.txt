@@ -109,3 +109,9 @@ gtest_discover_tests(polygon_stipple_test)
 add_executable(secondary_color_test secondary_color_test.cpp)
 target_link_libraries(secondary_color_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(secondary_color_test)
+
+# Out of memory (GL 1.5 section 2.5): GL_OUT_OF_MEMORY under an address-space limit, each case in a
+# child process; skipped under sanitizers, whose shadow memory leaves no limit to set.
+add_executable(out_of_memory_test out_of_memory_test.cpp)
+target_link_libraries(out_of_memory_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(out_of_memory_test)

@@ -3,6 +3,7 @@
 // names for a bad handle and returns nullptr, so that an entry point reads
 // `if (!record) return EGL_FALSE;`. The caller holds the registry mutex.
 
+#include "context/out_of_memory.h"
 #include "platform/egl/egl_display.h"
 #include "platform/egl/egl_thread.h"
 
@@ -34,6 +35,14 @@ inline Surface* checkSurface(const DisplayRecord& record, EGLSurface handle) {
 inline Context* checkContext(const DisplayRecord& record, EGLContext handle) {
     Context* context = record.findContext(handle);
     return context ? context : fail(EGL_BAD_CONTEXT, nullptr);
+}
+
+// Runs an entry point's work that allocates (contexts, surfaces, framebuffers): memory refused is
+// EGL_BAD_ALLOC and `failed` (out_of_memory.h); the work makes what it needs before it changes state.
+template <class Result, class Body> Result unlessOutOfMemory(Result failed, Body&& body) {
+    Result result = failed;
+    if (!context::completesWithinMemory([&] { result = body(); })) return fail(EGL_BAD_ALLOC, failed);
+    return result;
 }
 
 } // namespace swgl::platform::egl

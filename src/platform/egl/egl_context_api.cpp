@@ -96,9 +96,11 @@ EGLContext eglCreateContext(EGLDisplay dpy, EGLConfig config, EGLContext shareCo
     ContextRequest request;
     if (EGLint error = readContextRequest(attribList, request); error != EGL_SUCCESS)
         return fail(error, EGL_NO_CONTEXT);
-    record->contexts.push_back(std::make_unique<Context>(*record, *found, request.major, request.minor));
-    succeed();
-    return record->contexts.back().get();
+    return unlessOutOfMemory(EGL_NO_CONTEXT, [&]() -> EGLContext {
+        record->contexts.push_back(std::make_unique<Context>(*record, *found, request.major, request.minor));
+        succeed();
+        return record->contexts.back().get();
+    });
 }
 
 EGLBoolean eglDestroyContext(EGLDisplay dpy, EGLContext ctx) {
@@ -134,8 +136,9 @@ EGLBoolean eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EGLSurface read, EGLC
         if (EGLint error = checkBinding(*record, draw, read, ctx, &context, &drawSurface, &readSurface);
             error != EGL_SUCCESS)
             return fail(error);
-    if (EGLint error = makeCurrent(context, drawSurface, readSurface); error != EGL_SUCCESS)
-        return fail(error);
+    const EGLint error = unlessOutOfMemory(EGLint{EGL_BAD_ALLOC},
+                                           [&] { return makeCurrent(context, drawSurface, readSurface); });
+    if (error != EGL_SUCCESS) return fail(error);
     succeed();
     return EGL_TRUE;
 }

@@ -188,20 +188,28 @@ extern "C" {
 
 EGLSurface eglCreateWindowSurface(EGLDisplay dpy, EGLConfig config, EGLNativeWindowType win,
                                   const EGLint* attribList) {
-    return createWindowSurface(dpy, config, static_cast<Window>(win), readAttributes(attribList));
+    return unlessOutOfMemory(EGL_NO_SURFACE, [&] {
+        return createWindowSurface(dpy, config, static_cast<Window>(win), readAttributes(attribList));
+    });
 }
 
 // EGL_PLATFORM_X11: the native window is a pointer to the Window (EGL_KHR_platform_x11).
 EGLSurface eglCreatePlatformWindowSurface(EGLDisplay dpy, EGLConfig config, void* nativeWindow,
                                           const EGLAttrib* attribList) {
     if (!nativeWindow) return fail(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
-    return createWindowSurface(dpy, config, *static_cast<Window*>(nativeWindow), readAttributes(attribList));
+    return unlessOutOfMemory(EGL_NO_SURFACE, [&] {
+        return createWindowSurface(dpy, config, *static_cast<Window*>(nativeWindow),
+                                   readAttributes(attribList));
+    });
 }
 
 EGLSurface eglCreatePlatformWindowSurfaceEXT(EGLDisplay dpy, EGLConfig config, void* nativeWindow,
                                              const EGLint* attribList) {
     if (!nativeWindow) return fail(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
-    return createWindowSurface(dpy, config, *static_cast<Window*>(nativeWindow), readAttributes(attribList));
+    return unlessOutOfMemory(EGL_NO_SURFACE, [&] {
+        return createWindowSurface(dpy, config, *static_cast<Window*>(nativeWindow),
+                                   readAttributes(attribList));
+    });
 }
 
 EGLSurface eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig config, const EGLint* attribList) {
@@ -215,13 +223,15 @@ EGLSurface eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig config, const EGLin
         if (EGLint error = readPbufferAttribute(name, value, request); error != EGL_SUCCESS)
             return fail(error, EGL_NO_SURFACE);
     if (EGLint error = fitPbuffer(request); error != EGL_SUCCESS) return fail(error, EGL_NO_SURFACE);
-    auto surface = std::make_unique<Surface>(*record, record->x, *found, EGL_PBUFFER_BIT, None,
-                                             found->format.visual, found->format.visualDepth);
-    surface->largestPbuffer = request.largest;
-    surface->drawable.makePbufferStorage(request.width, request.height);
-    record->surfaces.push_back(std::move(surface));
-    succeed();
-    return record->surfaces.back().get();
+    return unlessOutOfMemory(EGL_NO_SURFACE, [&]() -> EGLSurface {
+        auto surface = std::make_unique<Surface>(*record, record->x, *found, EGL_PBUFFER_BIT, None,
+                                                 found->format.visual, found->format.visualDepth);
+        surface->largestPbuffer = request.largest;
+        surface->drawable.makePbufferStorage(request.width, request.height);
+        record->surfaces.push_back(std::move(surface));
+        succeed();
+        return record->surfaces.back().get();
+    });
 }
 
 EGLBoolean eglDestroySurface(EGLDisplay dpy, EGLSurface surface) {
@@ -288,8 +298,11 @@ EGLBoolean eglSwapBuffers(EGLDisplay dpy, EGLSurface surface) {
     if (found != currentDrawSurface()) return fail(EGL_BAD_SURFACE); // EGL 1.5 section 3.10.1
     // Pbuffers and single-buffered windows have no back buffer: nothing to do (section 3.10.1.1).
     if (found->type == EGL_WINDOW_BIT && !found->singleBuffered) {
-        found->drawable.swapAndPresent();
-        if (!found->drawable.followSize()) return fail(EGL_BAD_NATIVE_WINDOW);
+        const EGLBoolean shown = unlessOutOfMemory(EGLBoolean{EGL_FALSE}, [&] {
+            found->drawable.swapAndPresent();
+            return found->drawable.followSize() ? EGLBoolean{EGL_TRUE} : fail(EGL_BAD_NATIVE_WINDOW);
+        });
+        if (!shown) return EGL_FALSE;
     }
     succeed();
     return EGL_TRUE;

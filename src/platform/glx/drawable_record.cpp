@@ -26,13 +26,16 @@ void DrawableRecord::makePbufferStorage(int width, int height) {
 }
 
 void DrawableRecord::reallocate(int width, int height) {
+    // Made before the old storage is let go: when it is refused memory (std::bad_alloc, caught by the
+    // entry point) the contexts keep drawing into the old one.
+    auto fresh =
+        std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
+    fresh->setAlphaBits(config->alphaBits);
+    fresh->setDoubleBuffered(config->doubleBuffer);
+    fresh->setSeparateFront(separateFront_);
     for (context::Context* gl : boundContexts_)
         context::bindDrawSurface(*gl, nullptr); // finishes their drawing into the old storage
-    framebuffer_ =
-        std::make_unique<context::Framebuffer>(width, height, config->depthBits, config->stencilBits);
-    framebuffer_->setAlphaBits(config->alphaBits);
-    framebuffer_->setDoubleBuffered(config->doubleBuffer);
-    framebuffer_->setSeparateFront(separateFront_);
+    framebuffer_ = std::move(fresh);
     for (context::Context* gl : boundContexts_) {
         context::bindDrawSurface(*gl, framebuffer_.get());
         gl->dirty |= context::kDirtyFramebuffer | context::kDirtyRaster | context::kDirtyViewport;

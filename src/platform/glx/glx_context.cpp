@@ -1,6 +1,7 @@
 #include "platform/glx/glx_context.h"
 
 #include "context/current.h"
+#include "context/out_of_memory.h"
 #include "platform/glx/registry.h"
 #include "platform/glx/x_protocol.h"
 
@@ -59,7 +60,10 @@ CurrentBinding& currentBinding() {
 }
 
 GlxContext* createContext(Display* display, const Config* config) {
-    return Registry::instance().addContext(std::make_unique<GlxContext>(display, config));
+    GlxContext* created = nullptr; // NULL when refused memory (out_of_memory.h)
+    context::completesWithinMemory(
+        [&] { created = Registry::instance().addContext(std::make_unique<GlxContext>(display, config)); });
+    return created;
 }
 
 void destroyContext(GlxContext* context) {
@@ -69,7 +73,7 @@ void destroyContext(GlxContext* context) {
         Registry::instance().deleteContext(context);
 }
 
-bool makeCurrent(Display* display, GLXDrawable draw, GLXDrawable read, GlxContext* context) {
+static bool bindContext(Display* display, GLXDrawable draw, GLXDrawable read, GlxContext* context) {
     Registry& registry = Registry::instance();
     if (!context) {
         if (draw != None || read != None) {
@@ -100,11 +104,22 @@ bool makeCurrent(Display* display, GLXDrawable draw, GLXDrawable read, GlxContex
     return true;
 }
 
+// The drawable's records and framebuffer are made before the old binding is released, so when memory
+// is refused (false, out_of_memory.h) the thread keeps the context it had.
+bool makeCurrent(Display* display, GLXDrawable draw, GLXDrawable read, GlxContext* context) {
+    bool made = false;
+    context::completesWithinMemory([&] { made = bindContext(display, draw, read, context); });
+    return made;
+}
+
 void swapBuffers(Display* display, GLXDrawable id) {
     DrawableRecord* drawable = Registry::instance().findDrawable(display, id);
     if (!drawable) return; // never bound: nothing rendered to show
-    drawable->swapAndPresent();
-    drawable->followSize();
+    // A presenter or a resized framebuffer refused memory: this frame is not shown, the old one stays.
+    context::completesWithinMemory([&] {
+        drawable->swapAndPresent();
+        drawable->followSize();
+    });
 }
 
 } // namespace swgl::platform::glx

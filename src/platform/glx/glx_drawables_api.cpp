@@ -1,6 +1,7 @@
 // GLX drawables (GLX 1.4 sections 3.3.4-3.3.6, 3.3.10): GLX windows, pixmaps and pbuffers, their
 // queries, and glXSwapBuffers.
 
+#include "context/out_of_memory.h"
 #include "platform/glx/glx_strings.h"
 #include "platform/glx/registry.h"
 #include "platform/glx/x_protocol.h"
@@ -154,10 +155,18 @@ GLXPbuffer glXCreatePbuffer(Display* dpy, GLXFBConfig config, const int* attribL
         return None;
     }
     const XID id = allocateXid(dpy);
-    DrawableRecord& pbuffer = Registry::instance().addDrawable(
-        std::make_unique<DrawableRecord>(dpy, id, None, DrawableKind::Pbuffer, checked, nullptr, 0));
-    // A 0 x 0 pbuffer is legal GLX; ours holds one pixel so that a bound context has a surface.
-    pbuffer.makePbufferStorage(std::max(request.width, 1), std::max(request.height, 1));
+    // The storage is made before the pbuffer is registered: refused memory is GLX's BadAlloc.
+    std::unique_ptr<DrawableRecord> pbuffer;
+    const bool stored = swgl::context::completesWithinMemory([&] {
+        pbuffer = std::make_unique<DrawableRecord>(dpy, id, None, DrawableKind::Pbuffer, checked, nullptr, 0);
+        // A 0 x 0 pbuffer is legal GLX; ours holds one pixel so that a bound context has a surface.
+        pbuffer->makePbufferStorage(std::max(request.width, 1), std::max(request.height, 1));
+    });
+    if (!stored) {
+        sendXError(dpy, BadAlloc, kGlxCreatePbuffer, 0);
+        return None;
+    }
+    Registry::instance().addDrawable(std::move(pbuffer));
     return id;
 }
 

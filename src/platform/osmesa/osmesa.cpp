@@ -2,6 +2,7 @@
 
 #include "api/proc_table.h"
 #include "context/current.h"
+#include "context/out_of_memory.h"
 #include "platform/osmesa/osmesa_context.h"
 
 #include <GL/osmesa.h>
@@ -26,7 +27,10 @@ bool isKnownFormat(GLenum format) {
 
 OSMesaContext createContext(GLenum format, int depthBits, int stencilBits, int accumBits) {
     if (!isKnownFormat(format)) return nullptr;
-    return new osmesa_context(format, depthBits, stencilBits, accumBits);
+    OSMesaContext created = nullptr; // NULL when refused memory, as Mesa answers
+    swgl::context::completesWithinMemory(
+        [&] { created = new osmesa_context(format, depthBits, stencilBits, accumBits); });
+    return created;
 }
 
 OSMesaSurface* currentSurface() {
@@ -140,7 +144,10 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
         swgl::context::setCurrentContext(nullptr);
         return GL_TRUE;
     }
-    if (!ctx || !ctx->surface.bind(buffer, type, width, height)) return GL_FALSE;
+    if (!ctx) return GL_FALSE;
+    bool bound = false; // false too when the framebuffer is refused memory: the old binding stays
+    swgl::context::completesWithinMemory([&] { bound = ctx->surface.bind(buffer, type, width, height); });
+    if (!bound) return GL_FALSE;
     swgl::context::setCurrentContext(&ctx->surface.gl);
     return GL_TRUE;
 }
@@ -213,7 +220,7 @@ GLboolean OSMesaGetDepthBuffer(OSMesaContext ctx, GLint* width, GLint* height, G
     if (!ctx || !ctx->surface.framebuffer || ctx->surface.depthBits == 0) return fail();
     OSMesaSurface& surface = ctx->surface;
     // A snapshot taken now (Mesa maps its live depth buffer; ours differs if drawing continues after).
-    packDepthBuffer(surface);
+    if (!swgl::context::completesWithinMemory([&] { packDepthBuffer(surface); })) return fail();
     if (width) *width = surface.width;
     if (height) *height = surface.height;
     if (bytesPerValue) *bytesPerValue = surface.depthBits == 16 ? 2 : 4;

@@ -59,9 +59,13 @@ bool OSMesaSurface::bind(void* buffer, GLenum type, int newWidth, int newHeight)
         return false;
     if (!isSupportedFormat(format, type)) return false;
     // A buffer of another size gets a fresh (cleared) framebuffer; the same size keeps its contents.
-    context::bindDrawSurface(gl, nullptr); // finishes drawing into the framebuffer it may replace
+    // The fresh one is made before anything changes: when it is refused (std::bad_alloc, caught by
+    // the entry point) the context keeps the surface it had.
+    std::unique_ptr<context::Framebuffer> fresh;
     if (!framebuffer || framebuffer->width() != newWidth || framebuffer->height() != newHeight)
-        framebuffer = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
+        fresh = std::make_unique<context::Framebuffer>(newWidth, newHeight, depthBits, stencilBits);
+    context::bindDrawSurface(gl, nullptr); // finishes drawing into the framebuffer it may replace
+    if (fresh) framebuffer = std::move(fresh);
     const bool hasAlpha = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
     framebuffer->setAlphaBits(hasAlpha ? 8 : 0);
     framebuffer->setBackIsFront(true); // Mesa's OSMesa takes GL_BACK for its one buffer (measured)
