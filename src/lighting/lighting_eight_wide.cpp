@@ -207,9 +207,10 @@ IncidenceLanes incidence(const PreparedLighting& lighting, const PreparedLight& 
         }
     }
     if (light.spot) {
-        const Lanes negativeZero = broadcast(-0.0f);
-        const Lanes spotCos =
-            _mm256_xor_ps(dot(result.toLight, broadcast(light.spotDirection)), negativeZero);
+        // lighting_model.cpp's spotCosine: x + (y + z), then negated.
+        const Vec3Lanes direction = broadcast(light.spotDirection);
+        const Lanes yz = add(mul(result.toLight.y, direction.y), mul(result.toLight.z, direction.z));
+        const Lanes spotCos = _mm256_xor_ps(add(mul(result.toLight.x, direction.x), yz), broadcast(-0.0f));
         const Lanes inCone = greaterThan(spotCos, broadcast(light.spotCosCutoff));
         result.factor = mul(result.factor, powerWhere(lighting, inCone, spotCos, light.spotExponent));
     }

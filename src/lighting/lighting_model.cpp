@@ -107,6 +107,23 @@ template <class Real> Vector3<Real> safeNormalize(const Vector3<Real>& original)
     return v * (Real(1) / std::sqrt(lengthSquared));
 }
 
+// The spot cone's cosine as Mesa 22 keeps it (main/light.c, at glLight time): the angle in double,
+// rounded to float, its float cosine, a negative one (a cutoff of 90: cos(float(pi / 2)) = -4.4e-8)
+// taken as 0, so that a vertex at exactly 90 degrees is outside. The reference mode keeps the double.
+template <class Real> Real spotCosCutoff(float cutoff) {
+    const double angle = double(cutoff) * M_PI / 180.0;
+    if constexpr (std::is_same_v<Real, float>) return std::max(std::cos(float(angle)), 0.0f);
+    return std::cos(angle);
+}
+
+// The spot direction as Mesa 22 normalises it at validate time: twice in float (its light.c
+// normalises the eye-space copy, then the result once more), which moves the last bit now and then.
+template <class Real> Vector3<Real> spotUnitDirection(const Vec3& eyeSpotDirection) {
+    const Vector3<Real> once = safeNormalize(convertVector<Real>(eyeSpotDirection));
+    if constexpr (std::is_same_v<Real, float>) return safeNormalize(once);
+    return once;
+}
+
 template <class Real> BasicPreparedLight<Real> prepareLight(const Light& light) {
     BasicPreparedLight<Real> prepared;
     prepared.positional = light.eyePosition.w != 0.0f;
@@ -119,8 +136,8 @@ template <class Real> BasicPreparedLight<Real> prepareLight(const Light& light) 
     }
     // Mesa applies the spot cone to directional lights too; only a cutoff of exactly 180 turns it off.
     prepared.spot = light.spotCutoff != 180.0f;
-    prepared.spotDirection = safeNormalize(convertVector<Real>(light.eyeSpotDirection));
-    prepared.spotCosCutoff = std::cos(Real(light.spotCutoff) * Real(M_PI / 180.0));
+    prepared.spotDirection = spotUnitDirection<Real>(light.eyeSpotDirection);
+    prepared.spotCosCutoff = spotCosCutoff<Real>(light.spotCutoff);
     prepared.spotExponent = light.spotExponent;
     // Distance attenuation is skipped for directional lights (section 2.14.1).
     prepared.attenuated =
@@ -134,6 +151,13 @@ template <class Real> BasicPreparedLight<Real> prepareLight(const Light& light) 
     prepared.specular = rgb<Real>(light.specular);
     prepared.hasSpecular = light.specular.x != 0.0f || light.specular.y != 0.0f || light.specular.z != 0.0f;
     return prepared;
+}
+
+// The cosine between the spot direction and the way from the light to the vertex, -(toLight . dir),
+// summed as llvmpipe sums its DP3 (measured on the spot_cone_edge_ulps scene: x + (y + z), no fused
+// multiply-add), since the cone's edge compares it with the cutoff to the last bit.
+template <class Real> Real spotCosine(const Vector3<Real>& toLight, const Vector3<Real>& spotDirection) {
+    return -(toLight.x * spotDirection.x + (toLight.y * spotDirection.y + toLight.z * spotDirection.z));
 }
 
 // The product of distance attenuation and spot factor for one light, and the unit vector to it.
@@ -163,7 +187,7 @@ LightIncidence<Real> incidence(const BasicPreparedLighting<Real>& lighting,
         }
     }
     if (light.spot) {
-        const Real spotCos = -dot(result.toLight, light.spotDirection);
+        const Real spotCos = spotCosine(result.toLight, light.spotDirection);
         // Strict, as Mesa tests it: a vertex exactly on the cone's edge is outside.
         result.factor *=
             spotCos > light.spotCosCutoff ? power(lighting, spotCos, light.spotExponent) : Real(0);

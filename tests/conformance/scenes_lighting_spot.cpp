@@ -3,6 +3,8 @@
 #include "lit_geometry.h"
 #include "scene_helpers.h"
 
+#include <cmath>
+
 namespace conformance {
 
 namespace {
@@ -149,6 +151,86 @@ void spotOnSphere(const Canvas& canvas) {
     drawSphere(1.8f, 40, 30);
 }
 
+// The cone's edge to the last bits. Cells of 10 x 10 pixels, each lit by light 0 alone with exponent 0
+// (inside the cone ambient + diffuse, outside black), whose corners lie on the cone's edge in exact
+// arithmetic and k = -8 .. 7 float steps (ulps) from it across a row. Rows 0-5: a positional light on
+// the cell's axis aimed straight down, its height stepped (the vertex program's normalisation, the
+// cutoff's cosine and the comparison decide); rows 6-11: a light at infinity with a tilted spot
+// direction, one component stepped (the validate-time normalisation and the dot product decide).
+// Cutoffs 5, 15, 30, 45, 60 and 90 degrees; at 90 the positional light sits k millionths above the
+// cell's plane.
+constexpr float kEdgeCutoffs[6] = {5, 15, 30, 45, 60, 90};
+constexpr int kEdgeCellSize = 10, kEdgeColumns = 16;
+
+float floatSteps(float value, int steps) {
+    for (; steps > 0; --steps)
+        value = std::nextafter(value, HUGE_VALF);
+    for (; steps < 0; ++steps)
+        value = std::nextafter(value, -HUGE_VALF);
+    return value;
+}
+
+// Two triangles with a fixed diagonal, so that the split does not depend on the quad rule.
+void drawEdgeCell(int column, int row) {
+    const float left = float(column * kEdgeCellSize), bottom = float(row * kEdgeCellSize);
+    const float right = left + kEdgeCellSize, top = bottom + kEdgeCellSize;
+    glNormal3f(0, 0, 1);
+    const float corners[6][2] = {{left, bottom}, {right, bottom}, {right, top},
+                                 {left, bottom}, {right, top},    {left, top}};
+    glBegin(GL_TRIANGLES);
+    for (const auto& corner : corners)
+        glVertex3f(corner[0], corner[1], 0);
+    glEnd();
+}
+
+void positionalEdgeRow(int row, float cutoff) {
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
+    setLight(GL_LIGHT0, GL_SPOT_DIRECTION, 0, 0, -1, 0);
+    const double cornerDistance = kEdgeCellSize / std::sqrt(2.0);
+    const float height = float(cornerDistance / std::tan(double(cutoff) * M_PI / 180.0));
+    for (int column = 0; column < kEdgeColumns; ++column) {
+        const int steps = column - kEdgeColumns / 2;
+        const float z = cutoff == 90 ? float(steps) * 1e-6f : floatSteps(height, steps);
+        const float centreX = (column + 0.5f) * kEdgeCellSize, centreY = (row + 0.5f) * kEdgeCellSize;
+        setLight(GL_LIGHT0, GL_POSITION, centreX, centreY, z, 1);
+        drawEdgeCell(column, row);
+    }
+}
+
+// The light towards (0.36, 0.48, 0.8); the spot direction at `cutoff` from the direction away from it,
+// turned towards (0.8, -0.6, 0), which is perpendicular to both.
+void directionalEdgeRow(int row, float cutoff) {
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
+    setLight(GL_LIGHT0, GL_POSITION, 0.36f, 0.48f, 0.8f, 0);
+    const double angle = double(cutoff) * M_PI / 180.0;
+    const double c = std::cos(angle), s = std::sin(angle);
+    const float y = float(-0.48 * c - 0.6 * s), z = float(-0.8 * c);
+    for (int column = 0; column < kEdgeColumns; ++column) {
+        const float x = floatSteps(float(-0.36 * c + 0.8 * s), column - kEdgeColumns / 2);
+        setLight(GL_LIGHT0, GL_SPOT_DIRECTION, x, y, z, 0);
+        drawEdgeCell(column, row);
+    }
+}
+
+void spotConeEdgeUlps(const Canvas& canvas) {
+    usePixelCoordinates(canvas);
+    clearAll(0, 0, 0);
+    glEnable(GL_LIGHTING);
+    const GLfloat noAmbient[4] = {0, 0, 0, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, noAmbient);
+    setMaterial(GL_FRONT, GL_AMBIENT, 1, 1, 1, 1);
+    setMaterial(GL_FRONT, GL_DIFFUSE, 1, 1, 1, 1);
+    setMaterial(GL_FRONT, GL_SPECULAR, 0, 0, 0, 1);
+    blackLight(GL_LIGHT0);
+    setLight(GL_LIGHT0, GL_AMBIENT, 0.5f, 0.45f, 0.3f, 1);
+    setLight(GL_LIGHT0, GL_DIFFUSE, 0.5f, 0.5f, 0.6f, 1);
+    glEnable(GL_LIGHT0);
+    for (int row = 0; row < 6; ++row) {
+        positionalEdgeRow(row, kEdgeCutoffs[row]);
+        directionalEdgeRow(row + 6, kEdgeCutoffs[row]);
+    }
+}
+
 constexpr Scene kScenes[] = {
     {"spot_cutoff_15", spotCutoff15},
     {"spot_cutoff_45", spotCutoff45},
@@ -163,6 +245,7 @@ constexpr Scene kScenes[] = {
     {"spot_three_coloured", threeColouredSpots},
     {"spot_direction_under_modelview", spotDirectionUnderModelview},
     {"spot_on_sphere", spotOnSphere},
+    {"spot_cone_edge_ulps", spotConeEdgeUlps},
 };
 
 } // namespace

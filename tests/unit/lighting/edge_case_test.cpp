@@ -115,15 +115,31 @@ TEST(LightingEdges, SpotConeEdgeIsOutside) {
 }
 
 TEST(LightingEdges, SpotCutoffNinetyAtThePerpendicularGivesZero) {
-    // Cutoff 90 with the vertex exactly beside the light (cos = 0): float's cos(90 deg) is -4.4e-8, so the
-    // fast path counts it inside while double's 6e-17 puts it outside; both give 0 because Mesa's 0^e is 0
-    // for every e, exponent 0 included. Just inside (89 deg off the axis) the exponent-0 spot gives 1.
+    // Cutoff 90 with the vertex exactly beside the light (cos = 0): outside, as Mesa's cutoff cosine is
+    // clamped to 0 (and its 0^e is 0 for every e, exponent 0 included). Just inside (89 deg off the axis)
+    // the exponent-0 spot gives 1.
     const LightingScene scene = spotScene(90, 0);
     EXPECT_FLOAT_EQ(expectMatches(scene, {5, 0, 0}, {-1, 0, 0}).primary.x, kSceneAmbientOnly);
     const float inside = float(89 * M_PI / 180);
     const lighting::LitColor lit =
         expectMatches(scene, {5 * std::sin(inside), 0, -5 * std::cos(inside)}, {0, 0, 1});
     EXPECT_GT(lit.primary.x, kSceneAmbientOnly + 0.5f * 0.2f - 1e-6f);
+}
+
+TEST(LightingEdges, SpotConeEdgeIsDecidedAsLlvmpipeDecidesIt) {
+    // Cell (7, 7) of the conformance scene spot_cone_edge_ulps: a light at infinity towards (0.36, 0.48,
+    // 0.8), cutoff 15, the spot direction one float step from 15 degrees off it. llvmpipe lights the cell
+    // (measured): the spot cosine clears the cutoff's only with the direction normalised twice (as Mesa
+    // does at validate time) and the dot product summed x + (y + z) (as llvmpipe sums it); normalised
+    // once, or summed (x + y) + z, it is outside and the light adds nothing.
+    const double angle = 15 * M_PI / 180;
+    LightingScene scene = spotScene(15, 0);
+    scene.lights[0].eyePosition = {0.36f, 0.48f, 0.8f, 0};
+    const float x = std::nextafter(float(-0.36 * std::cos(angle) + 0.8 * std::sin(angle)), -HUGE_VALF);
+    scene.lights[0].eyeSpotDirection = {x, float(-0.48 * std::cos(angle) - 0.6 * std::sin(angle)),
+                                        float(-0.8 * std::cos(angle))};
+    const lighting::LitColor lit = fastLighting(scene, Face::Front, {0, 0, -5}, {0, 0, 1}, {1, 1, 1, 1});
+    EXPECT_GT(lit.primary.x, kSceneAmbientOnly + 0.5f * 0.2f); // the light's ambient and diffuse
 }
 
 TEST(LightingEdges, SpotCutoff180LightsEveryDirection) {
