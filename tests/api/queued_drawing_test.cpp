@@ -6,9 +6,12 @@
 
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace swgl::test {
@@ -400,6 +403,57 @@ TEST(QueuedDrawing, PerPixelLitTrianglesInLanesGiveTheBytesOfOneFragmentAtATime)
 
 TEST(QueuedDrawing, TexturedFoggedTrianglesStoredDirectlyGiveTheBytesOfOneFragmentAtATime) {
     expectTheBytesOfOneFragmentAtATime(Shading::texturedFogged);
+}
+
+// A lit spiral of 60k vertices (one batch the vertex workers share out) drawn three frames on its own
+// context; the frame read back.
+std::vector<uint8_t> spiralFrames(int seed) {
+    constexpr int kSide = 128, kVertices = 60000;
+    std::vector<uint8_t> buffer(kSide * kSide * 4), pixels(kSide * kSide * 4);
+    OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (!context || !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, kSide, kSide)) return {};
+    std::vector<float> positions, normals;
+    for (int i = 0; i < kVertices; ++i) {
+        const float angle = float(i) * 0.001f + float(seed),
+                    radius = 0.2f + 0.7f * float(i * 37 % 1000) / 1000;
+        positions.insert(positions.end(),
+                         {radius * std::cos(angle), radius * std::sin(angle), 0.001f * (i % 997)});
+        normals.insert(normals.end(), {std::cos(angle), std::sin(angle), 1.0f});
+    }
+    glEnable(GL_LIGHTING), glEnable(GL_LIGHT0), glEnable(GL_DEPTH_TEST), glEnable(GL_NORMALIZE);
+    glEnableClientState(GL_VERTEX_ARRAY), glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glNormalPointer(GL_FLOAT, 0, normals.data());
+    for (int frame = 0; frame < 3; ++frame) {
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glRotatef(10, 0, 0, 1);
+        glDrawArrays(GL_TRIANGLES, 0, kVertices);
+    }
+    glReadPixels(0, 0, kSide, kSide, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    if (glGetError() != GL_NO_ERROR) pixels.clear();
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context);
+    return pixels;
+}
+
+// Three contexts drawing at once on three threads, each with the rasterizer's and the vertex stage's
+// worker threads (what a SWGL_SANITIZE=thread build runs to look for races): each frame is the one the
+// same context draws alone.
+TEST(QueuedDrawing, ContextsOnThreeThreadsDrawWhatEachDrawsAlone) {
+    setenv("SWGL_THREADS", "3", 1);
+    std::vector<uint8_t> alone[3], together[3];
+    for (int i = 0; i < 3; ++i)
+        alone[i] = spiralFrames(i);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 3; ++i)
+        threads.emplace_back([i, &together] { together[i] = spiralFrames(i); });
+    for (std::thread& thread : threads)
+        thread.join();
+    unsetenv("SWGL_THREADS");
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_GT(alone[i].size() - size_t(std::count(alone[i].begin(), alone[i].end(), 0)), 0u) << i; // lit
+        EXPECT_EQ(together[i], alone[i]) << i;
+    }
 }
 
 } // namespace
