@@ -301,13 +301,15 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     if (GLenum error = api::validateDrawFormat(format, type); error != GL_NO_ERROR) return raise(error);
     Context* current = currentContext();
     if (!current) return;
-    auto image = std::make_shared<const UnpackedImage>(
-        api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
-    submit([image](Context& ctx) {
-        if (rejectInsideBeginEnd(ctx)) return;
-        // The buffer check comes first in every render mode (Mesa 22: no token after the error).
-        if (surfaceLacks(ctx, image->kind)) return setError(ctx, GL_INVALID_OPERATION);
-        if (pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) drawImage(ctx, *image);
+    atCallTime([&] { // the image is unpacked now (section 5.4): a huge one may be refused here
+        auto image = std::make_shared<const UnpackedImage>(
+            api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
+        submit([image](Context& ctx) {
+            if (rejectInsideBeginEnd(ctx)) return;
+            // The buffer check comes first in every render mode (Mesa 22: no token after the error).
+            if (surfaceLacks(ctx, image->kind)) return setError(ctx, GL_INVALID_OPERATION);
+            if (pixelsAreRendered(ctx, GL_DRAW_PIXEL_TOKEN)) drawImage(ctx, *image);
+        });
     });
 }
 
@@ -316,10 +318,13 @@ void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLflo
     if (width < 0 || height < 0) return raise(GL_INVALID_VALUE);
     Context* current = currentContext();
     if (!current) return;
-    auto coverage = std::make_shared<const std::vector<uint8_t>>(
-        api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
-    submit([=](Context& ctx) {
-        if (!rejectInsideBeginEnd(ctx)) drawBitmap(ctx, width, height, xorig, yorig, xmove, ymove, *coverage);
+    atCallTime([&] {
+        auto coverage = std::make_shared<const std::vector<uint8_t>>(
+            api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
+        submit([=](Context& ctx) {
+            if (!rejectInsideBeginEnd(ctx))
+                drawBitmap(ctx, width, height, xorig, yorig, xmove, ymove, *coverage);
+        });
     });
 }
 

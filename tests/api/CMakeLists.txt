@@ -1,5 +1,8 @@
 # tests that go through the exported C API of the built libraries
 
+# Every test below carries the label `api` (ctest -L api; tools/sanitize.sh runs unit and api).
+set_property(DIRECTORY PROPERTY LABELS api)
+
 # Export coverage: dlopen()s the built sonames, so it must run after they are linked.
 add_executable(api_exports_test api_exports_test.cpp)
 target_include_directories(api_exports_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -153,3 +156,9 @@ gtest_discover_tests(accum_api_test)
 add_executable(point_parameter_api_test point_parameter_test.cpp)
 target_link_libraries(point_parameter_api_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(point_parameter_api_test)
+
+# Out of memory (GL 1.5 section 2.5): GL_OUT_OF_MEMORY under an address-space limit, each case in a
+# child process; skipped under sanitizers, whose shadow memory leaves no limit to set.
+add_executable(out_of_memory_test out_of_memory_test.cpp)
+target_link_libraries(out_of_memory_test PRIVATE swgl GTest::gtest_main)
+gtest_discover_tests(out_of_memory_test)
