@@ -70,6 +70,14 @@ struct Gl {
     decltype(&glEndList) EndList;
     decltype(&glCallList) CallList;
     decltype(&glGetPointerv) GetPointerv;
+    decltype(&glMap2f) Map2f;
+    decltype(&glMapGrid2f) MapGrid2f;
+    decltype(&glEvalMesh2) EvalMesh2;
+    decltype(&glVertexPointer) VertexPointer;
+    decltype(&glEnableClientState) EnableClientState;
+    decltype(&glDrawArrays) DrawArrays;
+    decltype(&glDrawElements) DrawElements;
+    decltype(&glRectf) Rectf;
 
     explicit Gl(const std::string& path) {
         library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
@@ -91,6 +99,9 @@ struct Gl {
         bind(GetIntegerv, "glGetIntegerv"), bind(ClearColor, "glClearColor"), bind(Clear, "glClear");
         bind(ReadPixels, "glReadPixels"), bind(GenLists, "glGenLists"), bind(NewList, "glNewList");
         bind(EndList, "glEndList"), bind(CallList, "glCallList"), bind(GetPointerv, "glGetPointerv");
+        bind(Map2f, "glMap2f"), bind(MapGrid2f, "glMapGrid2f"), bind(EvalMesh2, "glEvalMesh2");
+        bind(VertexPointer, "glVertexPointer"), bind(EnableClientState, "glEnableClientState");
+        bind(DrawArrays, "glDrawArrays"), bind(DrawElements, "glDrawElements"), bind(Rectf, "glRectf");
     }
 };
 
@@ -513,6 +524,41 @@ TEST_F(AgainstMesa, PixelRectangleErrorsComeBeforeTheirTokens) {
             });
         },
         0);
+}
+
+// Evaluated meshes reach feedback as the primitives Mesa makes of them (GL_FILL: strips; GL_LINE and
+// GL_POINT: lines and points of the grid).
+TEST_F(AgainstMesa, FeedbackOfEvaluatedMeshes) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLfloat controlPoints[2][2][3] = {{{10, 10, 0.5f}, {60, 15, 0}},
+                                                {{15, 50, 0}, {70, 60, -0.5f}}};
+        gl.Map2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, &controlPoints[0][0][0]);
+        gl.Enable(GL_MAP2_VERTEX_3);
+        gl.MapGrid2f(3, 0, 1, 2, 0, 1);
+        for (GLenum mode : {GL_FILL, GL_LINE, GL_POINT})
+            logFeedback(gl, log, GL_3D, [&] { gl.EvalMesh2(mode, 0, 3, 0, 2); });
+    });
+}
+
+// Vertex arrays and glRect take the same way as glBegin/glEnd.
+TEST_F(AgainstMesa, FeedbackAndSelectionOfArraysAndRectangles) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLfloat vertices[] = {-10, 5, 0.5f, 40, 8, 0, 20, 60, -0.5f, 70, 30, 0.25f, 90, 70, 0.75f};
+        const GLubyte indices[] = {0, 1, 2, 1, 3, 4, 4, 2, 0};
+        gl.VertexPointer(3, GL_FLOAT, 0, vertices);
+        gl.EnableClientState(GL_VERTEX_ARRAY);
+        const auto draw = [&] {
+            gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 5);
+            gl.DrawElements(GL_TRIANGLES, 9, GL_UNSIGNED_BYTE, indices);
+            gl.DrawArrays(GL_LINE_LOOP, 1, 4);
+            gl.Rectf(5, 5, 30.5f, 20.25f);
+        };
+        logFeedback(gl, log, GL_3D, draw);
+        logSelection(gl, log, [&] {
+            gl.PushName(5);
+            draw();
+        });
+    });
 }
 
 } // namespace
