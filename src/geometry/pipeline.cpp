@@ -159,9 +159,13 @@ void finishVertex(const VertexBatch& batch, const PipelineState& state, const Vi
         storeVec3(varyings + kEyeNormalVarying,
                   convertVector<float>(eyeNormalOf<Real>(lighting, batch.normal[i])));
     }
-    // Texture coordinates matter only to texturing and feedback (they stay 0 otherwise).
-    if (state.raster.shading.texture.enabled || state.recordTexCoords)
+    // Texture coordinates matter only to texturing (they stay 0 otherwise) and to feedback, which with
+    // texturing off returns them as given: no texgen, no texture matrix (Mesa 22, measured).
+    if (state.raster.shading.texture.enabled)
         storeTexCoord(state, batch, i, vertex.eyePos, varyings + kTexCoordVarying);
+    else if (state.recordTexCoords)
+        for (int k = 0; k < 4; ++k)
+            varyings[kTexCoordVarying + k] = batch.texCoord[i][k];
     // Fog's distance is |z_eye|, as Mesa computes it for GL_FRAGMENT_DEPTH, or the absolute fog
     // coordinate (Mesa 22 takes it per vertex: -5 fogs as 5, a -10..10 ramp as 10 throughout).
     const bool fogDistanceNeeded = state.fog || state.fogPerVertex;
@@ -368,25 +372,58 @@ class PrimitiveSink {
         }
     }
 
-    // GL_POINT polygons the clipper cut, for the recorder: gallium dots each fan triangle (v[i-1], v[i],
-    // v[0]) at the corners that start a shown edge, in that order (measured through glFeedbackBuffer).
+    // A clipped polygon reaches gallium's offset and unfilled stages as the clipper's fan of triangles
+    // (v[i-1], v[i], v[0]), each offset by its own plane: fan triangle i of `window`, offset if enabled.
+    void fanTriangle(const raster::RasterVertex* window, int i, bool offset,
+                     raster::RasterVertex out[3]) const {
+        out[0] = window[i - 1], out[1] = window[i], out[2] = window[0];
+        offsetOutline(out, 3, offset);
+    }
+
+    // GL_POINT polygons the clipper cut, for the recorder: each fan triangle dotted at the corners that
+    // start a shown edge, in corner order (measured through glFeedbackBuffer).
     void recordClippedDots(const raster::RasterVertex* window, const bool* edgeFlags, int count) {
         for (int i = 2; i < count; ++i) {
-            if (edgeFlags[i - 1]) recorder_->point(window[i - 1]);
-            if (i == count - 1 && edgeFlags[i]) recorder_->point(window[i]);
-            if (i == 2 && edgeFlags[0]) recorder_->point(window[0]);
+            raster::RasterVertex corner[3];
+            fanTriangle(window, i, state_.raster.offsetPoint, corner);
+            if (edgeFlags[i - 1]) recorder_->point(corner[0]);
+            if (i == count - 1 && edgeFlags[i]) recorder_->point(corner[1]);
+            if (i == 2 && edgeFlags[0]) recorder_->point(corner[2]);
         }
     }
 
-    // A polygon outline for the recorder: the clipper's fan (v[i-1], v[i], v[0]) outlined triangle by
-    // triangle shows the edges in polygon order from v0; an unclipped triangle starts at its closing
-    // edge, as the rasterizer's outline does.
-    void recordOutline(const raster::RasterVertex* window, const bool* edgeFlags, int count, bool clipped) {
-        bool reset = recordedOutlineResets(clipped);
-        for (int k = 0; k < count; ++k) {
-            const int from = clipped ? k : raster::kOutlineEdgeOrder[k];
+    // GL_LINE polygons the clipper cut, for the recorder: each fan triangle outlined from its closing
+    // edge, so the shown edges come in polygon order from v0.
+    void recordClippedOutline(const raster::RasterVertex* window, const bool* edgeFlags, int count) {
+        bool reset = recordedOutlineResets(true);
+        const auto line = [&](const raster::RasterVertex& from, const raster::RasterVertex& to) {
+            recorder_->line(from, to, reset);
+            reset = false;
+        };
+        for (int i = 2; i < count; ++i) {
+            raster::RasterVertex corner[3];
+            fanTriangle(window, i, state_.raster.offsetLine, corner);
+            if (i == 2 && edgeFlags[0]) line(corner[2], corner[0]);
+            if (edgeFlags[i - 1]) line(corner[0], corner[1]);
+            if (i == count - 1 && edgeFlags[i]) line(corner[1], corner[2]);
+        }
+    }
+
+    // A filled triangle for the recorder, offset by its own plane as gallium's offset stage does each
+    // triangle of a clipped fan (the rasterizer offsets the fragments of drawn ones itself).
+    void recordFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
+                              const raster::RasterVertex& c) {
+        raster::RasterVertex corners[3] = {a, b, c};
+        offsetOutline(corners, 3, state_.raster.offsetFill);
+        recorder_->triangle(corners[0], corners[1], corners[2]);
+    }
+
+    // An unclipped triangle's outline for the recorder, from its closing edge as the rasterizer's.
+    void recordOutline(const raster::RasterVertex* window, const bool* edgeFlags) {
+        bool reset = recordedOutlineResets(false);
+        for (const int from : raster::kOutlineEdgeOrder) {
             if (!edgeFlags[from]) continue;
-            recorder_->line(window[from], window[(from + 1) % count], reset);
+            recorder_->line(window[from], window[(from + 1) % 3], reset);
             reset = false;
         }
     }
@@ -454,13 +491,15 @@ class PrimitiveSink {
     }
 
     // Polygon offset of GL_POINT / GL_LINE polygons, applied to the vertices as gallium's offset stage
-    // does before its unfilled stage (polygon_offset.h).
+    // does before its unfilled stage (polygon_offset.h); for the recorder, feedback's offset.
     void offsetOutline(raster::RasterVertex* window, int count, bool enabled) const {
         if (!enabled) return;
         const raster::RasterState& raster = state_.raster;
-        raster::applyDepthOffset(
-            raster::polygonOffsetOf(raster.offsetFactor, raster.offsetUnits, window[0], window[1], window[2]),
-            window, count);
+        const float offset =
+            recorder_ ? raster::feedbackPolygonOffsetOf(raster.offsetFactor, window[0], window[1], window[2])
+                      : raster::polygonOffsetOf(raster.offsetFactor, raster.offsetUnits, window[0], window[1],
+                                                window[2]);
+        raster::applyDepthOffset(offset, window, count);
     }
 
     bool isCulled(bool frontFacing) const {
@@ -529,16 +568,17 @@ class PrimitiveSink {
         }
         PolygonMode mode = front ? state_.frontMode : state_.backMode;
         if (mode == PolygonMode::Point) {
-            offsetOutline(window, count, state_.raster.offsetPoint);
             if (recorder_ && clipped) return recordClippedDots(window, edgeFlags, count);
+            offsetOutline(window, count, state_.raster.offsetPoint);
             for (int i = 0; i < count; ++i)
                 if (edgeFlags[i]) emitPoint(window[i]);
             return;
         }
         if (mode == PolygonMode::Line) {
-            offsetOutline(window, count, state_.raster.offsetLine);
             restartOutlineStipple();
-            if (recorder_) return recordOutline(window, edgeFlags, count, clipped);
+            if (recorder_ && clipped) return recordClippedOutline(window, edgeFlags, count);
+            offsetOutline(window, count, state_.raster.offsetLine);
+            if (recorder_) return recordOutline(window, edgeFlags);
             if (count == 3) return drawWindowOutline(window, edgeFlags, provoking);
             // gallium's unfilled stage emits the closing edge first: (last, 0), then (0, 1), (1, 2), ...
             for (int k = 0; k < count; ++k) {
@@ -549,7 +589,7 @@ class PrimitiveSink {
         }
         // Fill: each triangle with its own facing test, as llvmpipe's setup culls each triangle. An
         // unclipped triangle keeps its vertex order; a clipped polygon becomes gallium's fan
-        // (v[i-1], v[i], v[0]).
+        // (v[i-1], v[i], v[0]). The rasterizer offsets filled triangles itself; recorded ones get it here.
         if (!clipped) {
             drawFilledTriangle(window[0], window[1], window[2], provoking);
             return;
@@ -570,7 +610,7 @@ class PrimitiveSink {
     void drawFilledTriangle(const raster::RasterVertex& a, const raster::RasterVertex& b,
                             const raster::RasterVertex& c, const raster::RasterVertex& provoking) {
         if (isCulledOrEmpty(a, b, c)) return;
-        if (recorder_) return recorder_->triangle(a, b, c);
+        if (recorder_) return recordFilledTriangle(a, b, c);
         triangles_.add(a, b, c, provoking);
     }
 

@@ -26,6 +26,17 @@ float polygonOffsetOf(float factor, float units, const RasterVertex& v0, const R
     return polygonOffsetUnits(units) + slope * factor;
 }
 
+float feedbackPolygonOffsetOf(float factor, const RasterVertex& v0, const RasterVertex& v1,
+                              const RasterVertex& v2) {
+    const float ex = v0.x - v2.x, ey = v0.y - v2.y, ez = v0.z - v2.z;
+    const float fx = v1.x - v2.x, fy = v1.y - v2.y, fz = v1.z - v2.z;
+    const float determinant = ex * fy - ey * fx;
+    const float inverseDeterminant = determinant == 0.0f ? 0.0f : 1.0f / determinant;
+    const float slope = std::max(std::fabs((ey * fz - ez * fy) * inverseDeterminant),
+                                 std::fabs((ez * fx - ex * fz) * inverseDeterminant));
+    return slope * factor;
+}
+
 float polygonOffsetUnits(float units) {
     return float(double(units) * kUnitsScale);
 }

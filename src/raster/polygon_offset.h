@@ -14,6 +14,12 @@ namespace swgl::raster {
 float polygonOffsetOf(float factor, float units, const RasterVertex& v0, const RasterVertex& v1,
                       const RasterVertex& v2);
 
+// The factor's part alone, factor * m, with m from the plane's gradients times the determinant's
+// reciprocal: what Mesa's feedback and selection add (its feedback draw module weighs the units 0 and
+// rounds so; measured bit for bit through glFeedbackBuffer).
+float feedbackPolygonOffsetOf(float factor, const RasterVertex& v0, const RasterVertex& v1,
+                              const RasterVertex& v2);
+
 // The units' part of the offset, units * r as a float; polygonOffsetOf adds factor * m to it.
 float polygonOffsetUnits(float units);
 

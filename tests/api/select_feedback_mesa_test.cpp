@@ -78,6 +78,9 @@ struct Gl {
     decltype(&glDrawArrays) DrawArrays;
     decltype(&glDrawElements) DrawElements;
     decltype(&glRectf) Rectf;
+    decltype(&glPolygonOffset) PolygonOffset;
+    decltype(&glTexGeni) TexGeni;
+    decltype(&glLineStipple) LineStipple;
 
     explicit Gl(const std::string& path) {
         library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
@@ -102,6 +105,8 @@ struct Gl {
         bind(Map2f, "glMap2f"), bind(MapGrid2f, "glMapGrid2f"), bind(EvalMesh2, "glEvalMesh2");
         bind(VertexPointer, "glVertexPointer"), bind(EnableClientState, "glEnableClientState");
         bind(DrawArrays, "glDrawArrays"), bind(DrawElements, "glDrawElements"), bind(Rectf, "glRectf");
+        bind(PolygonOffset, "glPolygonOffset"), bind(TexGeni, "glTexGeni"),
+            bind(LineStipple, "glLineStipple");
     }
 };
 
@@ -558,6 +563,35 @@ TEST_F(AgainstMesa, FeedbackAndSelectionOfArraysAndRectangles) {
             gl.PushName(5);
             draw();
         });
+    });
+}
+
+// State that changes what the primitives carry: polygon offset on outlines and dots, generated and
+// matrix-transformed texture coordinates with texturing off, line stipple (no reset tokens on lines).
+TEST_F(AgainstMesa, FeedbackWithOffsetTexGenAndStipple) {
+    expectSame([](const Gl& gl, Log& log) {
+        gl.PolygonOffset(2, 8);
+        gl.Enable(GL_POLYGON_OFFSET_LINE);
+        gl.Enable(GL_POLYGON_OFFSET_POINT);
+        gl.Enable(GL_POLYGON_OFFSET_FILL);
+        logFeedback(gl, log, GL_3D, [&] { everyPrimitive(gl); });
+        gl.PolygonMode(GL_FRONT, GL_LINE);
+        gl.PolygonMode(GL_BACK, GL_POINT);
+        logFeedback(gl, log, GL_3D, [&] { everyPrimitive(gl); });
+        logSelection(gl, log, [&] { everyPrimitive(gl); });
+        gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        gl.Enable(GL_TEXTURE_GEN_S);
+        gl.Enable(GL_TEXTURE_GEN_T);
+        gl.MatrixMode(GL_TEXTURE);
+        gl.Rotatef(30, 0, 0, 1);
+        gl.MatrixMode(GL_MODELVIEW);
+        gl.Translatef(3, 2, 0);
+        logFeedback(gl, log, GL_3D_COLOR_TEXTURE, [&] { triangle(gl, 0.5f, 0, -0.5f); });
+        gl.Enable(GL_LINE_STIPPLE);
+        gl.LineStipple(3, 0x0F0F);
+        logFeedback(gl, log, GL_2D, [&] { everyPrimitive(gl); });
     });
 }
 
