@@ -81,6 +81,7 @@ struct Gl {
     decltype(&glPolygonOffset) PolygonOffset;
     decltype(&glTexGeni) TexGeni;
     decltype(&glLineStipple) LineStipple;
+    decltype(&glTexImage2D) TexImage2D;
 
     explicit Gl(const std::string& path) {
         library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
@@ -107,6 +108,7 @@ struct Gl {
         bind(DrawArrays, "glDrawArrays"), bind(DrawElements, "glDrawElements"), bind(Rectf, "glRectf");
         bind(PolygonOffset, "glPolygonOffset"), bind(TexGeni, "glTexGeni"),
             bind(LineStipple, "glLineStipple");
+        bind(TexImage2D, "glTexImage2D");
     }
 };
 
@@ -592,6 +594,26 @@ TEST_F(AgainstMesa, FeedbackWithOffsetTexGenAndStipple) {
         gl.Enable(GL_LINE_STIPPLE);
         gl.LineStipple(3, 0x0F0F);
         logFeedback(gl, log, GL_2D, [&] { everyPrimitive(gl); });
+    });
+}
+
+// With a complete texture enabled, feedback returns the coordinates texturing uses: generated, then
+// through the texture matrix; the colour is the fragment colour before texturing.
+TEST_F(AgainstMesa, FeedbackOfTexturedPrimitivesGivesTheTransformedCoordinates) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLubyte texel[4] = {255, 128, 0, 255};
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+        gl.Enable(GL_TEXTURE_2D);
+        gl.MatrixMode(GL_TEXTURE);
+        gl.Rotatef(30, 0, 0, 1);
+        gl.Scalef(2, 0.5f, 1);
+        gl.MatrixMode(GL_MODELVIEW);
+        logFeedback(gl, log, GL_4D_COLOR_TEXTURE, [&] { triangle(gl, 0.5f, 0, -0.5f); });
+        gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        gl.Enable(GL_TEXTURE_GEN_S);
+        gl.Enable(GL_TEXTURE_GEN_T);
+        logFeedback(gl, log, GL_3D_COLOR_TEXTURE, [&] { everyPrimitive(gl); });
     });
 }
 
