@@ -4,6 +4,8 @@
 
 #include <GL/gl.h>
 
+#include <string>
+
 using namespace swgl::context;
 
 namespace {
@@ -12,15 +14,43 @@ namespace {
 constexpr const char* kVendor = "swgl";
 constexpr const char* kRenderer = "swgl software rasterizer";
 constexpr const char* kVersion = "1.5 swgl 0.2 (fixed-function subset; the README lists what is missing)";
-// Only what is built: transposed matrices, buffer objects, glWindowPos, GL 1.4's blending and
-// multi-draws, vertex arrays, secondary colours and fog coordinates under their ARB and EXT names,
-// per-pixel Phong shading, and our reflection-vector specular option. Ends with a space like Mesa's: some
-// programs print it and rely on the separator.
-constexpr const char* kExtensions = "GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos "
-                                    "GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
-                                    "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_multi_draw_arrays "
-                                    "GL_EXT_secondary_color GL_EXT_vertex_array "
-                                    "GL_WIN_phong_shading GL_SWGL_reflection_specular ";
+// Only what is built and tested, one row an extension (in Mesa's order: ARB, EXT, then vendors), so
+// that a feature adds its line: transposed matrices, the GL_ADD and GL_COMBINE texture environments (with
+// the GL 1.3 dot products; not EXT_texture_env_dot3, whose functions ignore the scales), buffer objects,
+// glWindowPos, GL 1.4's blending and multi-draws, vertex arrays, secondary colours and fog coordinates
+// under their ARB and EXT names, per-pixel Phong shading, and our reflection-vector specular option.
+constexpr const char* kExtensionNames[] = {
+    "GL_ARB_texture_env_add",
+    "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_dot3",
+    "GL_ARB_transpose_matrix",
+    "GL_ARB_vertex_buffer_object",
+    "GL_ARB_window_pos",
+    "GL_EXT_blend_color",
+    "GL_EXT_blend_func_separate",
+    "GL_EXT_blend_minmax",
+    "GL_EXT_blend_subtract",
+    "GL_EXT_fog_coord",
+    "GL_EXT_multi_draw_arrays",
+    "GL_EXT_secondary_color",
+    "GL_EXT_texture_env_add",
+    "GL_EXT_texture_env_combine",
+    "GL_EXT_vertex_array",
+    "GL_WIN_phong_shading",
+    "GL_SWGL_reflection_specular",
+};
+
+// The names joined, each followed by a space like Mesa's string: some programs print it and rely on
+// the separator. Made once; the pointer stays valid for the process, as glGetString's must.
+const char* extensionString() {
+    static const std::string joined = [] {
+        std::string text;
+        for (const char* name : kExtensionNames)
+            text += std::string(name) + ' ';
+        return text;
+    }();
+    return joined.c_str();
+}
 
 void flushToPlatform(Context& ctx) {
     finishQueuedDrawing(ctx);
@@ -59,7 +89,7 @@ const GLubyte* glGetString(GLenum name) {
                 text = kVersion;
                 break;
             case GL_EXTENSIONS:
-                text = kExtensions;
+                text = extensionString();
                 break;
             default:
                 setError(ctx, GL_INVALID_ENUM);
