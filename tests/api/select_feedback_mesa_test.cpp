@@ -70,6 +70,18 @@ struct Gl {
     decltype(&glEndList) EndList;
     decltype(&glCallList) CallList;
     decltype(&glGetPointerv) GetPointerv;
+    decltype(&glMap2f) Map2f;
+    decltype(&glMapGrid2f) MapGrid2f;
+    decltype(&glEvalMesh2) EvalMesh2;
+    decltype(&glVertexPointer) VertexPointer;
+    decltype(&glEnableClientState) EnableClientState;
+    decltype(&glDrawArrays) DrawArrays;
+    decltype(&glDrawElements) DrawElements;
+    decltype(&glRectf) Rectf;
+    decltype(&glPolygonOffset) PolygonOffset;
+    decltype(&glTexGeni) TexGeni;
+    decltype(&glLineStipple) LineStipple;
+    decltype(&glTexImage2D) TexImage2D;
 
     explicit Gl(const std::string& path) {
         library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
@@ -91,6 +103,12 @@ struct Gl {
         bind(GetIntegerv, "glGetIntegerv"), bind(ClearColor, "glClearColor"), bind(Clear, "glClear");
         bind(ReadPixels, "glReadPixels"), bind(GenLists, "glGenLists"), bind(NewList, "glNewList");
         bind(EndList, "glEndList"), bind(CallList, "glCallList"), bind(GetPointerv, "glGetPointerv");
+        bind(Map2f, "glMap2f"), bind(MapGrid2f, "glMapGrid2f"), bind(EvalMesh2, "glEvalMesh2");
+        bind(VertexPointer, "glVertexPointer"), bind(EnableClientState, "glEnableClientState");
+        bind(DrawArrays, "glDrawArrays"), bind(DrawElements, "glDrawElements"), bind(Rectf, "glRectf");
+        bind(PolygonOffset, "glPolygonOffset"), bind(TexGeni, "glTexGeni"),
+            bind(LineStipple, "glLineStipple");
+        bind(TexImage2D, "glTexImage2D");
     }
 };
 
@@ -513,6 +531,90 @@ TEST_F(AgainstMesa, PixelRectangleErrorsComeBeforeTheirTokens) {
             });
         },
         0);
+}
+
+// Evaluated meshes reach feedback as the primitives Mesa makes of them (GL_FILL: strips; GL_LINE and
+// GL_POINT: lines and points of the grid).
+TEST_F(AgainstMesa, FeedbackOfEvaluatedMeshes) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLfloat controlPoints[2][2][3] = {{{10, 10, 0.5f}, {60, 15, 0}},
+                                                {{15, 50, 0}, {70, 60, -0.5f}}};
+        gl.Map2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, &controlPoints[0][0][0]);
+        gl.Enable(GL_MAP2_VERTEX_3);
+        gl.MapGrid2f(3, 0, 1, 2, 0, 1);
+        for (GLenum mode : {GL_FILL, GL_LINE, GL_POINT})
+            logFeedback(gl, log, GL_3D, [&] { gl.EvalMesh2(mode, 0, 3, 0, 2); });
+    });
+}
+
+// Vertex arrays and glRect take the same way as glBegin/glEnd.
+TEST_F(AgainstMesa, FeedbackAndSelectionOfArraysAndRectangles) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLfloat vertices[] = {-10, 5, 0.5f, 40, 8, 0, 20, 60, -0.5f, 70, 30, 0.25f, 90, 70, 0.75f};
+        const GLubyte indices[] = {0, 1, 2, 1, 3, 4, 4, 2, 0};
+        gl.VertexPointer(3, GL_FLOAT, 0, vertices);
+        gl.EnableClientState(GL_VERTEX_ARRAY);
+        const auto draw = [&] {
+            gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 5);
+            gl.DrawElements(GL_TRIANGLES, 9, GL_UNSIGNED_BYTE, indices);
+            gl.DrawArrays(GL_LINE_LOOP, 1, 4);
+            gl.Rectf(5, 5, 30.5f, 20.25f);
+        };
+        logFeedback(gl, log, GL_3D, draw);
+        logSelection(gl, log, [&] {
+            gl.PushName(5);
+            draw();
+        });
+    });
+}
+
+// State that changes what the primitives carry: polygon offset on outlines and dots, generated and
+// matrix-transformed texture coordinates with texturing off, line stipple (no reset tokens on lines).
+TEST_F(AgainstMesa, FeedbackWithOffsetTexGenAndStipple) {
+    expectSame([](const Gl& gl, Log& log) {
+        gl.PolygonOffset(2, 8);
+        gl.Enable(GL_POLYGON_OFFSET_LINE);
+        gl.Enable(GL_POLYGON_OFFSET_POINT);
+        gl.Enable(GL_POLYGON_OFFSET_FILL);
+        logFeedback(gl, log, GL_3D, [&] { everyPrimitive(gl); });
+        gl.PolygonMode(GL_FRONT, GL_LINE);
+        gl.PolygonMode(GL_BACK, GL_POINT);
+        logFeedback(gl, log, GL_3D, [&] { everyPrimitive(gl); });
+        logSelection(gl, log, [&] { everyPrimitive(gl); });
+        gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        gl.Enable(GL_TEXTURE_GEN_S);
+        gl.Enable(GL_TEXTURE_GEN_T);
+        gl.MatrixMode(GL_TEXTURE);
+        gl.Rotatef(30, 0, 0, 1);
+        gl.MatrixMode(GL_MODELVIEW);
+        gl.Translatef(3, 2, 0);
+        logFeedback(gl, log, GL_3D_COLOR_TEXTURE, [&] { triangle(gl, 0.5f, 0, -0.5f); });
+        gl.Enable(GL_LINE_STIPPLE);
+        gl.LineStipple(3, 0x0F0F);
+        logFeedback(gl, log, GL_2D, [&] { everyPrimitive(gl); });
+    });
+}
+
+// With a complete texture enabled, feedback returns the coordinates texturing uses: generated, then
+// through the texture matrix; the colour is the fragment colour before texturing.
+TEST_F(AgainstMesa, FeedbackOfTexturedPrimitivesGivesTheTransformedCoordinates) {
+    expectSame([](const Gl& gl, Log& log) {
+        const GLubyte texel[4] = {255, 128, 0, 255};
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+        gl.Enable(GL_TEXTURE_2D);
+        gl.MatrixMode(GL_TEXTURE);
+        gl.Rotatef(30, 0, 0, 1);
+        gl.Scalef(2, 0.5f, 1);
+        gl.MatrixMode(GL_MODELVIEW);
+        logFeedback(gl, log, GL_4D_COLOR_TEXTURE, [&] { triangle(gl, 0.5f, 0, -0.5f); });
+        gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+        gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        gl.Enable(GL_TEXTURE_GEN_S);
+        gl.Enable(GL_TEXTURE_GEN_T);
+        logFeedback(gl, log, GL_3D_COLOR_TEXTURE, [&] { everyPrimitive(gl); });
+    });
 }
 
 } // namespace
