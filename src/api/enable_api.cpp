@@ -41,14 +41,19 @@ void setClientArray(GLenum array, bool enabled) {
 
 extern "C" {
 
-void glEnable(GLenum cap) { setCapability(cap, true); }
-void glDisable(GLenum cap) { setCapability(cap, false); }
+void glEnable(GLenum cap) {
+    setCapability(cap, true);
+}
+void glDisable(GLenum cap) {
+    setCapability(cap, false);
+}
 
 GLboolean glIsEnabled(GLenum cap) {
     return runNow(
         [=](Context& ctx) -> GLboolean {
             if (rejectInsideBeginEnd(ctx)) return GL_FALSE;
-            if (const Capability* capability = findCapability(cap)) return capability->flag(ctx) ? GL_TRUE : GL_FALSE;
+            if (const Capability* capability = findCapability(cap))
+                return capability->flag(ctx) ? GL_TRUE : GL_FALSE;
             if (bool* flag = findClientArrayFlag(ctx, cap)) return *flag ? GL_TRUE : GL_FALSE;
             setError(ctx, GL_INVALID_ENUM);
             return GL_FALSE;
@@ -56,7 +61,11 @@ GLboolean glIsEnabled(GLenum cap) {
         GLboolean(GL_FALSE));
 }
 
-void glEnableClientState(GLenum array) { setClientArray(array, true); }
-void glDisableClientState(GLenum array) { setClientArray(array, false); }
+void glEnableClientState(GLenum array) {
+    setClientArray(array, true);
+}
+void glDisableClientState(GLenum array) {
+    setClientArray(array, false);
+}
 
 } // extern "C"

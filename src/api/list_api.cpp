@@ -30,31 +30,54 @@ void callList(Context& ctx, GLuint name) {
 bool listNameAt(GLenum type, const void* names, GLsizei i, GLuint* out) {
     const auto* bytes = static_cast<const uint8_t*>(names);
     switch (type) {
-    case GL_BYTE: *out = static_cast<GLuint>(static_cast<const GLbyte*>(names)[i]); return true;
-    case GL_UNSIGNED_BYTE: *out = bytes[i]; return true;
-    case GL_SHORT: *out = static_cast<GLuint>(static_cast<const GLshort*>(names)[i]); return true;
-    case GL_UNSIGNED_SHORT: *out = static_cast<const GLushort*>(names)[i]; return true;
-    case GL_INT: *out = static_cast<GLuint>(static_cast<const GLint*>(names)[i]); return true;
-    case GL_UNSIGNED_INT: *out = static_cast<const GLuint*>(names)[i]; return true;
-    case GL_FLOAT: *out = static_cast<GLuint>(static_cast<const GLfloat*>(names)[i]); return true;
-    case GL_2_BYTES: *out = bytes[2 * i] * 256u + bytes[2 * i + 1]; return true;
-    case GL_3_BYTES: *out = (bytes[3 * i] * 256u + bytes[3 * i + 1]) * 256u + bytes[3 * i + 2]; return true;
+    case GL_BYTE:
+        *out = static_cast<GLuint>(static_cast<const GLbyte*>(names)[i]);
+        return true;
+    case GL_UNSIGNED_BYTE:
+        *out = bytes[i];
+        return true;
+    case GL_SHORT:
+        *out = static_cast<GLuint>(static_cast<const GLshort*>(names)[i]);
+        return true;
+    case GL_UNSIGNED_SHORT:
+        *out = static_cast<const GLushort*>(names)[i];
+        return true;
+    case GL_INT:
+        *out = static_cast<GLuint>(static_cast<const GLint*>(names)[i]);
+        return true;
+    case GL_UNSIGNED_INT:
+        *out = static_cast<const GLuint*>(names)[i];
+        return true;
+    case GL_FLOAT:
+        *out = static_cast<GLuint>(static_cast<const GLfloat*>(names)[i]);
+        return true;
+    case GL_2_BYTES:
+        *out = bytes[2 * i] * 256u + bytes[2 * i + 1];
+        return true;
+    case GL_3_BYTES:
+        *out = (bytes[3 * i] * 256u + bytes[3 * i + 1]) * 256u + bytes[3 * i + 2];
+        return true;
     case GL_4_BYTES:
         *out = ((bytes[4 * i] * 256u + bytes[4 * i + 1]) * 256u + bytes[4 * i + 2]) * 256u + bytes[4 * i + 3];
         return true;
-    default: return false;
+    default:
+        return false;
     }
 }
 
 size_t listNameSize(GLenum type) {
     switch (type) {
     case GL_BYTE:
-    case GL_UNSIGNED_BYTE: return 1;
+    case GL_UNSIGNED_BYTE:
+        return 1;
     case GL_SHORT:
     case GL_UNSIGNED_SHORT:
-    case GL_2_BYTES: return 2;
-    case GL_3_BYTES: return 3;
-    default: return 4;
+    case GL_2_BYTES:
+        return 2;
+    case GL_3_BYTES:
+        return 3;
+    default:
+        return 4;
     }
 }
 

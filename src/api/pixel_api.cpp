@@ -83,7 +83,6 @@ void setPixelStore(GLenum pname, GLint value) {
 
 // ---------------------------------------------------------------- glReadPixels formats and types
 
-
 // A colour component on its way out: `asFloat` is what GL_FLOAT returns, `exact` feeds the integer types.
 // Mapped colours (GL_MAP_COLOR) are floats already: Mesa converts them to integers from the float
 // product, rounded half to even (measured: map value 0.3 reads as byte 76, 0.9 as 230).
@@ -121,8 +120,7 @@ struct PixelType {
 };
 
 const PixelType kTypes[] = {
-    {GL_UNSIGNED_BYTE, 1,
-     [](uint8_t* d, Component c) { put<uint8_t>(d, uint8_t(scaledComponent(c, 255))); },
+    {GL_UNSIGNED_BYTE, 1, [](uint8_t* d, Component c) { put<uint8_t>(d, uint8_t(scaledComponent(c, 255))); },
      [](uint8_t* d, uint32_t z) { put<uint8_t>(d, uint8_t(depthAsFloat(z) * 255.0f)); },
      [](uint8_t* d, uint32_t s) { put<uint8_t>(d, uint8_t(s)); }},
     {GL_BYTE, 1, [](uint8_t* d, Component c) { put<int8_t>(d, int8_t(scaledComponent(c, 127))); },
@@ -139,16 +137,13 @@ const PixelType kTypes[] = {
      [](uint8_t* d, Component c) { put<uint32_t>(d, uint32_t(scaledComponent(c, 4294967295.0))); },
      [](uint8_t* d, uint32_t z) { put<uint32_t>(d, (z << 8) | (z >> 16)); }, // 24 bits replicated to 32
      [](uint8_t* d, uint32_t s) { put<uint32_t>(d, s); }},
-    {GL_INT, 4,
-     [](uint8_t* d, Component c) { put<int32_t>(d, int32_t(scaledComponent(c, 2147483647.0))); },
+    {GL_INT, 4, [](uint8_t* d, Component c) { put<int32_t>(d, int32_t(scaledComponent(c, 2147483647.0))); },
      [](uint8_t* d, uint32_t z) { put<int32_t>(d, int32_t(double(depthAsFloat(z)) * 2147483647.0)); },
      [](uint8_t* d, uint32_t s) { put<int32_t>(d, int32_t(s)); }},
     {GL_FLOAT, 4, [](uint8_t* d, Component c) { put<float>(d, c.asFloat); },
      [](uint8_t* d, uint32_t z) { put<float>(d, depthAsFloat(z)); },
      [](uint8_t* d, uint32_t s) { put<float>(d, float(int32_t(s))); }},
 };
-
-
 
 // ---------------------------------------------------------------- glReadPixels
 
@@ -210,8 +205,8 @@ void writePackedPixel(const ReadRequest& request, const PixelColor& color, uint8
     uint32_t value = 0;
     for (int i = 0; i < packed.count; ++i) {
         const double maximum = double((1u << packed.bits[i]) - 1);
-        const auto component =
-            uint32_t(scaledComponent(colorComponent(color, request.format->sources[i], request.luminanceIsRed), maximum));
+        const auto component = uint32_t(scaledComponent(
+            colorComponent(color, request.format->sources[i], request.luminanceIsRed), maximum));
         value |= component << packed.shifts[i];
     }
     if (packed.bytes == 1)
@@ -236,7 +231,8 @@ void writeColorPixel(const ReadRequest& request, const uint8_t* rgba, uint8_t* d
     }
     for (int i = 0; i < request.format->count; ++i) {
         uint8_t* element = destination + i * request.type->bytes;
-        request.type->color(element, colorComponent(color, request.format->sources[i], request.luminanceIsRed));
+        request.type->color(element,
+                            colorComponent(color, request.format->sources[i], request.luminanceIsRed));
         if (swapBytes) swapElementBytes(element, request.type->bytes);
     }
 }

@@ -158,8 +158,9 @@ PixelKind kindOfFormat(GLenum format) {
 }
 
 // Measured on Mesa 22: an unknown format or type and GL_BITMAP with a non-index format are
-// GL_INVALID_ENUM; GL_BITMAP with an index format is accepted (one bit per index); a packed type whose component count differs from the format's is
-// GL_INVALID_OPERATION; GL_COLOR_INDEX with a component type is accepted.
+// GL_INVALID_ENUM; GL_BITMAP with an index format is accepted (one bit per index); a packed type whose
+// component count differs from the format's is GL_INVALID_OPERATION; GL_COLOR_INDEX with a component type is
+// accepted.
 GLenum validateDrawFormat(GLenum format, GLenum type) {
     const PixelFormat* pixelFormat = findFormat(format);
     const PackedType* packed = findByName(kPackedTypes, type, &PackedType::type);
@@ -185,7 +186,8 @@ UnpackedImage unpackImage(const void* pixels, int width, int height, GLenum form
     const PackedType* packed = findByName(kPackedTypes, type, &PackedType::type);
     const ComponentType* componentType = findByName(kComponentTypes, type, &ComponentType::type);
     if (pixels && type == GL_BITMAP) {
-        const std::vector<uint8_t> bits = unpackBitmap(static_cast<const GLubyte*>(pixels), width, height, unpack);
+        const std::vector<uint8_t> bits =
+            unpackBitmap(static_cast<const GLubyte*>(pixels), width, height, unpack);
         image.indices.assign(bits.begin(), bits.end());
         return image;
     }

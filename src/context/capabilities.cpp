@@ -10,11 +10,21 @@ namespace swgl::context {
 
 namespace {
 
-template <int Index> bool& clipPlane(Context& ctx) { return ctx.transform.clipPlaneEnabled[Index]; }
-template <int Index> bool& light(Context& ctx) { return ctx.lighting.lightEnabled[Index]; }
-template <int Target> bool& map1(Context& ctx) { return ctx.eval.map1Enabled[Target]; }
-template <int Target> bool& map2(Context& ctx) { return ctx.eval.map2Enabled[Target]; }
-template <int Index> bool& texGen(Context& ctx) { return ctx.texture.texGen[Index].enabled; }
+template <int Index> bool& clipPlane(Context& ctx) {
+    return ctx.transform.clipPlaneEnabled[Index];
+}
+template <int Index> bool& light(Context& ctx) {
+    return ctx.lighting.lightEnabled[Index];
+}
+template <int Target> bool& map1(Context& ctx) {
+    return ctx.eval.map1Enabled[Target];
+}
+template <int Target> bool& map2(Context& ctx) {
+    return ctx.eval.map2Enabled[Target];
+}
+template <int Index> bool& texGen(Context& ctx) {
+    return ctx.texture.texGen[Index].enabled;
+}
 
 // Capabilities whose effect is built in a later stage (lighting, fog, texturing, blending, stencil)
 // are stored here already so their state round-trips through glIsEnabled and glGet.
@@ -93,15 +103,24 @@ const Capability* findCapability(GLenum name) {
 
 bool* findClientArrayFlag(Context& ctx, GLenum array) {
     switch (array) {
-    case GL_VERTEX_ARRAY: return &ctx.arrays.vertex.enabled;
-    case GL_COLOR_ARRAY: return &ctx.arrays.color.enabled;
-    case GL_NORMAL_ARRAY: return &ctx.arrays.normal.enabled;
-    case GL_TEXTURE_COORD_ARRAY: return &ctx.arrays.texCoord.enabled;
-    case GL_EDGE_FLAG_ARRAY: return &ctx.arrays.edgeFlag.enabled;
-    case GL_INDEX_ARRAY: return &ctx.arrays.index.enabled;
-    case GL_SECONDARY_COLOR_ARRAY: return &ctx.arrays.secondaryColor.enabled;
-    case GL_FOG_COORDINATE_ARRAY: return &ctx.arrays.fogCoord.enabled;
-    default: return nullptr;
+    case GL_VERTEX_ARRAY:
+        return &ctx.arrays.vertex.enabled;
+    case GL_COLOR_ARRAY:
+        return &ctx.arrays.color.enabled;
+    case GL_NORMAL_ARRAY:
+        return &ctx.arrays.normal.enabled;
+    case GL_TEXTURE_COORD_ARRAY:
+        return &ctx.arrays.texCoord.enabled;
+    case GL_EDGE_FLAG_ARRAY:
+        return &ctx.arrays.edgeFlag.enabled;
+    case GL_INDEX_ARRAY:
+        return &ctx.arrays.index.enabled;
+    case GL_SECONDARY_COLOR_ARRAY:
+        return &ctx.arrays.secondaryColor.enabled;
+    case GL_FOG_COORDINATE_ARRAY:
+        return &ctx.arrays.fogCoord.enabled;
+    default:
+        return nullptr;
     }
 }
 

@@ -14,12 +14,14 @@ GLuint DisplayListStore::reserveRange(GLsizei count) {
     // Names are handed out above the highest one in use; a reserved name exists (as an empty list) so
     // glIsList reports it, as Mesa does.
     GLuint highest = 0;
-    for (const auto& entry : lists_) highest = std::max(highest, entry.first);
+    for (const auto& entry : lists_)
+        highest = std::max(highest, entry.first);
     if (static_cast<uint64_t>(highest) + static_cast<uint64_t>(count) > std::numeric_limits<GLuint>::max())
         return 0;
     GLuint first = highest + 1;
     auto empty = std::make_shared<const DisplayList>();
-    for (GLsizei i = 0; i < count; ++i) lists_[first + i] = empty;
+    for (GLsizei i = 0; i < count; ++i)
+        lists_[first + i] = empty;
     return first;
 }
 
@@ -30,7 +32,8 @@ void DisplayListStore::erase(GLuint first, GLsizei count) {
         std::erase_if(lists_, [&](const auto& entry) { return entry.first >= first && entry.first < last; });
         return;
     }
-    for (uint64_t name = first; name < last; ++name) lists_.erase(static_cast<GLuint>(name));
+    for (uint64_t name = first; name < last; ++name)
+        lists_.erase(static_cast<GLuint>(name));
 }
 
 std::shared_ptr<const DisplayList> DisplayListStore::find(GLuint name) const {

@@ -9,7 +9,10 @@ namespace swgl::context {
 
 class MatrixStack {
   public:
-    explicit MatrixStack(int maxDepth) : maxDepth_(maxDepth) { stack_.reserve(maxDepth); stack_.push_back(Mat4::identity()); }
+    explicit MatrixStack(int maxDepth) : maxDepth_(maxDepth) {
+        stack_.reserve(maxDepth);
+        stack_.push_back(Mat4::identity());
+    }
 
     const Mat4& top() const { return stack_.back(); }
     void load(const Mat4& matrix) { stack_.back() = matrix; }

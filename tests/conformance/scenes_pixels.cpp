@@ -24,7 +24,8 @@ std::vector<std::uint8_t> gradientImage(int width, int height, int channels) {
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             for (int c = 0; c < channels; ++c)
-                image[y * rowBytes + std::size_t(x) * channels + c] = std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
+                image[y * rowBytes + std::size_t(x) * channels + c] =
+                    std::uint8_t((x * 37 + y * 11 + c * 90) % 256);
     return image;
 }
 
