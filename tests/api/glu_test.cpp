@@ -2,6 +2,8 @@
 // the loader must take our libOpenGL.so.0 (which pulls in libswgl.so.0), and GLU's GL calls must
 // reach our context.
 
+#include "gl_context_fixture.h"
+
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -15,22 +17,9 @@
 
 namespace {
 
+// A current 32x32 RGBA context per test (gl_context_fixture.h).
 constexpr int kSize = 32;
-
-class GluTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-        ASSERT_NE(context_, nullptr);
-        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
-    }
-    void TearDown() override {
-        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-        OSMesaDestroyContext(context_);
-    }
-    OSMesaContext context_ = nullptr;
-    std::vector<unsigned char> buffer_ = std::vector<unsigned char>(kSize * kSize * 4);
-};
+using GluTest = swgl::test::SquareGlContextTest<kSize>;
 
 // The path of the loaded object whose name ends with `soname`, or "".
 std::string loadedPath(const std::string& soname) {

@@ -2,6 +2,8 @@
 // pixels around the cursor, glRenderMode(GL_SELECT) collects hit records of the named objects drawn
 // there. The records (names, and min and max window depth scaled to 2^32 as Mesa scales them) were
 // read from Mesa 22's OSMesa (llvmpipe) running this same source.
+#include "gl_context_fixture.h"
+
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -11,22 +13,9 @@
 
 namespace {
 
+// A current 64x64 RGBA context per test (gl_context_fixture.h).
 constexpr int kSize = 64;
-
-class PickTest : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-        ASSERT_NE(context_, nullptr);
-        ASSERT_TRUE(OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
-    }
-    void TearDown() override {
-        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-        OSMesaDestroyContext(context_);
-    }
-    OSMesaContext context_ = nullptr;
-    std::vector<unsigned char> buffer_ = std::vector<unsigned char>(kSize * kSize * 4);
-};
+using PickTest = swgl::test::SquareGlContextTest<kSize>;
 
 void square(float x, float y, float z, float half) {
     glBegin(GL_QUADS);
