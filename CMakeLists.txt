@@ -20,6 +20,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# The command-stream fuzzer (tests/fuzz/README.md): every library is built with libFuzzer's coverage
+# and ASan + UBSan, and the fuzzer links the libraries' static pieces, so the build holds the fuzzer
+# and the code it reaches only (no tests, demos, benchmarks or shared libraries). clang only.
+option(SWGL_FUZZ "Build tests/fuzz, the libFuzzer command-stream fuzzer, instead of the tree (clang)" OFF)
+if(SWGL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWGL_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every library lands in one folder, so one LD_LIBRARY_PATH entry swaps all of them.
 set(SWGL_LIB_DIR ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${SWGL_LIB_DIR})
@@ -37,6 +50,12 @@ add_subdirectory(src/geometry)
 add_subdirectory(src/context)
 add_subdirectory(src/api)
 add_subdirectory(src/platform)
+
+if(SWGL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # The core: all entry points, exported through the version script only.
 add_library(swgl SHARED src/platform/core_library.cpp)

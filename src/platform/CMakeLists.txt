@@ -31,4 +31,7 @@ add_library(swgl_platform STATIC
 # GLX presents through Xlib, with MIT-SHM from libXext where the display offers it.
 find_package(X11 REQUIRED)
 target_link_libraries(swgl_platform PUBLIC swgl_context X11::X11 X11::Xext)
-add_subdirectory(glvnd)
+# The vendor libraries link the core shared library, which the fuzz build does not make.
+if(NOT SWGL_FUZZ)
+  add_subdirectory(glvnd)
+endif()
