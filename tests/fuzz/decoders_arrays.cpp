@@ -96,7 +96,7 @@ bool readIndices(const Session& session, const void* indices, size_t count, size
     const uintptr_t offset = reinterpret_cast<uintptr_t>(indices);
     if (offset > uintptr_t(bufferSize) || bytes.size() > uintptr_t(bufferSize) - offset) return false;
     glGetBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(offset), GLsizeiptr(bytes.size()), bytes.data());
-    return glGetError() == GL_NO_ERROR;
+    return true;
 }
 
 // Whether drawing `count` indices of `type` at `indices` reads only what GL may; `low` and `high`

@@ -52,20 +52,23 @@ template <class T, void (*Function)(GLenum, GLenum, T*)> void getMapCall(Session
 }
 
 // Control points: (order - 1) * stride + components values (GL 1.5 section 5.1); none where the
-// arguments are errors.
-size_t controlValues(GLenum target, GLint stride, GLint order) {
+// arguments are errors. Strides past kMaxEvalStride are valid GL but would need huge blocks: such
+// calls are left out (`skip`).
+size_t controlValues(GLenum target, GLint stride, GLint order, bool& skip) {
     const int components = mapComponents(target);
-    if (components == 0 || order < 1 || order > kMaxEvalOrder || stride < components ||
-        stride > kMaxEvalStride)
-        return 0;
-    return size_t(order - 1) * stride + components;
+    if (components == 0 || order < 1 || order > kMaxEvalOrder || stride < components) return 0;
+    skip = skip || stride > kMaxEvalStride;
+    return skip ? 0 : size_t(order - 1) * stride + components;
 }
 
 template <class T, void (*Function)(GLenum, T, T, GLint, GLint, const T*)>
 void map1Call(Session& session, Input& in) {
     const auto [target, u1, u2, stride, order] = in.args<GLenum, T, T, GLint, GLint>();
     const std::vector<T> points = in.template list<T>();
-    if (const T* exact = session.allocateValues<T>(controlValues(target, stride, order), points))
+    bool skip = false;
+    const size_t values = controlValues(target, stride, order, skip);
+    if (skip) return;
+    if (const T* exact = session.allocateValues<T>(values, points))
         Function(target, u1, u2, stride, order, exact);
 }
 
@@ -74,8 +77,10 @@ void map2Call(Session& session, Input& in) {
     const auto [target, u1, u2, uStride, uOrder, v1, v2, vStride, vOrder] =
         in.args<GLenum, T, T, GLint, GLint, T, T, GLint, GLint>();
     const std::vector<T> points = in.template list<T>();
-    const size_t uValues = controlValues(target, uStride, uOrder),
-                 vValues = controlValues(target, vStride, vOrder);
+    bool skip = false;
+    const size_t uValues = controlValues(target, uStride, uOrder, skip);
+    const size_t vValues = controlValues(target, vStride, vOrder, skip);
+    if (skip) return;
     const size_t components = size_t(mapComponents(target));
     const size_t values = uValues && vValues ? uValues + vValues - components : 0;
     if (const T* exact = session.allocateValues<T>(values, points))

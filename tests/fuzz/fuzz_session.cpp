@@ -164,11 +164,17 @@ void Session::finishFrame() {
         glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
 }
 
+bool queriesAnswer() {
+    GLint maxTextureSize = -1;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize);
+    return maxTextureSize != -1;
+}
+
 ArrayLayout queryArrayLayout() {
     ArrayLayout layout;
     for (const ArrayQueries& queries : kArrayQueries)
         layout.arrays.push_back(querySource(queries));
-    layout.valid = glGetError() == GL_NO_ERROR;
+    layout.valid = queriesAnswer();
     return layout;
 }
 

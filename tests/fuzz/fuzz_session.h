@@ -84,6 +84,10 @@ class Session {
     size_t allocatedBytes_ = 0;
 };
 
+// Whether glGet answers now: not between glBegin and glEnd, where it is refused (and glGetError,
+// refused too, answers GL_NO_ERROR), so a query there leaves its buffer as it was.
+bool queriesAnswer();
+
 ArrayLayout queryArrayLayout();
 // Whether drawing elements minIndex..maxIndex reads only memory GL may read: client arrays inside
 // their blocks, buffer-object arrays inside their buffers (GL leaves reads past either undefined).

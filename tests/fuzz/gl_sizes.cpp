@@ -1,5 +1,7 @@
 #include "gl_sizes.h"
 
+#include "fuzz_session.h"
+
 #include <algorithm>
 #include <cstdint>
 
@@ -80,7 +82,7 @@ bool queryPixelStore(bool pack, PixelStoreModes& modes) {
     glGetIntegerv(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS, &modes.skipRows);
     glGetIntegerv(pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS, &modes.skipPixels);
     glGetIntegerv(pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT, &modes.alignment);
-    const bool ok = glGetError() == GL_NO_ERROR;
+    const bool ok = queriesAnswer();
     if (modes.alignment < 1) modes.alignment = 1; // never accepted by GL; keeps the arithmetic sane
     return ok;
 }

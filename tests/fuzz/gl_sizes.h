@@ -16,8 +16,8 @@ struct PixelStoreModes {
     int rowLength = 0, skipRows = 0, skipPixels = 0, alignment = 4;
 };
 
-// The current unpack (pack = false) or pack modes, or nullopt-like `ok = false` where the query
-// itself is an error (between glBegin and glEnd).
+// The current unpack (pack = false) or pack modes; false where glGet is refused (between glBegin
+// and glEnd).
 bool queryPixelStore(bool pack, PixelStoreModes& modes);
 
 // Bytes from the first element GL addresses to the end of the last one of a width x height image
