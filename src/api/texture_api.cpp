@@ -100,10 +100,14 @@ SourceImage unpackIndices(GLsizei width, GLsizei height, GLenum type, const void
 }
 
 // Unpacks the application's pixels at call time (GL 1.5 section 5.4: a display list keeps the image
-// as it was when compiled). nullptr when the format or type is not one we read, or no pixels given.
+// as it was when compiled). nullptr when the format or type is not one we read, or no pixels given,
+// or the image is larger than any texture: the command refuses it (GL_INVALID_VALUE) and GL reads
+// nothing, so neither do we (unpacking first read width x height texels past a smaller buffer, or
+// died in std::bad_alloc: found by tests/fuzz).
 Texels unpackAtCallTime(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
     Context* ctx = currentContext();
     if (!ctx || !pixels || width <= 0 || height <= 0 || !isReadableSource(format, type)) return nullptr;
+    if (width > kMaxTextureSize2D || height > kMaxTextureSize2D) return nullptr;
     if (format == GL_COLOR_INDEX)
         return std::make_shared<const SourceImage>(
             unpackIndices(width, height, type, pixels, ctx->pixelStore.unpack));

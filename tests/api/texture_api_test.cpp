@@ -97,6 +97,20 @@ TEST_F(TextureApi, ErrorsOfTexImage2D) {
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
 }
 
+// Found by tests/fuzz: an image wider or taller than GL_MAX_TEXTURE_SIZE was unpacked before the
+// size check refused it, reading width x height texels from a buffer GL never reads (1 << 20 squared
+// asked for 4 TiB and died in std::bad_alloc).
+TEST_F(TextureApi, ImagesLargerThanAnyTextureAreRefusedUnread) {
+    const uint8_t texels[4 * 4 * 4] = {};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 1 << 20, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 1 << 30, 0, GL_RGBA, GL_FLOAT, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1 << 20, 1 << 20, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+}
+
 TEST_F(TextureApi, ParameterAndEnvironmentRoundTrips) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT);
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
