@@ -5,6 +5,7 @@
 
 #include "fuzz_input.h"
 #include "fuzz_session.h"
+#include "gl_sizes.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -33,10 +34,25 @@ template <auto Function> void scalarCall(Session&, Input& in) {
     std::apply(Function, readArguments(Function, in));
 }
 
-// The same for a call that changes array state: the layout taken at glBegin no longer holds.
-template <auto Function> void arrayStateCall(Session& session, Input& in) {
+// The same for a call that changes client state (arrays, pixel storage): what was taken at glBegin
+// may no longer hold.
+template <auto Function> void clientStateCall(Session& session, Input& in) {
     scalarCall<Function>(session, in);
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
+    session.atBegin.pixelStoreKnown = false;
+}
+
+// The bytes of client pixels a width x height call reads now (pack: writes): none where GL refuses it
+// unread, else exactly what the pixel-store modes address. False where the modes are unknown.
+inline bool clientImageBytes(const Session& session, bool pack, int width, int height, GLenum format,
+                             GLenum type, size_t& bytes) {
+    bytes = 0;
+    // Packing calls (glReadPixels, glGetTexImage, ...) are never compiled: refused inside glBegin.
+    if (session.refusedUnread() || (pack && !queriesAnswer())) return true;
+    PixelStoreModes modes;
+    if (!session.pixelStore(pack, modes)) return false;
+    bytes = imageBytes(modes, width, height, format, type);
+    return true;
 }
 
 // A call taking one pointer to Count values of T (glVertex3fv, glLoadMatrixf, ...), values from a list.

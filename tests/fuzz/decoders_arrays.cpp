@@ -29,38 +29,37 @@ template <void (*Function)(GLint, GLenum, GLsizei, const void*)>
 void sizedPointerCall(Session& session, Input& in) {
     const auto [size, type, stride, block, offset] = in.args<GLint, GLenum, GLsizei, uint8_t, uint16_t>();
     Function(size, type, stride, arrayPointer(session, block, offset));
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
 // glNormalPointer, glFogCoordPointer, glIndexPointer, glInterleavedArrays: type (or format), stride.
 template <void (*Function)(GLenum, GLsizei, const void*)> void typedPointerCall(Session& session, Input& in) {
     const auto [type, stride, block, offset] = in.args<GLenum, GLsizei, uint8_t, uint16_t>();
     Function(type, stride, arrayPointer(session, block, offset));
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
 void decodeEdgeFlagPointer(Session& session, Input& in) {
     const auto [stride, block, offset] = in.args<GLsizei, uint8_t, uint16_t>();
     glEdgeFlagPointer(stride, arrayPointer(session, block, offset));
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
-// A draw of elements first .. first + count - 1. Between glBegin and glEnd the layout cannot be
-// queried and GL must refuse the draw: it is made anyway, to check that it is refused unread.
+// A draw of elements first .. first + count - 1. Where GL refuses it unread (between glBegin and
+// glEnd, no list compiled) it is made anyway, to check that it is refused unread.
 bool rangeReadable(const Session& session, int64_t first, int64_t count, const ArrayLayout& layout) {
-    if (count <= 0 || !layout.valid) return true;
+    if (count <= 0 || session.refusedUnread()) return true;
     return count <= kMaxDrawCount && drawFits(session, layout, first, first + count - 1);
 }
 
 void decodeDrawArrays(Session& session, Input& in) {
     const auto [mode, first, count] = in.args<GLenum, GLint, GLsizei>();
-    if (rangeReadable(session, first, count, queryArrayLayout())) glDrawArrays(mode, first, count);
+    if (rangeReadable(session, first, count, session.arrayLayout())) glDrawArrays(mode, first, count);
 }
 
 void decodeArrayElement(Session& session, Input& in) {
     const GLint index = in.get<GLint>();
-    ArrayLayout layout = queryArrayLayout();
-    if (!layout.valid) layout = session.layoutAtBegin;
+    const ArrayLayout layout = session.arrayLayout();
     if (drawFits(session, layout, index, index)) glArrayElement(index);
 }
 
@@ -68,7 +67,7 @@ void decodeMultiDrawArrays(Session& session, Input& in) {
     const GLenum mode = in.get<GLenum>();
     const std::vector<GLint> firsts = in.list<GLint>();
     const std::vector<GLint> counts = in.list<GLint>();
-    const ArrayLayout layout = queryArrayLayout();
+    const ArrayLayout layout = session.arrayLayout();
     for (size_t i = 0; i < firsts.size(); ++i)
         if (!rangeReadable(session, firsts[i], i < counts.size() ? counts[i] : 0, layout)) return;
     const GLint* exactFirsts = session.allocateValues<GLint>(firsts.size(), firsts);
@@ -85,6 +84,7 @@ size_t indexBytes(GLenum type) {
 bool readIndices(const Session& session, const void* indices, size_t count, size_t bytesEach,
                  std::vector<uint8_t>& bytes) {
     bytes.resize(count * bytesEach);
+    if (!queriesAnswer()) return false; // the element buffer binding is not known
     GLint elementBuffer = 0, bufferSize = 0;
     glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &elementBuffer);
     if (elementBuffer == 0) {
@@ -103,9 +103,9 @@ bool readIndices(const Session& session, const void* indices, size_t count, size
 // bound the index values a glDrawRangeElements promises (GL may read all of them).
 bool elementsReadable(const Session& session, GLsizei count, GLenum type, const void* indices, int64_t low,
                       int64_t high) {
-    const ArrayLayout layout = queryArrayLayout();
     const size_t bytesEach = indexBytes(type);
-    if (count <= 0 || !layout.valid || bytesEach == 0) return true;
+    if (count <= 0 || session.refusedUnread() || bytesEach == 0) return true;
+    const ArrayLayout layout = session.arrayLayout();
     std::vector<uint8_t> bytes;
     if (count > kMaxDrawCount || !readIndices(session, indices, size_t(count), bytesEach, bytes))
         return false;
@@ -147,7 +147,7 @@ void decodeDeleteBuffers(Session& session, Input& in) {
     const std::vector<GLuint> names = in.list<GLuint>();
     if (const GLuint* exact = session.allocateValues<GLuint>(names.size(), names))
         glDeleteBuffers(GLsizei(names.size()), exact);
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
 void decodeBufferData(Session& session, Input& in) {
@@ -156,14 +156,14 @@ void decodeBufferData(Session& session, Input& in) {
     const GLenum usage = in.get<GLenum>();
     if (const uint8_t* exact = session.allocate(data.size(), data))
         glBufferData(target, GLsizeiptr(data.size()), exact, usage);
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
 // glBufferData without data, of any size up to a megabyte (negative sizes are GL_INVALID_VALUE).
 void decodeBufferDataEmpty(Session& session, Input& in) {
     const auto [target, size, usage] = in.args<GLenum, GLint, GLenum>();
     if (size <= (1 << 20)) glBufferData(target, size, nullptr, usage);
-    session.layoutAtBegin = {};
+    session.atBegin.layout = {};
 }
 
 void decodeBufferSubData(Session&, Input& in) {
@@ -213,8 +213,8 @@ int oneValue(GLenum) {
 
 const Call kArrayCalls[] = {
     {"ClientData", "B", decodeClientData},
-    {"glEnableClientState", "", arrayStateCall<glEnableClientState>},
-    {"glDisableClientState", "", arrayStateCall<glDisableClientState>},
+    {"glEnableClientState", "", clientStateCall<glEnableClientState>},
+    {"glDisableClientState", "", clientStateCall<glDisableClientState>},
     {"glVertexPointer", "iuibw", sizedPointerCall<glVertexPointer>},
     {"glColorPointer", "iuibw", sizedPointerCall<glColorPointer>},
     {"glTexCoordPointer", "iuibw", sizedPointerCall<glTexCoordPointer>},
@@ -231,7 +231,7 @@ const Call kArrayCalls[] = {
     {"glDrawRangeElements", "uuuiubw", decodeDrawRangeElements},
     {"glGenBuffers", "b", decodeGenBuffers},
     {"glDeleteBuffers", "U", decodeDeleteBuffers},
-    {"glBindBuffer", "", arrayStateCall<glBindBuffer>},
+    {"glBindBuffer", "", clientStateCall<glBindBuffer>},
     {"glIsBuffer", "", scalarCall<glIsBuffer>},
     {"glBufferData", "uBu", decodeBufferData},
     {"BufferDataEmpty", "uiu", decodeBufferDataEmpty},

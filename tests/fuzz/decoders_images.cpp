@@ -15,13 +15,6 @@ bool isProxy(GLenum target) {
     return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
 }
 
-// The bytes a call with unpack (or pack) data of width x height addresses, or 0 where GL reads none.
-size_t clientImageBytes(bool pack, int width, int height, GLenum format, GLenum type) {
-    PixelStoreModes modes;
-    if (!queryPixelStore(pack, modes)) return 0;
-    return imageBytes(modes, width, height, format, type);
-}
-
 // Texture image data: null (choice 0: GL makes the image undefined), or exactly what GL reads. Sizes
 // past the largest texture give an empty block (GL must refuse them unread); sizes between 66 and
 // that are left out, as the fuzzer keeps textures small.
@@ -33,8 +26,10 @@ bool textureData(Session& session, Input& in, GLenum target, int width, int heig
     if (!tooLarge && !smallImage(width, height) && !isProxy(target)) return false;
     data = nullptr;
     if (choice == 0) return true;
-    const bool readsNothing = tooLarge || isProxy(target);
-    data = session.allocate(readsNothing ? 0 : clientImageBytes(false, width, height, format, type), bytes);
+    size_t size = 0;
+    if (!tooLarge && !isProxy(target) && !clientImageBytes(session, false, width, height, format, type, size))
+        return false;
+    data = session.allocate(size, bytes);
     return data != nullptr;
 }
 
@@ -91,8 +86,9 @@ void decodeGetTexImage(Session& session, Input& in) {
     glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &width);
     glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, &height);
     glGetError(); // a bad target or level: GL must refuse glGetTexImage as well
-    if (uint8_t* out = session.allocate(clientImageBytes(true, width, height, format, type)))
-        glGetTexImage(target, level, format, type, out);
+    size_t size = 0;
+    if (!clientImageBytes(session, true, width, height, format, type, size)) return;
+    if (uint8_t* out = session.allocate(size)) glGetTexImage(target, level, format, type, out);
 }
 
 void decodeCompressedTexImage2D(Session& session, Input& in) {
@@ -136,26 +132,30 @@ void decodeAreTexturesResident(Session& session, Input& in) {
 void decodeDrawPixels(Session& session, Input& in) {
     const auto [width, height, format, type, choice] = in.args<GLsizei, GLsizei, GLenum, GLenum, uint8_t>();
     const std::vector<uint8_t> bytes = in.blob();
-    if (!smallImage(width, height)) return;
-    const uint8_t* data =
-        choice ? session.allocate(clientImageBytes(false, width, height, format, type), bytes) : nullptr;
+    size_t size = 0;
+    if (!smallImage(width, height) || !clientImageBytes(session, false, width, height, format, type, size))
+        return;
+    const uint8_t* data = choice ? session.allocate(size, bytes) : nullptr;
     if (data || !choice) glDrawPixels(width, height, format, type, data);
 }
 
 void decodeReadPixels(Session& session, Input& in) {
     const auto [x, y, width, height, format, type] =
         in.args<GLint, GLint, GLsizei, GLsizei, GLenum, GLenum>();
-    if (!smallImage(width, height)) return;
-    if (uint8_t* out = session.allocate(clientImageBytes(true, width, height, format, type)))
-        glReadPixels(x, y, width, height, format, type, out);
+    size_t size = 0;
+    if (!smallImage(width, height) || !clientImageBytes(session, true, width, height, format, type, size))
+        return;
+    if (uint8_t* out = session.allocate(size)) glReadPixels(x, y, width, height, format, type, out);
 }
 
 void decodeBitmap(Session& session, Input& in) {
     const auto [width, height, xOrigin, yOrigin, xMove, yMove, choice] =
         in.args<GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, uint8_t>();
     const std::vector<uint8_t> bytes = in.blob();
-    if (!smallImage(width, height)) return;
-    const size_t size = clientImageBytes(false, width, height, GL_COLOR_INDEX, GL_BITMAP);
+    size_t size = 0;
+    if (!smallImage(width, height) ||
+        !clientImageBytes(session, false, width, height, GL_COLOR_INDEX, GL_BITMAP, size))
+        return;
     const uint8_t* data = choice ? session.allocate(size, bytes) : nullptr;
     if (data || !choice) glBitmap(width, height, xOrigin, yOrigin, xMove, yMove, data);
 }

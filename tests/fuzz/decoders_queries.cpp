@@ -134,9 +134,7 @@ void decodeFeedbackBuffer(Session& session, Input& in) {
 // Display lists. A list may hold one list call, and glCallLists in a list one name, so running a
 // list costs at most GL_MAX_LIST_NESTING times its commands (fan-out would make it exponential).
 bool mayCallLists(Session& session, GLsizei count) {
-    GLint compiling = 0;
-    glGetIntegerv(GL_LIST_INDEX, &compiling);
-    if (compiling == 0) return true;
+    if (!session.compiling()) return true;
     return count <= 1 && session.listCallsInCompile++ == 0;
 }
 

@@ -8,11 +8,10 @@ namespace swgl::fuzz {
 
 namespace {
 
-// glBegin: the array layout is taken first, for the glArrayElement calls inside (where every query is
-// an error).
+// glBegin: what the decoders inside need to know is taken first (every query is refused inside).
 void decodeBegin(Session& session, Input& in) {
     const GLenum mode = in.get<GLenum>();
-    session.layoutAtBegin = queryArrayLayout();
+    session.enterBegin();
     glBegin(mode);
 }
 
@@ -38,16 +37,14 @@ void decodeMultiTexCoord4fv(Session& session, Input& in) {
 // through the pack modes (GL 1.5 sections 3.5.2 and 6.1.8).
 void decodePolygonStipple(Session& session, Input& in) {
     const std::vector<uint8_t> pattern = in.blob();
-    PixelStoreModes modes;
-    const size_t bytes =
-        queryPixelStore(false, modes) ? imageBytes(modes, 32, 32, GL_COLOR_INDEX, GL_BITMAP) : 0;
+    size_t bytes = 0;
+    if (!clientImageBytes(session, false, 32, 32, GL_COLOR_INDEX, GL_BITMAP, bytes)) return;
     if (const uint8_t* mask = session.allocate(bytes, pattern)) glPolygonStipple(mask);
 }
 
 void decodeGetPolygonStipple(Session& session, Input&) {
-    PixelStoreModes modes;
-    const size_t bytes =
-        queryPixelStore(true, modes) ? imageBytes(modes, 32, 32, GL_COLOR_INDEX, GL_BITMAP) : 0;
+    size_t bytes = 0;
+    if (!clientImageBytes(session, true, 32, 32, GL_COLOR_INDEX, GL_BITMAP, bytes)) return;
     if (uint8_t* mask = session.allocate(bytes)) glGetPolygonStipple(mask);
 }
 
@@ -102,8 +99,8 @@ const Call kStateCalls[] = {
     {"glPointParameterf", "", scalarCall<glPointParameterf>},
     {"glPointParameterfv", "uF", pnameVectorCall<GLfloat, glPointParameterfv, pointParameterValueCount>},
     // Pixel transfer and storage.
-    {"glPixelStorei", "", scalarCall<glPixelStorei>},
-    {"glPixelStoref", "", scalarCall<glPixelStoref>},
+    {"glPixelStorei", "", clientStateCall<glPixelStorei>},
+    {"glPixelStoref", "", clientStateCall<glPixelStoref>},
     {"glPixelTransferf", "", scalarCall<glPixelTransferf>},
     {"glPixelTransferi", "", scalarCall<glPixelTransferi>},
     {"glPixelZoom", "", scalarCall<glPixelZoom>},
@@ -159,7 +156,7 @@ const Call kStateCalls[] = {
     {"glPushMatrix", "", scalarCall<glPushMatrix>},
     {"glPopMatrix", "", scalarCall<glPopMatrix>},
     {"glActiveTexture", "", scalarCall<glActiveTexture>},
-    {"glClientActiveTexture", "", arrayStateCall<glClientActiveTexture>},
+    {"glClientActiveTexture", "", clientStateCall<glClientActiveTexture>},
     // Vertices and their attributes, inside glBegin/glEnd or not.
     {"glBegin", "u", decodeBegin},
     {"glEnd", "", scalarCall<glEnd>},
@@ -201,7 +198,7 @@ const Call kStateCalls[] = {
     {"glPushAttrib", "", scalarCall<glPushAttrib>},
     {"glPopAttrib", "", scalarCall<glPopAttrib>},
     {"glPushClientAttrib", "", scalarCall<glPushClientAttrib>},
-    {"glPopClientAttrib", "", arrayStateCall<glPopClientAttrib>},
+    {"glPopClientAttrib", "", clientStateCall<glPopClientAttrib>},
     {"glFlush", "", scalarCall<glFlush>},
     {"glFinish", "", scalarCall<glFinish>},
 };

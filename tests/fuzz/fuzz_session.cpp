@@ -56,22 +56,6 @@ GLint getInteger(GLenum pname) {
     return value;
 }
 
-ArraySource querySource(const ArrayQueries& queries) {
-    ArraySource source;
-    source.enabled = glIsEnabled(queries.enable);
-    const GLint size = queries.size ? getInteger(queries.size) : queries.fixedComponents;
-    source.components = size == GL_BGRA ? 4 : size;
-    const size_t typeBytes = queries.type ? arrayTypeBytes(getInteger(queries.type)) : sizeof(GLboolean);
-    source.elementBytes = size_t(std::max(source.components, 0)) * typeBytes;
-    const GLint stride = getInteger(queries.stride);
-    source.stride = stride > 0 ? size_t(stride) : source.elementBytes;
-    void* pointer = nullptr;
-    glGetPointerv(queries.pointer, &pointer);
-    source.pointer = static_cast<const uint8_t*>(pointer);
-    source.buffer = GLuint(getInteger(queries.binding));
-    return source;
-}
-
 // GL_BUFFER_SIZE of buffer object `name`, or -1 where it names none.
 int64_t bufferObjectSize(GLuint name) {
     if (!glIsBuffer(name)) return -1;
@@ -86,11 +70,28 @@ int64_t bufferObjectSize(GLuint name) {
     return size;
 }
 
+ArraySource querySource(const ArrayQueries& queries) {
+    ArraySource source;
+    source.enabled = glIsEnabled(queries.enable);
+    const GLint size = queries.size ? getInteger(queries.size) : queries.fixedComponents;
+    source.components = size == GL_BGRA ? 4 : size;
+    const size_t typeBytes = queries.type ? arrayTypeBytes(getInteger(queries.type)) : sizeof(GLboolean);
+    source.elementBytes = size_t(std::max(source.components, 0)) * typeBytes;
+    const GLint stride = getInteger(queries.stride);
+    source.stride = stride > 0 ? size_t(stride) : source.elementBytes;
+    void* pointer = nullptr;
+    glGetPointerv(queries.pointer, &pointer);
+    source.pointer = static_cast<const uint8_t*>(pointer);
+    source.buffer = GLuint(getInteger(queries.binding));
+    if (source.buffer != 0) source.bufferSize = bufferObjectSize(source.buffer);
+    return source;
+}
+
 bool sourceFits(const Session& session, const ArraySource& source, int64_t maxIndex) {
     if (source.elementBytes == 0) return false; // a type GL refused: leave the draw out
     const uint64_t extent = uint64_t(maxIndex) * source.stride + source.elementBytes;
     if (source.buffer == 0) return session.clientRangeFits(source.pointer, extent);
-    const int64_t size = bufferObjectSize(source.buffer);
+    const int64_t size = source.bufferSize;
     const uint64_t offset = reinterpret_cast<uintptr_t>(source.pointer);
     return size >= 0 && offset <= uint64_t(size) && extent <= uint64_t(size) - offset;
 }
@@ -141,7 +142,7 @@ void Session::newContext(uint8_t formatChoice, uint8_t depthChoice, uint8_t sten
     surfaceFormat_ = kSurfaceFormats[formatChoice % std::size(kSurfaceFormats)];
     context_ = OSMesaCreateContextExt(surfaceFormat_, kDepthBits[depthChoice % 4], stencilChoice % 2 ? 8 : 0,
                                       0, nullptr);
-    layoutAtBegin = {};
+    atBegin = {};
     const GLenum type = defaultSurfaceType(surfaceFormat_);
     void* buffer = allocate(size_t(width_) * height_ * surfacePixelBytes(surfaceFormat_, type));
     if (context_ && buffer) OSMesaMakeCurrent(context_, buffer, type, width_, height_);
@@ -158,10 +159,37 @@ void Session::makeCurrent(uint8_t typeChoice, uint8_t width, uint8_t height) {
 void Session::finishFrame() {
     glFinish();
     PixelStoreModes modes;
-    if (!queryPixelStore(true, modes)) return;
+    if (!pixelStore(true, modes)) return;
     const size_t bytes = imageBytes(modes, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE);
     if (uint8_t* pixels = allocate(bytes))
         glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+}
+
+void Session::enterBegin() {
+    atBegin.layout = queryArrayLayout();
+    atBegin.compiling = compiling();
+    atBegin.pixelStoreKnown = queryPixelStore(false, atBegin.unpack) && queryPixelStore(true, atBegin.pack);
+}
+
+bool Session::compiling() const {
+    if (!queriesAnswer()) return atBegin.compiling;
+    GLint list = 0;
+    glGetIntegerv(GL_LIST_INDEX, &list);
+    return list != 0;
+}
+
+ArrayLayout Session::arrayLayout() const {
+    return queriesAnswer() ? queryArrayLayout() : atBegin.layout;
+}
+
+bool Session::pixelStore(bool pack, PixelStoreModes& modes) const {
+    if (queriesAnswer()) return queryPixelStore(pack, modes);
+    modes = pack ? atBegin.pack : atBegin.unpack;
+    return atBegin.pixelStoreKnown;
+}
+
+bool Session::refusedUnread() const {
+    return !queriesAnswer() && !atBegin.compiling;
 }
 
 bool queriesAnswer() {

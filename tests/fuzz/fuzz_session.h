@@ -7,6 +7,8 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include "gl_sizes.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -31,6 +33,7 @@ struct ArraySource {
     size_t elementBytes = 0, stride = 0;
     const uint8_t* pointer = nullptr;
     GLuint buffer = 0;
+    int64_t bufferSize = -1; // GL_BUFFER_SIZE of `buffer`; -1 where it names no buffer object
 };
 
 struct ArrayLayout {
@@ -65,8 +68,24 @@ class Session {
     void makeCurrent(uint8_t typeChoice, uint8_t width, uint8_t height);
     void finishFrame();
 
-    // The array layout taken at the last glBegin, for glArrayElement where queries are errors.
-    ArrayLayout layoutAtBegin;
+    // Between glBegin and glEnd glGet is refused (queriesAnswer), so what the decoders need to know
+    // there is taken at glBegin: nothing they may call there changes it, but the calls that change
+    // array state or pixel storage (refused there, unless a mistake lets them through) forget it.
+    struct BeginState {
+        ArrayLayout layout;
+        bool compiling = false; // a list was being compiled: commands are recorded, data read
+        bool pixelStoreKnown = false;
+        PixelStoreModes unpack, pack;
+    };
+    BeginState atBegin;
+    void enterBegin();
+    // Whether a list is being compiled, the array layout, the pixel storage modes: queried, or as
+    // taken at glBegin. pixelStore is false where the modes are not known (leave the call out).
+    bool compiling() const;
+    ArrayLayout arrayLayout() const;
+    bool pixelStore(bool pack, PixelStoreModes& modes) const;
+    // Whether a command is refused now without being recorded, so GL reads none of its data.
+    bool refusedUnread() const;
     // List calls compiled into the list being defined: at most one, so executing a list costs at
     // most GL_MAX_LIST_NESTING times its own commands instead of growing exponentially.
     int listCallsInCompile = 0;
