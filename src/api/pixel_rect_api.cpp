@@ -301,7 +301,9 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
     Context* current = currentContext();
     if (!current) return;
     auto image = std::make_shared<const UnpackedImage>(
-        api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
+        refusedUnrecorded(*current)
+            ? UnpackedImage{}
+            : api::unpackImage(pixels, width, height, format, type, current->pixelStore.unpack));
     submit([image](Context& ctx) {
         if (!rejectInsideBeginEnd(ctx)) drawImage(ctx, *image);
     });
@@ -313,7 +315,8 @@ void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLflo
     Context* current = currentContext();
     if (!current) return;
     auto coverage = std::make_shared<const std::vector<uint8_t>>(
-        api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
+        refusedUnrecorded(*current) ? std::vector<uint8_t>{}
+                                    : api::unpackBitmap(bitmap, width, height, current->pixelStore.unpack));
     submit([=](Context& ctx) {
         if (!rejectInsideBeginEnd(ctx)) drawBitmap(ctx, width, height, xorig, yorig, xmove, ymove, *coverage);
     });

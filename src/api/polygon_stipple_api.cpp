@@ -41,7 +41,7 @@ void glPolygonStipple(const GLubyte* mask) {
     Context* current = currentContext();
     if (!current) return;
     // A null pattern changes nothing (Mesa 22 reads no image from it).
-    const bool havePattern = mask != nullptr;
+    const bool havePattern = mask != nullptr && !refusedUnrecorded(*current);
     const raster::PolygonStipplePattern pattern =
         havePattern
             ? patternOf(api::unpackBitmap(mask, kStippleSize, kStippleSize, current->pixelStore.unpack))

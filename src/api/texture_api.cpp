@@ -107,7 +107,7 @@ SourceImage unpackIndices(GLsizei width, GLsizei height, GLenum type, const void
 Texels unpackAtCallTime(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
     Context* ctx = currentContext();
     if (!ctx || !pixels || width <= 0 || height <= 0 || !isReadableSource(format, type)) return nullptr;
-    if (width > kMaxTextureSize2D || height > kMaxTextureSize2D) return nullptr;
+    if (width > kMaxTextureSize2D || height > kMaxTextureSize2D || refusedUnrecorded(*ctx)) return nullptr;
     if (format == GL_COLOR_INDEX)
         return std::make_shared<const SourceImage>(
             unpackIndices(width, height, type, pixels, ctx->pixelStore.unpack));

@@ -34,6 +34,13 @@ template <class CommandFn> void runNowVoid(CommandFn&& command) {
     if (Context* ctx = currentContext()) command(*ctx);
 }
 
+// Whether a command submitted now is refused unrecorded: between glBegin and glEnd with no list being
+// compiled. Commands that copy client memory at call time (images, bitmaps, stipples) copy nothing
+// then, as GL reads nothing for a refused command (reading first was found by tests/fuzz).
+inline bool refusedUnrecorded(const Context& ctx) {
+    return ctx.insideBeginEnd && !ctx.lists.compiling();
+}
+
 // Most commands are illegal between glBegin and glEnd: GL_INVALID_OPERATION, nothing else happens.
 inline bool rejectInsideBeginEnd(Context& ctx) {
     if (!ctx.insideBeginEnd) return false;

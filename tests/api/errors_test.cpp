@@ -3,6 +3,7 @@
 // state, no current context, per-thread contexts, and display list compilation errors.
 
 #include "gl_context_fixture.h"
+#include "guarded_memory.h"
 #include "state_snapshot.h"
 
 #include <GL/glext.h>
@@ -171,6 +172,30 @@ TEST_F(ErrorsTest, MostCallsAreIllegalBetweenBeginAndEnd) {
         EXPECT_EQ(readDoubles(GL_POINT_SIZE)[0], 1.0) << name;
         EXPECT_EQ(readDoubles(GL_DEPTH_TEST)[0], 0.0) << name;
     }
+}
+
+// Found by tests/fuzz: glDrawPixels, glBitmap, glPolygonStipple and glTexImage2D / glTexSubImage2D
+// unpacked the application's pixels at call time even between glBegin and glEnd, where GL refuses
+// them and reads nothing. Here they get no readable byte at all.
+TEST_F(ErrorsTest, PixelCallsRefusedBetweenBeginAndEndReadNoPixels) {
+    const GuardedMemory nothing(0);
+    glBegin(GL_POINTS);
+    glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, nothing.data());
+    glBitmap(8, 8, 0, 0, 1, 1, nothing.data());
+    glPolygonStipple(nothing.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nothing.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, nothing.data());
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nothing.data());
+    glEnd();
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    // While a list is compiled the calls are recorded (and their pixels copied), as before.
+    const GuardedMemory pixels(4 * 4 * 4);
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    glEnd();
+    glEndList();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
 TEST_F(ErrorsTest, EachMatrixStackOverflowsAtItsDepthAndUnderflowsAtOne) {
