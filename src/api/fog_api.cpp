@@ -1,5 +1,6 @@
 // Fog (GL 1.5 section 3.10): glFogf, glFogi, glFogfv, glFogiv.
 
+#include "api/enum_parameter.h"
 #include "context/attribute_conversion.h"
 #include "context/submit.h"
 
@@ -39,7 +40,7 @@ void setFog(Context& ctx, GLenum pname, const FogValues& values) {
     const float value = values.v[0];
     switch (pname) {
     case GL_FOG_MODE: {
-        const GLenum mode = static_cast<GLenum>(value);
+        const GLenum mode = api::enumParameter(value);
         if (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2) return setError(ctx, GL_INVALID_ENUM);
         fog.mode = mode;
         break;
@@ -63,7 +64,7 @@ void setFog(Context& ctx, GLenum pname, const FogValues& values) {
                      std::clamp(values.v[2], 0.0f, 1.0f), std::clamp(values.v[3], 0.0f, 1.0f)};
         break;
     case GL_FOG_COORDINATE_SOURCE: {
-        const GLenum source = static_cast<GLenum>(value);
+        const GLenum source = api::enumParameter(value);
         if (source != GL_FOG_COORDINATE && source != GL_FRAGMENT_DEPTH) return setError(ctx, GL_INVALID_ENUM);
         fog.coordinateSource = source;
         break;

@@ -1,6 +1,7 @@
 // Texture coordinate generation (GL 1.5 section 2.11.4): glTexGen{i,f,d}[v] and glGetTexGen{i,f,d}v.
 // The generation itself runs in the vertex stage (geometry/texgen.h).
 
+#include "api/enum_parameter.h"
 #include "context/submit.h"
 
 #include <GL/gl.h>
@@ -63,7 +64,7 @@ void setTexGen(Context& ctx, GLenum coord, GLenum pname, const TexGenValues& val
     TexGenCoordState& state = ctx.texture.texGen[index];
     switch (pname) {
     case GL_TEXTURE_GEN_MODE: {
-        const GLenum mode = static_cast<GLenum>(values.v[0]);
+        const GLenum mode = api::enumParameter(values.v[0]);
         if (!modeAllowed(mode, index)) return setError(ctx, GL_INVALID_ENUM);
         state.mode = mode;
         break;

@@ -3,6 +3,7 @@
 // vector forms share one path over float values; integer colours are normalized as section 2.14 says (i /
 // (2^31 - 1)).
 
+#include "api/enum_parameter.h"
 #include "context/submit.h"
 #include "context/texture_binding.h"
 
@@ -54,8 +55,7 @@ bool isEnvMode(GLenum mode) {
 
 // Stores an enum-valued parameter if `accept` takes it.
 bool setEnum(Context& ctx, GLenum& field, float value, bool (*accept)(GLenum)) {
-    const bool integral = value >= 0.0f && value < 65536.0f; // enums are small; also rejects NaN
-    const GLenum name = integral ? static_cast<GLenum>(value) : GL_NONE;
+    const GLenum name = api::enumParameter(value);
     if (!accept(name)) return setError(ctx, GL_INVALID_ENUM), false;
     field = name;
     return true;

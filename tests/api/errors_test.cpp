@@ -9,6 +9,7 @@
 #include <GL/glext.h>
 
 #include <functional>
+#include <limits>
 #include <thread>
 
 namespace swgl::test {
@@ -195,6 +196,22 @@ TEST_F(ErrorsTest, PixelCallsRefusedBetweenBeginAndEndReadNoPixels) {
     glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     glEnd();
     glEndList();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+// Found by tests/fuzz (UBSan): enum parameters given as floats were converted to GLenum unchecked,
+// undefined past its range; on x86 4294969344.0f (2^32 + GL_EXP) was taken as GL_EXP and
+// 4294976512.0f (2^32 + GL_EYE_LINEAR) as GL_EYE_LINEAR.
+TEST_F(ErrorsTest, FloatEnumParametersPastTheEnumRangeAreInvalid) {
+    glFogf(GL_FOG_MODE, 4294969344.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glFogf(GL_FOG_MODE, -1.78e9f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glFogf(GL_FOG_COORDINATE_SOURCE, std::numeric_limits<float>::quiet_NaN());
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glTexGenf(GL_S, GL_TEXTURE_GEN_MODE, 4294976512.0f);
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
+    glFogf(GL_FOG_MODE, float(GL_LINEAR));
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
