@@ -67,9 +67,18 @@ raster::PixelRectangle rectangleAtRasterPos(const RasterPosState& raster, const 
     return rectangle;
 }
 
+// A window coordinate held within +-2^30 (NaN at the low end) before it becomes a pixel index:
+// glWindowPos and glBitmap's origin take any float, and converting one past int's range is undefined
+// (found by tests/fuzz). Positions that far lie off every framebuffer either way.
+float heldInPixelRange(float windowCoordinate) {
+    constexpr float kFarOff = float(1 << 30);
+    return windowCoordinate > -kFarOff ? std::min(windowCoordinate, kFarOff) : -kFarOff;
+}
+
 raster::PixelPlacement placementAtRasterPos(const Context& ctx) {
-    return {int(std::lround(ctx.rasterPos.windowPos.x)), int(std::lround(ctx.rasterPos.windowPos.y)),
-            ctx.pixelTransfer.zoomX, ctx.pixelTransfer.zoomY};
+    return {int(std::lround(heldInPixelRange(ctx.rasterPos.windowPos.x))),
+            int(std::lround(heldInPixelRange(ctx.rasterPos.windowPos.y))), ctx.pixelTransfer.zoomX,
+            ctx.pixelTransfer.zoomY};
 }
 
 bool surfaceLacks(const Context& ctx, PixelKind kind) {
@@ -134,9 +143,9 @@ void drawBitmap(Context& ctx, int width, int height, float xorig, float yorig, f
     if (ctx.drawSurface && width > 0 && height > 0) {
         finishQueuedDrawing(ctx);
         const raster::RasterState state = pixelRasterState(ctx);
-        const raster::PixelPlacement placement{int(std::floor(raster.windowPos.x - xorig + kBitmapEpsilon)),
-                                               int(std::floor(raster.windowPos.y - yorig + kBitmapEpsilon)),
-                                               1, 1};
+        const raster::PixelPlacement placement{
+            int(std::floor(heldInPixelRange(raster.windowPos.x - xorig + kBitmapEpsilon))),
+            int(std::floor(heldInPixelRange(raster.windowPos.y - yorig + kBitmapEpsilon))), 1, 1};
         const RasterVaryings varyings(raster);
         raster::PixelRectangle rectangle = rectangleAtRasterPos(raster, varyings, width, height);
         rectangle.coverage = coverage.data();

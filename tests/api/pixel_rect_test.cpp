@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace swgl::test {
 namespace {
@@ -60,6 +61,27 @@ class PixelRectTest : public GlContextTest {
         return image;
     }
 };
+
+// Found by tests/fuzz (UBSan): glBitmap's origin and glWindowPos take any float, and the pixel
+// position was converted to int unchecked (undefined past int's range, and for NaN). Such positions
+// lie off the window: nothing is drawn, the raster position still moves.
+TEST_F(PixelRectTest, BitmapsAndImagesFarOffTheWindowDrawNothing) {
+    const uint8_t ones[8] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+    const uint8_t white[4] = {255, 255, 255, 255};
+    glRasterPos2i(4, 4);
+    for (float origin : {-1e30f, 1e30f, -3e9f, std::numeric_limits<float>::quiet_NaN()}) {
+        glBitmap(8, 8, origin, origin, 0, 0, ones);
+        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << origin;
+    }
+    glBitmap(0, 0, 0, 0, 1, 0, nullptr);
+    EXPECT_FLOAT_EQ(rasterPosition()[0], 5.0f);
+    glWindowPos2f(3e9f, -3e9f);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+            ASSERT_FALSE(lit(x, y)) << x << "," << y;
+}
 
 TEST_F(PixelRectTest, RasterPosIsTransformedLikeAVertex) {
     glRasterPos3f(5.25f, 6.5f, 0.5f);
