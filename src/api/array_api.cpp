@@ -22,6 +22,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <new>
 #include <span>
@@ -105,10 +106,16 @@ void setPointer(ArraySelector select, const PointerRule& rule, GLint size, GLenu
     });
 }
 
+// `pointer` moved by `bytes` as an address: with a buffer object bound it is an offset and may be
+// null, and null plus an offset is undefined as pointer arithmetic (found by tests/fuzz).
+const void* offsetPointer(const void* pointer, size_t bytes) {
+    return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(pointer) + bytes);
+}
+
 // glInterleavedArrays' effect, step by step as section 2.8 lists it. The secondary colour and fog
 // coordinate arrays keep their state, as in Mesa 22 (measured).
 void setInterleaved(Context& ctx, const InterleavedLayout& layout, GLsizei stride, const void* pointer) {
-    const auto* base = static_cast<const unsigned char*>(pointer);
+    const void* base = pointer;
     const GLsizei effectiveStride = stride != 0 ? stride : layout.stride;
     ClientArrayState& arrays = ctx.arrays;
     const BufferBinding& buffer = arrays.arrayBuffer;
@@ -120,13 +127,14 @@ void setInterleaved(Context& ctx, const InterleavedLayout& layout, GLsizei strid
     arrays.color.enabled = layout.colorSize != 0;
     if (arrays.color.enabled)
         storePointer(arrays.color, layout.colorSize, layout.colorType, effectiveStride,
-                     base + layout.colorOffset, buffer);
+                     offsetPointer(base, layout.colorOffset), buffer);
     arrays.normal.enabled = layout.normal;
     if (arrays.normal.enabled)
-        storePointer(arrays.normal, 3, GL_FLOAT, effectiveStride, base + layout.normalOffset, buffer);
+        storePointer(arrays.normal, 3, GL_FLOAT, effectiveStride, offsetPointer(base, layout.normalOffset),
+                     buffer);
     arrays.vertex.enabled = true;
-    storePointer(arrays.vertex, layout.vertexSize, GL_FLOAT, effectiveStride, base + layout.vertexOffset,
-                 buffer);
+    storePointer(arrays.vertex, layout.vertexSize, GL_FLOAT, effectiveStride,
+                 offsetPointer(base, layout.vertexOffset), buffer);
 }
 
 struct PointerQuery {

@@ -385,6 +385,24 @@ TEST_F(ArraysTest, InterleavedArraysSetsEnablesAndPointers) {
     }
 }
 
+// Found by tests/fuzz (UBSan): with a buffer object bound the pointer is an offset, often 0, and the
+// arrays' offsets were made by pointer arithmetic on it (null plus an offset is undefined). They are
+// addresses: offset 0 of a buffer gives GL_T2F_C4F_N3F_V3F's vertices at offset 36.
+TEST_F(ArraysTest, InterleavedArraysFromOffsetZeroOfABufferObject) {
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, 48, nullptr, GL_STATIC_DRAW);
+    glInterleavedArrays(GL_T2F_C4F_N3F_V3F, 0, nullptr);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    EXPECT_EQ(pointerOf(GL_TEXTURE_COORD_ARRAY_POINTER), nullptr);
+    EXPECT_EQ(pointerOf(GL_COLOR_ARRAY_POINTER), reinterpret_cast<void*>(8));
+    EXPECT_EQ(pointerOf(GL_NORMAL_ARRAY_POINTER), reinterpret_cast<void*>(24));
+    EXPECT_EQ(pointerOf(GL_VERTEX_ARRAY_POINTER), reinterpret_cast<void*>(36));
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glDeleteBuffers(1, &buffer);
+}
+
 TEST_F(ArraysTest, InterleavedArraysErrors) {
     static const char data[64] = {};
     glVertexPointer(2, GL_FLOAT, 0, data + 1);
