@@ -213,6 +213,7 @@ void ArrayFetcher::appendVertex(size_t index, const CurrentState& current,
 
 void ArrayFetcher::appendRange(size_t first, size_t count, const CurrentState& current,
                                geometry::VertexBatch& batch) const {
+    if (count == 0) return; // &batch.color[start] would index one past the end (UB: found by tests/fuzz)
     const size_t start = batch.objectPos.size();
     batch.resize(start + count);
     const auto asIs = [](const Vec4& v) { return v; };
