@@ -94,8 +94,10 @@ void decodeEvalMesh1(Session&, Input& in) {
 
 void decodeEvalMesh2(Session&, Input& in) {
     const auto [mode, i1, i2, j1, j2] = in.args<GLenum, GLint, GLint, GLint, GLint>();
-    const int64_t points = (std::abs(int64_t(i2) - i1) + 1) * (std::abs(int64_t(j2) - j1) + 1);
-    if (points <= kMaxMeshPoints) glEvalMesh2(mode, i1, i2, j1, j2);
+    const int64_t uSpan = std::abs(int64_t(i2) - i1) + 1, vSpan = std::abs(int64_t(j2) - j1) + 1;
+    // Each span is checked first: their product of two spans near 2^32 overflows int64_t.
+    if (uSpan <= kMaxMeshPoints && vSpan <= kMaxMeshPoints && uSpan * vSpan <= kMaxMeshPoints)
+        glEvalMesh2(mode, i1, i2, j1, j2);
 }
 
 // Pixel maps: exactly mapsize values in, exactly GL_PIXEL_MAP_*_SIZE values out.
