@@ -122,9 +122,11 @@ add_executable(transpose_multidraw_test transpose_multidraw_test.cpp)
 target_link_libraries(transpose_multidraw_test PRIVATE swgl GTest::gtest_main)
 gtest_discover_tests(transpose_multidraw_test)
 
-# Selection and feedback against Mesa's libOSMesa.so.8 in the same process (both dlopened).
+# Selection and feedback against Mesa's libOSMesa.so.8 in the same process (both dlopened, with
+# RTLD_DEEPBIND, which the sanitizer runtimes refuse: like the conformance scenes, which also run Mesa,
+# it is left out of a SWGL_SANITIZE build).
 find_file(SWGL_MESA_OSMESA libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib NO_DEFAULT_PATH)
-if(SWGL_MESA_OSMESA)
+if(SWGL_MESA_OSMESA AND NOT SWGL_SANITIZE)
   add_executable(select_feedback_mesa_test select_feedback_mesa_test.cpp)
   target_compile_definitions(select_feedback_mesa_test PRIVATE SWGL_LIB_DIR="${SWGL_LIB_DIR}"
                              SWGL_MESA_OSMESA="${SWGL_MESA_OSMESA}")

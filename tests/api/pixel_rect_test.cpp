@@ -8,6 +8,7 @@
 
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -66,7 +67,9 @@ class PixelRectTest : public GlContextTest {
 // position was converted to int unchecked (undefined past int's range, and for NaN). Such positions
 // lie off the window: nothing is drawn, the raster position still moves.
 TEST_F(PixelRectTest, BitmapsAndImagesFarOffTheWindowDrawNothing) {
-    const uint8_t ones[8] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+    // Eight rows of one byte at the default GL_UNPACK_ALIGNMENT of 4: GL reads 29 bytes.
+    uint8_t ones[32];
+    std::fill(std::begin(ones), std::end(ones), uint8_t(0xff));
     const uint8_t white[4] = {255, 255, 255, 255};
     glRasterPos2i(4, 4);
     for (float origin : {-1e30f, 1e30f, -3e9f, std::numeric_limits<float>::quiet_NaN()}) {
