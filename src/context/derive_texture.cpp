@@ -1,5 +1,6 @@
 #include "context/derive_texture.h"
 
+#include "context/base_format_texel.h"
 #include "context/context.h"
 #include "context/texture_binding.h"
 
@@ -128,33 +129,6 @@ geometry::TexGenMode toTexGenMode(GLenum mode) {
 
 // The view of a complete texture (isComplete): its base level, and with a mipmapping min filter every
 // level down to lastLevelRead; lambda's bias is the texture's and the unit's (GL 1.4 section 3.8.8).
-// The border colour as the texture's base format keeps it (section 3.8.8: the border colour is taken as an
-// RGBA pixel and converted like a texel, table 3.15): an RGB texture's border is opaque, a luminance
-// one's grey from its red. Mesa samples it so (piglit texwrap bordercolor on GL_RGB5: alpha 255).
-void borderInBaseFormat(raster::TextureBaseFormat base, const float rgba[4], float border[4]) {
-    using raster::TextureBaseFormat;
-    const float r = rgba[0], a = rgba[3];
-    switch (base) {
-    case TextureBaseFormat::Alpha:
-        border[0] = border[1] = border[2] = 0, border[3] = a;
-        break;
-    case TextureBaseFormat::Luminance:
-        border[0] = border[1] = border[2] = r, border[3] = 1;
-        break;
-    case TextureBaseFormat::LuminanceAlpha:
-        border[0] = border[1] = border[2] = r, border[3] = a;
-        break;
-    case TextureBaseFormat::Intensity:
-        border[0] = border[1] = border[2] = border[3] = r;
-        break;
-    case TextureBaseFormat::Rgb:
-        border[0] = r, border[1] = rgba[1], border[2] = rgba[2], border[3] = 1;
-        break;
-    case TextureBaseFormat::Rgba:
-        std::copy_n(rgba, 4, border);
-        break;
-    }
-}
 
 raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
     raster::TextureView view;
@@ -175,7 +149,9 @@ raster::TextureView viewOf(const TextureObject& texture, float unitLodBias) {
     view.wrapT = toWrap(texture.wrapT);
     view.minFilter = toFilter(texture.minFilter);
     view.magFilter = toFilter(texture.magFilter);
-    borderInBaseFormat(view.baseFormat, texture.borderColor, view.borderColor);
+    // The border colour is converted like a texel (section 3.8.8): an RGB texture's border is opaque, a
+    // luminance one's grey from its red (Mesa: piglit texwrap bordercolor on GL_RGB5 reads alpha 255).
+    keepBaseFormatChannels(view.baseFormat, texture.borderColor, 1.0f, view.borderColor);
     return view;
 }
 

@@ -1,5 +1,7 @@
 #include "context/texture_unpack.h"
 
+#include "context/base_format_texel.h"
+
 #include <GL/glext.h>
 
 namespace swgl::context {
@@ -80,32 +82,6 @@ size_t rowStride(int rowLength, int components, int alignment) {
     return (bytes + align - 1) / align * align;
 }
 
-// The RGBA8 texel a base format keeps of an RGBA pixel (table 3.15), with absent channels expanded.
-void expandTexel(TextureBaseFormat base, const uint8_t* rgba, uint8_t* texel) {
-    const uint8_t r = rgba[0], a = rgba[3];
-    switch (base) {
-    case TextureBaseFormat::Alpha:
-        texel[0] = texel[1] = texel[2] = 0, texel[3] = a;
-        break;
-    case TextureBaseFormat::Luminance:
-        texel[0] = texel[1] = texel[2] = r, texel[3] = 255;
-        break;
-    case TextureBaseFormat::LuminanceAlpha:
-        texel[0] = texel[1] = texel[2] = r, texel[3] = a;
-        break;
-    case TextureBaseFormat::Intensity:
-        texel[0] = texel[1] = texel[2] = texel[3] = r;
-        break;
-    case TextureBaseFormat::Rgb:
-        texel[0] = r, texel[1] = rgba[1], texel[2] = rgba[2], texel[3] = 255;
-        break;
-    case TextureBaseFormat::Rgba:
-        for (int c = 0; c < 4; ++c)
-            texel[c] = rgba[c];
-        break;
-    }
-}
-
 } // namespace
 
 const SourceFormat* findSourceFormat(GLenum format) {
@@ -145,7 +121,7 @@ void storeTexels(TextureImage& image, int x, int y, int width, int height, const
         for (int column = 0; column < width; ++column) {
             const uint8_t* pixel = rgba + (static_cast<size_t>(row) * width + column) * 4;
             uint8_t* texel = &image.texels[(static_cast<size_t>(y + row) * image.width + x + column) * 4];
-            expandTexel(image.baseFormat, pixel, texel);
+            keepBaseFormatChannels<uint8_t>(image.baseFormat, pixel, 255, texel);
         }
 }
 
