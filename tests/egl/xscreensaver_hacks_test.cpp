@@ -22,21 +22,6 @@ namespace {
 const std::string kLibDir = SWGL_LIB_DIR;
 const std::string kHackDir = "/usr/libexec/xscreensaver/";
 
-// The first mapped top-level window: the hack's, since the server is this test's alone.
-Window hackWindow(Display* display) {
-    Window root, parent, *children = nullptr;
-    unsigned int count = 0;
-    Window found = None;
-    if (!XQueryTree(display, DefaultRootWindow(display), &root, &parent, &children, &count)) return None;
-    for (unsigned int i = 0; i < count && found == None; ++i) {
-        XWindowAttributes attributes;
-        if (XGetWindowAttributes(display, children[i], &attributes) && attributes.map_state == IsViewable)
-            found = children[i];
-    }
-    if (children) XFree(children);
-    return found;
-}
-
 struct HackRun {
     int status = -1;
     std::string log;
@@ -61,7 +46,7 @@ HackRun runHack(const std::string& hack, double seconds) {
         std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
         for (int capture = 0; capture < 3 && run.distinctColours < kDrawnColours; ++capture) {
             if (capture > 0) std::this_thread::sleep_for(std::chrono::seconds(1));
-            if (Window window = hackWindow(display); window != None) {
+            if (Window window = swgl::test::firstMappedWindow(display); window != None) {
                 const std::vector<uint32_t> pixels =
                     swgl::test::captureWindow(display, window, &run.width, &run.height);
                 run.distinctColours = std::set<uint32_t>(pixels.begin(), pixels.end()).size();

@@ -51,21 +51,6 @@ TEST(GlvndEgl, EglinfoReportsSwglThroughTheSystemLibEGL) {
     expectDrawnByOurVendor(output);
 }
 
-// The first mapped top-level window: the hack's, since the server is this test's alone.
-Window mappedWindow(Display* display) {
-    Window root, parent, *children = nullptr;
-    unsigned int count = 0;
-    Window found = None;
-    if (!XQueryTree(display, DefaultRootWindow(display), &root, &parent, &children, &count)) return None;
-    for (unsigned int i = 0; i < count && found == None; ++i) {
-        XWindowAttributes attributes;
-        if (XGetWindowAttributes(display, children[i], &attributes) && attributes.map_state == IsViewable)
-            found = children[i];
-    }
-    if (children) XFree(children);
-    return found;
-}
-
 // The colours in the hack's window, captured up to three times a second apart until it shows a drawn frame
 // (tests/egl saw first frames later than three seconds in under load).
 size_t distinctColoursOfHack(Display* display) {
@@ -73,7 +58,7 @@ size_t distinctColoursOfHack(Display* display) {
     size_t colours = 0;
     for (int capture = 0; capture < 4 && colours < kDrawnColours; ++capture) {
         std::this_thread::sleep_for(std::chrono::seconds(1));
-        if (Window window = mappedWindow(display); window != None) {
+        if (Window window = swgl::test::firstMappedWindow(display); window != None) {
             int width = 0, height = 0;
             const std::vector<uint32_t> pixels = swgl::test::captureWindow(display, window, &width, &height);
             colours = std::set<uint32_t>(pixels.begin(), pixels.end()).size();

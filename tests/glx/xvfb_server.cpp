@@ -149,4 +149,18 @@ std::vector<uint32_t> captureWindow(Display* display, Window window, int* width,
     return pixels;
 }
 
+Window firstMappedWindow(Display* display) {
+    Window root, parent, *children = nullptr;
+    unsigned int count = 0;
+    Window found = None;
+    if (!XQueryTree(display, DefaultRootWindow(display), &root, &parent, &children, &count)) return None;
+    for (unsigned int i = 0; i < count && found == None; ++i) {
+        XWindowAttributes attributes;
+        if (XGetWindowAttributes(display, children[i], &attributes) && attributes.map_state == IsViewable)
+            found = children[i];
+    }
+    if (children) XFree(children);
+    return found;
+}
+
 } // namespace swgl::test

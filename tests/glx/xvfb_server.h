@@ -49,6 +49,10 @@ std::string runProgram(const std::vector<std::string>& argv, const std::vector<s
 // The top-level window called `name` (WM_NAME) under the root, or None.
 Window findWindowByName(Display* display, const std::string& name);
 
+// The first mapped (viewable) top-level window under the root, or None: a program's own window where
+// the server is the test's alone.
+Window firstMappedWindow(Display* display);
+
 // The window's pixels as 0xRRGGBB, row by row from the top.
 std::vector<uint32_t> captureWindow(Display* display, Window window, int* width, int* height);
 
