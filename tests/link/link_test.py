@@ -139,23 +139,21 @@ def test_build_tree(build, source, way):
                       clean_environment(LD_LIBRARY_PATH=lib_dir))
 
 
-def check_relocatable(prefix, build):
-    for folder, _, files in os.walk(prefix):
+def check_relocatable(tree, build, installed_prefix):
+    """`tree` is an install moved away from `installed_prefix`: its libraries' RUNPATHs are relative to
+    themselves, and no text file names the build folder or the prefix it was installed to."""
+    for folder, _, files in os.walk(tree):
         for file_name in files:
             path = os.path.join(folder, file_name)
-            if ".so" not in file_name or os.path.islink(path):
-                continue
-            dynamic = run(["readelf", "-d", path]).stdout
-            runpaths = [line for line in dynamic.splitlines() if "RUNPATH" in line or "RPATH" in line]
-            check(all("$ORIGIN" in line and build not in line for line in runpaths),
-                  f"{path}: RUNPATH is not relative to itself: {runpaths}")
-    for folder, _, files in os.walk(prefix):
-        for file_name in files:
-            path = os.path.join(folder, file_name)
-            if file_name.endswith((".pc", ".cmake")) or file_name == "swgl-run":
+            if ".so" in file_name and not os.path.islink(path):
+                dynamic = run(["readelf", "-d", path]).stdout
+                runpaths = [line for line in dynamic.splitlines() if "RUNPATH" in line or "RPATH" in line]
+                check(all("$ORIGIN" in line and build not in line for line in runpaths),
+                      f"{path}: RUNPATH is not relative to itself: {runpaths}")
+            elif file_name.endswith((".pc", ".cmake")) or file_name == "swgl-run":
                 with open(path) as text:
                     contents = text.read()
-                check(build not in contents and prefix not in contents,
+                check(build not in contents and installed_prefix not in contents,
                       f"{path} names the build folder or the prefix it was installed to")
 
 
@@ -169,7 +167,7 @@ def test_install(build, source):
         # must: glvnd wants an absolute library_path, so it is left out of the check).
         moved = os.path.join(work, "moved")
         shutil.move(prefix, moved)
-        check_relocatable(moved, build)
+        check_relocatable(moved, build, prefix)
         lib_dir = os.path.join(moved, "lib")
         environment = clean_environment(LD_LIBRARY_PATH=lib_dir)
         for way in WAYS:
